@@ -1,0 +1,36 @@
+# Third-party libraries, found once. Optional ones set CHROMOCAP_HAVE_<X>, which lands in
+# the generated config header (cmake/config.h.in) and decides which backends are compiled.
+
+# Eigen is header-only; in a cross build the host's headers serve every target.
+find_package(Eigen3 3.4 QUIET NO_MODULE)
+if(NOT TARGET Eigen3::Eigen)
+  find_path(EIGEN3_INCLUDE_DIR Eigen/Core PATHS /usr/include/eigen3 NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+  add_library(Eigen3::Eigen INTERFACE IMPORTED)
+  set_target_properties(Eigen3::Eigen PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${EIGEN3_INCLUDE_DIR})
+endif()
+
+find_package(Threads REQUIRED)
+
+if(CHROMOCAP_BUILD_TESTS)
+  if(CHROMOCAP_GTEST_FROM_SOURCE)
+    set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+    set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+    add_subdirectory(/usr/src/googletest ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL SYSTEM)
+    add_library(GTest::gtest ALIAS gtest)
+    add_library(GTest::gtest_main ALIAS gtest_main)
+  else()
+    find_package(GTest REQUIRED)
+  endif()
+endif()
+
+if(NOT CHROMOCAP_CORE_ONLY)
+  find_package(PkgConfig REQUIRED)
+  find_package(CLI11 CONFIG REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(PNG REQUIRED)
+  find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs videoio calib3d)
+  set(CHROMOCAP_HAVE_OPENCV ${OpenCV_FOUND})
+  if(CHROMOCAP_BUILD_BENCH)
+    find_package(benchmark REQUIRED)
+  endif()
+endif()

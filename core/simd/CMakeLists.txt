@@ -1,0 +1,1 @@
+# core/simd: kernels with a scalar reference and per-ISA variants (see docs/ARCHITECTURE.md).

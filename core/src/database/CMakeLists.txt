@@ -1,0 +1,1 @@
+# core/database: sources of this module, added to chromocap_core.

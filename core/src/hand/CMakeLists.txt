@@ -1,0 +1,1 @@
+# core/hand: sources of this module, added to chromocap_core.

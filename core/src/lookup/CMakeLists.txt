@@ -1,0 +1,1 @@
+# core/lookup: sources of this module, added to chromocap_core.

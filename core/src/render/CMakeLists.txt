@@ -1,0 +1,2 @@
+target_sources(chromocap_core PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/camera.cpp)

@@ -1,0 +1,1 @@
+# core/tracker: sources of this module, added to chromocap_core.

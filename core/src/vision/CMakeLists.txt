@@ -1,0 +1,1 @@
+# core/vision: sources of this module, added to chromocap_core.

@@ -1,0 +1,1 @@
+# firmware: the appliance program

@@ -1,0 +1,1 @@
+# platform: OS adapters implementing core/include/chromocap/io.h

@@ -1,0 +1,5 @@
+# Host-side tools: the pose library and sequences, the photometric simulator, the database
+# builder and the `chromocap` command-line program. None of this runs on the frame path.
+foreach(dir poses sim dbbuild chromocap)
+  add_subdirectory(${dir})
+endforeach()
