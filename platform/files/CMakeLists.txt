@@ -1,0 +1,3 @@
+target_sources(chromocap_platform PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/png_file.cpp)
+target_link_libraries(chromocap_platform PRIVATE PNG::PNG)
