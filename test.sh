@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The test command: installs what is missing, builds, and runs every test — host (unit,
+# end-to-end, real-kernel-driver VM tests) and the core cross-built for aarch64 and armhf
+# under qemu-user. Exits non-zero if anything fails.
+set -euo pipefail
+cd "$(dirname "$0")"
+tools/install-deps.sh
+jobs=$(nproc)
+
+echo "== host: configure, build, test"
+cmake --preset host-relwithdebinfo >/dev/null
+cmake --build --preset host-relwithdebinfo -j "$jobs"
+ctest --preset host-relwithdebinfo -j "$jobs"
+
+for arch in aarch64 armhf; do
+  echo "== $arch (qemu-user): configure, build, test"
+  cmake --preset "$arch" >/dev/null
+  cmake --build --preset "$arch" -j "$jobs"
+  ctest --preset "$arch" -j "$jobs"
+done
+echo "chromocap: all test suites passed"
