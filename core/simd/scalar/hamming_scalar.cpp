@@ -1,0 +1,40 @@
+// The reference Hamming scan: plain C++20, no ISA assumptions. Every other kernel is tested
+// against this one (tests/core/simd/hamming_kernels_test.cpp).
+#include <bit>
+
+#include "simd/hamming_kernels.h"
+
+namespace chromocap::simd {
+namespace {
+
+template <std::size_t W>
+void scan(const std::uint64_t* codes, std::size_t n, const std::uint64_t* query,
+          std::uint16_t* out) {
+  std::uint64_t q[W];
+  for (std::size_t w = 0; w < W; ++w) q[w] = query[w];
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t* code = codes + i * W;
+    unsigned d = 0;
+    for (std::size_t w = 0; w < W; ++w) d += static_cast<unsigned>(std::popcount(code[w] ^ q[w]));
+    out[i] = static_cast<std::uint16_t>(d);
+  }
+}
+
+}  // namespace
+
+void hammingDistancesScalar(const std::uint64_t* codes, std::size_t n, std::size_t words,
+                            const std::uint64_t* query, std::uint16_t* out) {
+  switch (words) {
+    case 1: return scan<1>(codes, n, query, out);
+    case 2: return scan<2>(codes, n, query, out);
+    case 3: return scan<3>(codes, n, query, out);
+    case 4: return scan<4>(codes, n, query, out);
+    case 5: return scan<5>(codes, n, query, out);
+    case 6: return scan<6>(codes, n, query, out);
+    case 7: return scan<7>(codes, n, query, out);
+    case 8: return scan<8>(codes, n, query, out);
+    default: return;
+  }
+}
+
+}  // namespace chromocap::simd
