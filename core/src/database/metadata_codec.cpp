@@ -1,0 +1,83 @@
+#include "database/metadata_codec.h"
+
+#include "database/byte_io.h"
+
+#include <string>
+
+namespace chromocap::detail {
+
+namespace meta = dbformat::meta;
+
+namespace {
+
+Status appendString(const std::string& s, const char* field, std::vector<std::byte>& out) {
+  if (s.size() > meta::kMaxStringBytes)
+    return Status::error(std::string("metadata ") + field + " is longer than " +
+                         std::to_string(meta::kMaxStringBytes) + " bytes");
+  putU32(grow(out, 4), static_cast<std::uint32_t>(s.size()));
+  std::byte* p = grow(out, s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) p[i] = static_cast<std::byte>(s[i]);
+  return Status::ok();
+}
+
+Status readString(std::span<const std::byte> bytes, std::size_t& at, const char* field, std::string& out) {
+  const std::string where = std::string("metadata: ") + field;
+  if (bytes.size() - at < 4) return Status::error(where + " is cut off");
+  const std::uint32_t n = getU32(bytes.data() + at);
+  at += 4;
+  if (n > meta::kMaxStringBytes) return Status::error(where + " claims " + std::to_string(n) + " bytes");
+  if (bytes.size() - at < n) return Status::error(where + " is cut off");
+  out.assign(reinterpret_cast<const char*>(bytes.data() + at), n);
+  at += n;
+  return Status::ok();
+}
+
+}  // namespace
+
+Status encodeMetadata(const DatabaseMetadata& m, std::vector<std::byte>& out) {
+  out.clear();
+  std::byte* p = grow(out, meta::kStrings);
+  putU32(p + meta::kTinySize, m.tinySize);
+  putU32(p + meta::kWidth, static_cast<std::uint32_t>(m.renderCamera.width));
+  putU32(p + meta::kHeight, static_cast<std::uint32_t>(m.renderCamera.height));
+  putF32(p + meta::kHandLength, m.handLengthMm);
+  putF32(p + meta::kReferenceDepth, m.referenceDepthMm);
+  putF64(p + meta::kFx, m.renderCamera.fx);
+  putF64(p + meta::kFy, m.renderCamera.fy);
+  putF64(p + meta::kCx, m.renderCamera.cx);
+  putF64(p + meta::kCy, m.renderCamera.cy);
+  for (std::size_t k = 0; k < 5; ++k) putF64(p + meta::kDistortion + 8 * k, m.renderCamera.distortion[k]);
+  putU64(p + meta::kGarmentHash, m.garmentTableHash);
+  putU64(p + meta::kSeed, m.builderSeed);
+  if (Status s = appendString(m.garmentName, "garment name", out); !s) return s;
+  if (Status s = appendString(m.builderVersion, "builder version", out); !s) return s;
+  return appendString(m.description, "description", out);
+}
+
+Status decodeMetadata(std::span<const std::byte> bytes, DatabaseMetadata& m) {
+  if (bytes.size() < meta::kStrings)
+    return Status::error("metadata is " + std::to_string(bytes.size()) + " bytes, it needs at least " +
+                         std::to_string(meta::kStrings));
+  const std::byte* p = bytes.data();
+  m.tinySize = getU32(p + meta::kTinySize);
+  if (m.tinySize != kTinySize)
+    return Status::error("tiny images are " + std::to_string(m.tinySize) + "x" + std::to_string(m.tinySize) +
+                         ", this build uses " + std::to_string(kTinySize) + "x" + std::to_string(kTinySize));
+  m.renderCamera.width = static_cast<int>(getU32(p + meta::kWidth));
+  m.renderCamera.height = static_cast<int>(getU32(p + meta::kHeight));
+  m.handLengthMm = getF32(p + meta::kHandLength);
+  m.referenceDepthMm = getF32(p + meta::kReferenceDepth);
+  m.renderCamera.fx = getF64(p + meta::kFx);
+  m.renderCamera.fy = getF64(p + meta::kFy);
+  m.renderCamera.cx = getF64(p + meta::kCx);
+  m.renderCamera.cy = getF64(p + meta::kCy);
+  for (std::size_t k = 0; k < 5; ++k) m.renderCamera.distortion[k] = getF64(p + meta::kDistortion + 8 * k);
+  m.garmentTableHash = getU64(p + meta::kGarmentHash);
+  m.builderSeed = getU64(p + meta::kSeed);
+  std::size_t at = meta::kStrings;
+  if (Status s = readString(bytes, at, "garment name", m.garmentName); !s) return s;
+  if (Status s = readString(bytes, at, "builder version", m.builderVersion); !s) return s;
+  return readString(bytes, at, "description", m.description);
+}
+
+}  // namespace chromocap::detail

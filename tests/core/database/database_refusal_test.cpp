@@ -1,0 +1,222 @@
+// A truncated, corrupt or foreign file is refused with a message that names the file and what
+// is wrong (issue 2, §4.1), before any entry is read.
+#include "database_test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace chromocap {
+namespace {
+
+using dbformat::SectionId;
+using testing::directoryEntry;
+using testing::openBytes;
+using testing::resealHeader;
+using testing::resealSection;
+using testing::sectionOffset;
+using testing::sectionSize;
+using testing::serialised;
+using testing::syntheticWriter;
+
+std::vector<std::byte> goodFile(bool withCodes = false) {
+  DatabaseWriter w = syntheticWriter(6);
+  if (withCodes) {
+    std::vector<CodeStump> stumps(64, CodeStump{5, 7});
+    std::vector<std::byte> rows(6 * 8, std::byte{0x3C});
+    EXPECT_TRUE(w.setCodes(stumps, 8, rows).isOk());
+  }
+  return serialised(w);
+}
+
+// Opens the bytes, expects a refusal whose message starts with the source name and contains
+// `what`.
+void expectRefused(const std::vector<std::byte>& bytes, const std::string& what, Verify verify = Verify::Full) {
+  const auto db = openBytes(bytes, verify);
+  ASSERT_FALSE(db.view.isOk()) << "accepted a file that should fail with: " << what;
+  EXPECT_EQ(db.view.message().rfind("db.chromodb: ", 0), 0u) << db.view.message();
+  EXPECT_NE(db.view.message().find(what), std::string::npos) << db.view.message();
+}
+
+TEST(DatabaseRefusal, EmptyFile) { expectRefused({}, "db.chromodb: empty file"); }
+
+TEST(DatabaseRefusal, ForeignFile) {
+  std::vector<std::byte> png(4096, std::byte{0});
+  const char sig[] = "\x89PNG\r\n\x1a\n";
+  for (int k = 0; k < 8; ++k) png[static_cast<std::size_t>(k)] = static_cast<std::byte>(sig[k]);
+  expectRefused(png, "not a chromocap database (bad magic)");
+  expectRefused({std::byte{'C'}, std::byte{'X'}}, "bad magic");
+}
+
+TEST(DatabaseRefusal, TruncatedAtEveryKindOfCutPoint) {
+  const auto good = goodFile(true);
+  std::vector<std::size_t> cuts = {1, 7, 8, 31, 63, 64, 65, 100, 64 + 32 * 6 - 1};
+  for (SectionId id : {SectionId::kMetadata, SectionId::kPoses, SectionId::kTiny, SectionId::kCentroids,
+                       SectionId::kCodes, SectionId::kStumps}) {
+    const std::uint64_t start = sectionOffset(good, id), end = start + sectionSize(good, id);
+    cuts.insert(cuts.end(), {static_cast<std::size_t>(start + 1), static_cast<std::size_t>((start + end) / 2),
+                             static_cast<std::size_t>(end - 1)});
+  }
+  cuts.push_back(good.size() - 1);
+  for (std::size_t cut : cuts) {
+    SCOPED_TRACE("cut at " + std::to_string(cut));
+    expectRefused(std::vector<std::byte>(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(cut)),
+                  "truncated: ");
+  }
+}
+
+TEST(DatabaseRefusal, TruncationMessageSaysWhereTheSectionEnds) {
+  auto bytes = goodFile();
+  const std::uint64_t end = sectionOffset(bytes, SectionId::kTiny) + sectionSize(bytes, SectionId::kTiny);
+  bytes.resize(static_cast<std::size_t>(end - 10));
+  // The sections after 'tiny' are cut off too; the first one that does not fit is named.
+  expectRefused(bytes, "truncated: section 'tiny' ends at " + std::to_string(end) + " but the file has " +
+                           std::to_string(end - 10) + " bytes");
+}
+
+TEST(DatabaseRefusal, NewerVersion) {
+  auto bytes = goodFile();
+  testing::writeU32(bytes, 8, 7);  // no reseal: a newer layout need not share our checksum
+  expectRefused(bytes, "version 7 is newer than this build (1)");
+  testing::writeU32(bytes, 8, 0);
+  expectRefused(bytes, "version 0 is not a valid");
+}
+
+TEST(DatabaseRefusal, FlippedByteInEverySection) {
+  const auto good = goodFile(true);
+  for (SectionId id : {SectionId::kMetadata, SectionId::kPoses, SectionId::kTiny, SectionId::kCentroids,
+                       SectionId::kCodes, SectionId::kStumps}) {
+    const std::string name(dbformat::sectionName(id));
+    SCOPED_TRACE(name);
+    auto bytes = good;
+    const std::uint64_t at = sectionOffset(bytes, id) + sectionSize(bytes, id) / 2;
+    bytes[at] ^= std::byte{0x10};
+    expectRefused(bytes, "checksum mismatch in section '" + name + "'");
+  }
+}
+
+TEST(DatabaseRefusal, FlippedByteInTheHeader) {
+  auto bytes = goodFile();
+  bytes[40] ^= std::byte{1};  // a reserved byte: only the checksum can notice
+  expectRefused(bytes, "header checksum mismatch");
+  bytes = goodFile();
+  bytes[64 + 32 + 24] ^= std::byte{1};  // a section checksum in the directory
+  expectRefused(bytes, "header checksum mismatch");
+}
+
+TEST(DatabaseRefusal, HeaderOnlySkipsEntrySectionsButStaysMemorySafe) {
+  auto bytes = goodFile();
+  const std::uint64_t tiny = sectionOffset(bytes, SectionId::kTiny);
+  bytes[tiny] = std::byte{0xFF};  // two invalid colour ids
+  expectRefused(bytes, "checksum mismatch in section 'tiny'");
+  const auto db = openBytes(bytes, Verify::HeaderOnly);
+  ASSERT_TRUE(db.view.isOk()) << db.view.message();
+  TinyImage image;
+  db.view->tinyImage(0, image);
+  EXPECT_EQ(image.ids[0], kBackground);
+  EXPECT_EQ(image.ids[1], kBackground);
+  // Metadata is small: it is always verified.
+  bytes[sectionOffset(bytes, SectionId::kMetadata) + 3] ^= std::byte{4};
+  expectRefused(bytes, "checksum mismatch in section 'metadata'", Verify::HeaderOnly);
+}
+
+TEST(DatabaseRefusal, InvalidColourIdBehindAValidChecksum) {
+  auto bytes = goodFile();
+  bytes[sectionOffset(bytes, SectionId::kTiny) + 800 * 2 + 10] = std::byte{0xB0};
+  resealSection(bytes, SectionId::kTiny);
+  expectRefused(bytes, "entry 2 has an invalid colour id at tiny pixel 21");
+}
+
+TEST(DatabaseRefusal, OffsetPastTheEnd) {
+  auto bytes = goodFile();
+  const std::size_t dir = directoryEntry(bytes, SectionId::kCentroids);
+  testing::writeU64(bytes, dir + 8, (bytes.size() + 64) / 64 * 64 + 64);
+  resealHeader(bytes);
+  expectRefused(bytes, "truncated: section 'centroids' starts at");
+}
+
+TEST(DatabaseRefusal, SizeThatWouldOverflowOffsetPlusSize) {
+  auto bytes = goodFile();
+  const std::size_t dir = directoryEntry(bytes, SectionId::kCentroids);
+  testing::writeU64(bytes, dir + 16, ~std::uint64_t{0} - 20);
+  resealHeader(bytes);
+  expectRefused(bytes, "truncated: section 'centroids' claims 18446744073709551595 bytes");
+}
+
+TEST(DatabaseRefusal, EntryCountsThatOverflowSizeComputations) {
+  auto bytes = goodFile();
+  testing::writeU64(bytes, 16, std::uint64_t{1} << 62);  // * 800 wraps around 64 bits
+  resealHeader(bytes);
+  expectRefused(bytes, "entry count 4611686018427387904 exceeds the limit");
+  testing::writeU64(bytes, 16, 0xFFFFFFFFull);
+  resealHeader(bytes);
+  expectRefused(bytes, "section 'poses' holds 6 records for 4294967295 entries");
+  testing::writeU64(bytes, 16, 5);
+  resealHeader(bytes);
+  expectRefused(bytes, "holds 6 records for 5 entries");
+}
+
+TEST(DatabaseRefusal, MisalignedSectionAndBuffer) {
+  auto bytes = goodFile();
+  const std::size_t dir = directoryEntry(bytes, SectionId::kTiny);
+  testing::writeU64(bytes, dir + 8, testing::readU64(bytes, dir + 8) + 8);
+  resealHeader(bytes);
+  expectRefused(bytes, "section 'tiny' at offset");
+  expectRefused(bytes, "is not 64-byte aligned");
+
+  const auto good = goodFile();
+  const testing::AlignedBytes shifted(good, 4);
+  const auto view = DatabaseView::open(shifted.span(), "db.chromodb");
+  ASSERT_FALSE(view.isOk());
+  EXPECT_NE(view.message().find("not 8-byte aligned"), std::string::npos) << view.message();
+}
+
+TEST(DatabaseRefusal, WrongRecordSizeMissingOrDuplicateSections) {
+  auto bytes = goodFile();
+  std::size_t dir = directoryEntry(bytes, SectionId::kPoses);
+  testing::writeU32(bytes, dir + 4, 8);  // 6 * 56 bytes are also 42 records of 8
+  resealHeader(bytes);
+  expectRefused(bytes, "section 'poses' has 8-byte records, this build reads 56");
+
+  bytes = goodFile();
+  dir = directoryEntry(bytes, SectionId::kCentroids);
+  testing::writeU32(bytes, dir, 99);
+  resealHeader(bytes);
+  expectRefused(bytes, "missing section 'centroids'");
+
+  bytes = goodFile();
+  testing::writeU32(bytes, directoryEntry(bytes, SectionId::kCentroids), 3);  // a second 'tiny'
+  resealHeader(bytes);
+  expectRefused(bytes, "section 'tiny' appears twice");
+
+  bytes = goodFile(true);
+  testing::writeU32(bytes, directoryEntry(bytes, SectionId::kStumps), 77);
+  resealHeader(bytes);
+  expectRefused(bytes, "section 'codes' without 'stumps'");
+}
+
+TEST(DatabaseRefusal, OverlappingSections) {
+  auto bytes = goodFile();
+  const std::size_t dir = directoryEntry(bytes, SectionId::kTiny);
+  testing::writeU64(bytes, dir + 8, sectionOffset(bytes, SectionId::kPoses));
+  resealHeader(bytes);
+  expectRefused(bytes, "overlaps the header or the section before it");
+}
+
+TEST(DatabaseRefusal, ForeignTinySizeInTheMetadata) {
+  auto bytes = goodFile();
+  testing::writeU32(bytes, static_cast<std::size_t>(sectionOffset(bytes, SectionId::kMetadata)), 32);
+  resealSection(bytes, SectionId::kMetadata);
+  expectRefused(bytes, "tiny images are 32x32, this build uses 40x40");
+}
+
+TEST(DatabaseRefusal, DatabaseWithoutCodesSaysSo) {
+  const auto db = openBytes(goodFile());
+  ASSERT_TRUE(db.view.isOk());
+  EXPECT_FALSE(db.view->hasCodes());
+  EXPECT_EQ(db.view->codeBits(), 0u);
+  EXPECT_TRUE(db.view->codeRows().empty());
+}
+
+}  // namespace
+}  // namespace chromocap
