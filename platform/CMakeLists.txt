@@ -7,3 +7,6 @@ target_include_directories(chromocap_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(chromocap_platform PUBLIC chromocap::core PRIVATE chromocap::warnings)
 
 add_subdirectory(files)
+add_subdirectory(output)
+add_subdirectory(capture)
+add_subdirectory(system)
