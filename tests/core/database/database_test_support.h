@@ -144,7 +144,7 @@ inline void resealSection(std::vector<std::byte>& b, dbformat::SectionId id) {
 // A view together with the aligned copy of the bytes it reads.
 struct OpenedDatabase {
   std::unique_ptr<AlignedBytes> bytes;
-  Result<DatabaseView> view;
+  Result<DatabaseView> view = Status::error("not opened");
 };
 
 inline OpenedDatabase openBytes(const std::vector<std::byte>& b, Verify verify = Verify::Full) {
