@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace chromocap {
@@ -20,6 +21,12 @@ struct ImageView {
   T* row(int y) const { return data + static_cast<std::ptrdiff_t>(y) * stride; }
   T& at(int x, int y) const { return row(y)[x]; }
   bool empty() const { return data == nullptr || width <= 0 || height <= 0; }
+  // A writable view reads as a read-only one.
+  operator ImageView<const T>() const
+    requires(!std::is_const_v<T>)
+  {
+    return {data, width, height, stride};
+  }
 };
 
 using IdImageView = ImageView<std::uint8_t>;             // per-pixel patch or colour id

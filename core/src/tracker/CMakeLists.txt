@@ -1,1 +1,1 @@
-# core/tracker: sources of this module, added to chromocap_core.
+target_sources(chromocap_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tracker.cpp)
