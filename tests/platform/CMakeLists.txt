@@ -1,1 +1,2 @@
 # tests/platform
+add_subdirectory(files)
