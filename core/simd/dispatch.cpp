@@ -9,6 +9,7 @@ namespace chromocap {
 namespace simd {
 namespace {
 
+#if CHROMOCAP_SIMD_X86
 struct CpuFeatures {
   bool sse42 = false;
   bool avx2 = false;
@@ -17,13 +18,11 @@ struct CpuFeatures {
 
 CpuFeatures detectCpu() {
   CpuFeatures f;
-#if CHROMOCAP_SIMD_X86
   __builtin_cpu_init();
   f.sse42 = __builtin_cpu_supports("sse4.2") && __builtin_cpu_supports("popcnt");
   f.avx2 = __builtin_cpu_supports("avx2");
   f.avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
              __builtin_cpu_supports("avx512vpopcntdq");
-#endif
   return f;
 }
 
@@ -31,6 +30,7 @@ const CpuFeatures& cpu() {
   static const CpuFeatures features = detectCpu();
   return features;
 }
+#endif
 
 // Fastest first; activeHammingKernel() takes the first one that is available.
 constexpr std::array kPreference = {HammingKernel::Avx512Vpopcnt, HammingKernel::Avx2,
