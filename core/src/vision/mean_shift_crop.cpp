@@ -1,0 +1,127 @@
+// Mean-shift glove localisation with a variable bandwidth (§4.1.2); contract in the header.
+#include "chromocap/mean_shift_crop.h"
+
+#include "vision/fixed_point.h"
+
+#include <algorithm>
+#include <cstdint>
+
+namespace chromocap {
+namespace {
+
+using vision::ceilDiv;
+using vision::floorDiv;
+using vision::isqrt;
+using vision::toFixed;
+
+constexpr int kQ = 8;  // window centres and half-sizes are Q8 pixels
+constexpr std::int64_t kOne = std::int64_t{1} << kQ;
+
+struct Window {
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // inclusive pixel bounds
+  friend bool operator==(const Window&, const Window&) = default;
+};
+
+struct Moments {
+  std::int64_t n = 0, sx = 0, sy = 0, sxx = 0, syy = 0;
+};
+
+Moments accumulate(ConstIdImageView ids, const Window& w) {
+  Moments m;
+  for (int y = w.y0; y <= w.y1; ++y) {
+    const std::uint8_t* row = ids.row(y);
+    std::int64_t count = 0, sx = 0, sxx = 0;
+    for (int x = w.x0; x <= w.x1; ++x) {
+      const std::int64_t g = row[x] != kBackground ? 1 : 0;
+      count += g;
+      sx += g * x;
+      sxx += g * x * x;
+    }
+    m.n += count;
+    m.sx += sx;
+    m.sxx += sxx;
+    m.sy += count * y;
+    m.syy += count * y * y;
+  }
+  return m;
+}
+
+// The square window of Q8 centre (cx, cy) and Q8 half-size h, clipped to the image.
+Window windowAround(std::int64_t cx, std::int64_t cy, std::int64_t h, int width, int height) {
+  Window w;
+  w.x0 = static_cast<int>(std::max<std::int64_t>(ceilDiv(cx - h, kOne), 0));
+  w.x1 = static_cast<int>(std::min<std::int64_t>(floorDiv(cx + h, kOne), width - 1));
+  w.y0 = static_cast<int>(std::max<std::int64_t>(ceilDiv(cy - h, kOne), 0));
+  w.y1 = static_cast<int>(std::min<std::int64_t>(floorDiv(cy + h, kOne), height - 1));
+  return w;
+}
+
+struct Centre {
+  std::int64_t x, y, halfSize;  // Q8
+};
+
+// Mean and bandwidthScale x (larger standard deviation), all from integer sums.
+Centre centreOf(const Moments& m, std::int64_t scaleQ8) {
+  // n^2 var, exact and >= 0 (Cauchy-Schwarz). Unsigned: n * sxx < n^2 width^2, which fits
+  // 64 bits for images up to 1920x1080.
+  const auto u = [](std::int64_t v) { return static_cast<std::uint64_t>(v); };
+  const std::uint64_t vx = u(m.n) * u(m.sxx) - u(m.sx) * u(m.sx);
+  const std::uint64_t vy = u(m.n) * u(m.syy) - u(m.sy) * u(m.sy);
+  const auto nSigma = static_cast<std::int64_t>(isqrt(std::max(vx, vy)));
+  return {(m.sx * kOne + m.n / 2) / m.n, (m.sy * kOne + m.n / 2) / m.n, scaleQ8 * nSigma / m.n};
+}
+
+// A glove pixel with at least one glove pixel among its 8 neighbours.
+bool isConnected(ConstIdImageView ids, int x, int y) {
+  if (ids.at(x, y) == kBackground) return false;
+  for (int v = std::max(y - 1, 0); v <= std::min(y + 1, ids.height - 1); ++v) {
+    for (int u = std::max(x - 1, 0); u <= std::min(x + 1, ids.width - 1); ++u) {
+      if ((u != x || v != y) && ids.at(u, v) != kBackground) return true;
+    }
+  }
+  return false;
+}
+
+// Bounding box of the connected glove pixels in `w`; empty (x1 < x0) when there are none.
+Window connectedBounds(ConstIdImageView ids, const Window& w) {
+  Window box{ids.width, ids.height, -1, -1};
+  for (int y = w.y0; y <= w.y1; ++y) {
+    for (int x = w.x0; x <= w.x1; ++x) {
+      if (!isConnected(ids, x, y)) continue;
+      box.x0 = std::min(box.x0, x);
+      box.x1 = std::max(box.x1, x);
+      box.y0 = std::min(box.y0, y);
+      box.y1 = std::max(box.y1, y);
+    }
+  }
+  return box;
+}
+
+}  // namespace
+
+bool meanShiftCrop(ConstIdImageView ids, const MeanShiftParams& params, Crop& out) {
+  if (ids.empty()) return false;
+  const std::int64_t scaleQ8 = toFixed(params.bandwidthScale, kQ);
+  const std::int64_t minPixels = std::max(params.minPixels, 1);
+  Window window{0, 0, ids.width - 1, ids.height - 1};  // spans the image
+  Moments m = accumulate(ids, window);
+  if (m.n < minPixels) return false;
+  for (int iteration = 1; iteration < params.maxIterations; ++iteration) {
+    const Centre c = centreOf(m, scaleQ8);
+    const Window next = windowAround(c.x, c.y, c.halfSize, ids.width, ids.height);
+    if (next == window) break;  // same pixels, same statistics: converged
+    window = next;
+    m = accumulate(ids, window);
+    if (m.n < minPixels) return false;
+  }
+  const Centre c = centreOf(m, scaleQ8);
+  const std::int64_t reach = c.halfSize * toFixed(params.enclosureScale, kQ) / kOne;
+  const Window box = connectedBounds(ids, windowAround(c.x, c.y, reach, ids.width, ids.height));
+  if (box.x1 < box.x0) return false;
+  out.centreX = static_cast<float>(box.x0 + box.x1) * 0.5f;
+  out.centreY = static_cast<float>(box.y0 + box.y1) * 0.5f;
+  out.halfSize = static_cast<float>(std::max(box.x1 - box.x0, box.y1 - box.y0) + 1) * 0.5f;
+  return true;
+}
+
+}  // namespace chromocap
