@@ -33,3 +33,25 @@ if(NOT CHROMOCAP_CORE_ONLY)
     find_package(benchmark REQUIRED)
   endif()
 endif()
+
+# Outputs (platform/output, tools/hostclient): the USB gadget needs libusbgx (Debian
+# libusbgx-dev, which also needs libconfig-dev), the host client libusb-1.0.
+if(NOT CHROMOCAP_CORE_ONLY)
+  pkg_check_modules(LIBUSBGX QUIET IMPORTED_TARGET libusbgx)
+  set(CHROMOCAP_HAVE_LIBUSBGX ${LIBUSBGX_FOUND})
+  pkg_check_modules(LIBUSB QUIET IMPORTED_TARGET libusb-1.0)
+  set(CHROMOCAP_HAVE_LIBUSB ${LIBUSB_FOUND})
+endif()
+
+# Capture backends (platform/capture): libjpeg-turbo decodes MJPEG, libcamera is the second
+# camera stack, zlib compresses recordings. Absent optional ones leave their backend out.
+if(NOT CHROMOCAP_CORE_ONLY)
+  option(CHROMOCAP_WITH_LIBCAMERA "Build the libcamera capture backend when libcamera is found" ON)
+  pkg_check_modules(TURBOJPEG QUIET IMPORTED_TARGET libturbojpeg)
+  set(CHROMOCAP_HAVE_LIBJPEG ${TURBOJPEG_FOUND})
+  if(CHROMOCAP_WITH_LIBCAMERA)
+    pkg_check_modules(LIBCAMERA QUIET IMPORTED_TARGET libcamera)
+    set(CHROMOCAP_HAVE_LIBCAMERA ${LIBCAMERA_FOUND})
+  endif()
+  find_package(ZLIB REQUIRED)
+endif()

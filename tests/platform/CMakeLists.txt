@@ -1,2 +1,4 @@
 # tests/platform
+add_subdirectory(output)
 add_subdirectory(files)
+add_subdirectory(capture)

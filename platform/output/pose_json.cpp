@@ -1,0 +1,67 @@
+#include "chromocap/platform/output/pose_json.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace chromocap::platform {
+namespace {
+
+void appendFloat(std::string& out, float v) {
+  if (!std::isfinite(v)) {
+    out += "null";
+    return;
+  }
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+void appendUint(std::string& out, std::uint64_t v) {
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+template <typename Vec>
+void appendArray(std::string& out, const Vec& v, int n) {
+  out += '[';
+  for (int i = 0; i < n; ++i) {
+    if (i) out += ',';
+    appendFloat(out, v[i]);
+  }
+  out += ']';
+}
+
+}  // namespace
+
+void appendPoseJson(const TrackedPose& p, std::string& out) {
+  out += "{\"frame\":";
+  appendUint(out, p.frame);
+  out += ",\"timestampNs\":";
+  appendUint(out, p.timestampNs);
+  out += p.found ? ",\"found\":true" : ",\"found\":false";
+  out += ",\"confidence\":";
+  appendFloat(out, p.confidence);
+  out += ",\"dofs\":";
+  appendArray(out, p.pose, kDofCount);
+  out += ",\"joints3\":[";
+  for (int j = 0; j < kJointCount; ++j) {
+    if (j) out += ',';
+    appendArray(out, p.joints3[static_cast<std::size_t>(j)], 3);
+  }
+  out += "],\"joints2\":[";
+  for (int j = 0; j < kJointCount; ++j) {
+    if (j) out += ',';
+    appendArray(out, p.joints2[static_cast<std::size_t>(j)], 2);
+  }
+  out += "]}";
+}
+
+std::string formatPoseJson(const TrackedPose& pose) {
+  std::string out;
+  out.reserve(2048);
+  appendPoseJson(pose, out);
+  return out;
+}
+
+}  // namespace chromocap::platform

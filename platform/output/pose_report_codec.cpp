@@ -1,0 +1,70 @@
+#include "chromocap/platform/output/pose_report_codec.h"
+
+#include "chromocap/platform/output/fixed_point.h"
+
+#include <cstring>
+#include <string>
+
+namespace chromocap::platform::hid {
+
+VendorPoseReport packPoseReport(const TrackedPose& pose, std::uint32_t sequence) {
+  VendorPoseReport r;
+  r.sequence = sequence;
+  r.frame = static_cast<std::uint32_t>(pose.frame);
+  r.timestampNs = pose.timestampNs;
+  if (!pose.found) return r;  // neutral: every pose field stays zero
+  r.flags = kPoseFlagFound;
+  r.confidence = fixed::confidenceToQ16(pose.confidence);
+  for (int i = 0; i < kDofCount; ++i) {
+    r.dofs[i] = i < 3 ? fixed::lengthToQ(pose.pose[i]) : fixed::angleToQ(pose.pose[i]);
+  }
+  for (int j = 0; j < kJointCount; ++j) {
+    for (int k = 0; k < 3; ++k) r.joints[j][k] = fixed::lengthToQ(pose.joints3[j][k]);
+  }
+  return r;
+}
+
+TrackedPose unpackPoseReport(const VendorPoseReport& r, std::uint32_t* sequence) {
+  TrackedPose p;
+  if (sequence) *sequence = r.sequence;
+  p.frame = r.frame;
+  p.timestampNs = r.timestampNs;
+  p.found = (r.flags & kPoseFlagFound) != 0;
+  p.confidence = fixed::confidenceFromQ16(r.confidence);
+  for (int i = 0; i < kDofCount; ++i) {
+    p.pose[i] = i < 3 ? fixed::lengthFromQ(r.dofs[i]) : fixed::angleFromQ(r.dofs[i]);
+  }
+  for (int j = 0; j < kJointCount; ++j) {
+    for (int k = 0; k < 3; ++k) p.joints3[j][k] = fixed::lengthFromQ(r.joints[j][k]);
+  }
+  for (auto& v : p.joints2) v.setZero();
+  return p;
+}
+
+Result<VendorPoseReport> parsePoseReport(std::span<const std::uint8_t> bytes) {
+  if (bytes.size() != sizeof(VendorPoseReport)) {
+    return Result<VendorPoseReport>::error("pose report: expected " +
+                                           std::to_string(sizeof(VendorPoseReport)) +
+                                           " bytes, got " + std::to_string(bytes.size()));
+  }
+  VendorPoseReport r;
+  std::memcpy(&r, bytes.data(), sizeof r);
+  if (r.reportId != kPoseReportId) {
+    return Result<VendorPoseReport>::error("pose report: report ID " +
+                                           std::to_string(r.reportId) + ", expected " +
+                                           std::to_string(kPoseReportId));
+  }
+  if (r.version != kPoseLayoutVersion) {
+    return Result<VendorPoseReport>::error("pose report: layout version " +
+                                           std::to_string(r.version) + " not supported");
+  }
+  return r;
+}
+
+TrackedPose quantisePose(const TrackedPose& pose) {
+  TrackedPose q = unpackPoseReport(packPoseReport(pose, 0));
+  q.frame = pose.frame;  // the report carries 32 bits; keep the caller's full number
+  return q;
+}
+
+}  // namespace chromocap::platform::hid

@@ -1,0 +1,1 @@
+# tools/hostclient: chromocap-host (libusb)
