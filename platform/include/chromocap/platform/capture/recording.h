@@ -1,0 +1,103 @@
+// chromocap recordings (.ccrec): a capture session — every frame with its sequence number and
+// timestamp, and the camera settings as text — that replays bit-identically through the
+// tracker. The byte layout is in platform/capture/recording_format.h.
+//
+// A recording is written to "<path>.partial" and renamed to <path> only by finish(), after
+// the index and trailer are on disk, so a file that reads as a recording is complete. A crash
+// leaves only the .partial file, which the reader refuses.
+#pragma once
+
+#include "chromocap/io.h"
+#include "chromocap/status.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace chromocap::platform {
+
+enum class RecordingCodec : std::uint32_t { Raw = 0, Deflate = 1 };  // deflate: zlib, lossless
+
+struct RecordingInfo {
+  int width = 0;
+  int height = 0;
+  RecordingCodec codec = RecordingCodec::Deflate;
+  std::string settings;  // free text, by convention JSON: source name, applied camera settings
+};
+
+class RecordingWriter {
+ public:
+  static Result<std::unique_ptr<RecordingWriter>> create(const std::string& path,
+                                                         const RecordingInfo& info);
+  ~RecordingWriter();  // without finish(): the .partial file is removed
+
+  // Appends one frame; its size must match the recording's. Not for the hot path of a
+  // deployed tracker (deflate costs time), but it allocates nothing after the first frame.
+  Status append(const Frame& frame);
+  // Writes the index and trailer, flushes to disk and renames into place.
+  Status finish();
+  std::uint64_t frames() const { return offsets_.size(); }
+
+ private:
+  RecordingWriter() = default;
+  Status writeBytes(const void* data, std::size_t size);
+
+  std::string path_, partial_;
+  std::FILE* file_ = nullptr;
+  RecordingInfo info_;
+  std::uint64_t position_ = 0;
+  std::vector<std::uint64_t> offsets_;
+  std::vector<std::uint8_t> packed_, compressed_;
+  bool failed_ = false;
+};
+
+// Replays a recording: the same pixels, sequence numbers and timestamps in the same order.
+class RecordingSource final : public FrameSource {
+ public:
+  // Checks the header, trailer and index against the file size before returning.
+  static Result<std::unique_ptr<RecordingSource>> open(const std::string& path, bool loop = false);
+  ~RecordingSource() override;
+
+  // 0; kErrEndOfStream after the last frame (unless looping); kErrInvalid for a frame whose
+  // checksum or size is wrong.
+  int next(Frame& out, int timeoutMs) override;
+  std::string name() const override { return path_; }
+  std::string lastError() const override { return error_; }
+
+  const RecordingInfo& info() const { return info_; }
+  std::uint64_t frameCount() const { return offsets_.size(); }
+  int seek(std::uint64_t index);  // next() then returns frame `index`
+
+ private:
+  RecordingSource() = default;
+
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  std::uint64_t fileSize_ = 0;
+  RecordingInfo info_;
+  std::vector<std::uint64_t> offsets_;
+  std::uint64_t cursor_ = 0;
+  bool loop_ = false;
+  RgbImage image_;
+  std::vector<std::uint8_t> payload_;
+  std::string error_;
+};
+
+// A pass-through source that records every frame it delivers (the appliance's --record).
+class RecordingTee final : public FrameSource {
+ public:
+  RecordingTee(std::unique_ptr<FrameSource> inner, std::unique_ptr<RecordingWriter> writer);
+  int next(Frame& out, int timeoutMs) override;
+  std::string name() const override { return inner_->name(); }
+  std::string lastError() const override { return error_.empty() ? inner_->lastError() : error_; }
+  Status finish() { return writer_->finish(); }
+
+ private:
+  std::unique_ptr<FrameSource> inner_;
+  std::unique_ptr<RecordingWriter> writer_;
+  std::string error_;
+};
+
+}  // namespace chromocap::platform
