@@ -50,15 +50,19 @@ SinkResult openHidraw(const SinkUri& u) {
   if (Status s = u.checkKeys({"report"}); !s) return s;
   if (u.path().empty()) return SinkResult::error("hidraw: path: empty (e.g. hidraw:/dev/hidg0)");
   const std::string report = u.get("report").value_or("gamepad");
+  HidChannels ch;
+  std::optional<HidReportWriter>* slot = report == "gamepad"    ? &ch.gamepad
+                                         : report == "mouse"    ? &ch.mouse
+                                         : report == "pose"     ? &ch.pose
+                                         : report == "keyboard" ? &ch.keyboard
+                                                                : nullptr;
+  if (!slot) {
+    return SinkResult::error("hidraw: report: expected gamepad, mouse, pose or keyboard, got '" +
+                             report + "'");
+  }
   auto w = HidReportWriter::open(u.path());
   if (!w) return w.status();
-  HidChannels ch;
-  if (report == "gamepad") ch.gamepad.emplace(std::move(*w));
-  else if (report == "mouse") ch.mouse.emplace(std::move(*w));
-  else if (report == "pose") ch.pose.emplace(std::move(*w));
-  else if (report == "keyboard") ch.keyboard.emplace(std::move(*w));
-  else return SinkResult::error("hidraw: report: expected gamepad, mouse, pose or keyboard, got '" +
-                                report + "'");
+  slot->emplace(std::move(*w));
   return std::unique_ptr<PoseSink>(std::make_unique<HidReportSink>(
       "hidraw " + u.path() + " (" + report + ")", std::move(ch), MappingConfig{}));
 }

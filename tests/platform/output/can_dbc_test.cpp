@@ -1,0 +1,205 @@
+// The CAN packer and firmware/chromocap.dbc describe the same bits: this test reads the DBC
+// file itself (BO_/SG_/BA_ lines), decodes every frame we pack with it, and compares each
+// signal with the value it is documented to carry.
+#include "chromocap/platform/output/can_messages.h"
+#include "test_poses.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <optional>
+#include <regex>
+#include <set>
+#include <string>
+
+namespace chromocap {
+namespace {
+
+using namespace platform;
+
+struct DbcSignal {
+  std::string name;
+  int start = 0, length = 0;
+  bool intel = true, isSigned = false;
+  double factor = 1, offset = 0;
+};
+struct DbcMessage {
+  std::uint32_t id = 0;
+  std::string name;
+  int dlc = 0;
+  bool fd = false;
+  std::vector<DbcSignal> signals;
+};
+
+std::map<std::uint32_t, DbcMessage> loadDbc() {
+  const char* src = std::getenv("CHROMOCAP_SOURCE_DIR");
+  const std::string path = std::string(src ? src : ".") + "/firmware/chromocap.dbc";
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << "cannot read " << path;
+  const std::regex bo(R"(^BO_ (\d+) (\w+): (\d+) \w+)");
+  const std::regex sg(
+      R"(^ SG_ (\w+) : (\d+)\|(\d+)@([01])([+-]) \(([-\d.eE]+),([-\d.eE]+)\) \[[^\]]*\] "[^"]*" .*)");
+  const std::regex fd(R"(^BA_ "VFrameFormat" BO_ (\d+) (\d+);)");
+  std::map<std::uint32_t, DbcMessage> db;
+  DbcMessage* current = nullptr;
+  std::string line;
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (std::regex_match(line, m, bo)) {
+      const auto id = static_cast<std::uint32_t>(std::stoul(m[1]));
+      current = &db[id];
+      current->id = id;
+      current->name = m[2];
+      current->dlc = std::stoi(m[3]);
+    } else if (std::regex_match(line, m, sg)) {
+      EXPECT_NE(current, nullptr) << line;
+      if (!current) continue;
+      DbcSignal s;
+      s.name = m[1];
+      s.start = std::stoi(m[2]);
+      s.length = std::stoi(m[3]);
+      s.intel = m[4] == "1";
+      s.isSigned = m[5] == "-";
+      s.factor = std::stod(m[6]);
+      s.offset = std::stod(m[7]);
+      current->signals.push_back(s);
+    } else if (std::regex_match(line, m, fd)) {
+      const auto id = static_cast<std::uint32_t>(std::stoul(m[1]));
+      if (db.count(id)) db[id].fd = std::stoi(m[2]) >= 14;  // StandardCAN_FD / ExtendedCAN_FD
+    } else if (line.rfind(" SG_", 0) == 0 || line.rfind("BO_ ", 0) == 0) {
+      ADD_FAILURE() << "unparsed DBC line: " << line;
+    } else if (line.empty()) {
+      current = nullptr;
+    }
+  }
+  return db;
+}
+
+double decode(const DbcSignal& s, const can::Frame& f) {
+  std::uint64_t raw = can::getBits(std::span<const std::uint8_t>(f.data.data(), f.length),
+                                   s.start, s.length);
+  double v = static_cast<double>(raw);
+  if (s.isSigned && ((raw >> (s.length - 1)) & 1u)) {
+    v = static_cast<double>(static_cast<std::int64_t>(raw) - (std::int64_t{1} << s.length));
+  }
+  return v * s.factor + s.offset;
+}
+
+// The documented meaning of each signal (can_messages.h), by message and signal name.
+std::optional<double> expected(const std::string& msg, const std::string& sig,
+                               const TrackedPose& p, const can::Counters& c) {
+  static const char* fingers[] = {"Thumb", "Index", "Middle", "Ring", "Little"};
+  static const char* joints[] = {"BaseFlex", "BaseAbd", "MidFlex", "DistFlex"};
+  static const char* tips[] = {"Wrist", "ThumbTip", "IndexTip", "MiddleTip", "RingTip",
+                               "LittleTip"};
+  const HandPose q = p.found ? p.pose : HandPose::Zero();
+  if (sig == "Found") return p.found ? 1 : 0;
+  if (sig == "Confidence") return p.found ? p.confidence : 0;
+  if (sig == "AliveCounter") return c.alive;
+  if (sig == "Dropped") return c.dropped;
+  if (sig == "Frame") return static_cast<double>(p.frame & 0xFFFFFFFFu);
+  if (sig == "TimestampMs") return static_cast<double>((p.timestampNs / 1000000) & 0xFFFFFFFFu);
+  for (int a = 0; a < 3; ++a) {
+    if (sig == std::string("Pos") + "XYZ"[a]) return q[a];
+    if (sig == std::string("Rot") + "XYZ"[a]) return q[3 + a];
+  }
+  for (int f = 0; f < 5; ++f) {
+    for (int j = 0; j < 4; ++j) {
+      if (msg == std::string("CHROMOCAP_") + fingers[f] && sig == joints[j]) {
+        return q[dof::finger(f, j)];
+      }
+      if (sig == std::string(fingers[f]) + "_" + joints[j]) return q[dof::finger(f, j)];
+    }
+  }
+  for (int t = 0; t < 6; ++t) {
+    for (int a = 0; a < 3; ++a) {
+      if (sig == std::string(tips[t]) + "XYZ"[a]) {
+        return p.found ? p.joints3[static_cast<std::size_t>(can::kFdJointIds[t])][a] : 0.0;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<can::Frame> packAll(const TrackedPose& p, const can::Counters& c,
+                                std::uint32_t base) {
+  std::array<can::Frame, can::kClassicFramesPerPose> classic;
+  std::array<can::Frame, can::kFdFramesPerPose> fd;
+  can::packClassic(p, c, base, classic);
+  can::packFd(p, c, base, fd);
+  std::vector<can::Frame> all(classic.begin(), classic.end());
+  all.insert(all.end(), fd.begin(), fd.end());
+  return all;
+}
+
+void checkAgainstDbc(const TrackedPose& p, const can::Counters& c) {
+  const auto db = loadDbc();
+  ASSERT_EQ(db.size(), static_cast<std::size_t>(can::kOffsetCount));
+  std::set<std::uint32_t> seen;
+  for (const can::Frame& f : packAll(p, c, can::kDefaultBaseId)) {
+    SCOPED_TRACE("frame 0x" + std::to_string(f.id));
+    ASSERT_TRUE(db.count(f.id)) << "packed frame missing from the DBC";
+    seen.insert(f.id);
+    const DbcMessage& m = db.at(f.id);
+    EXPECT_EQ(m.dlc, f.length) << m.name;
+    EXPECT_EQ(m.fd, f.fd) << m.name;
+    std::vector<bool> used(static_cast<std::size_t>(m.dlc) * 8, false);
+    for (const DbcSignal& s : m.signals) {
+      EXPECT_TRUE(s.intel) << s.name;
+      ASSERT_LE(s.start + s.length, m.dlc * 8) << s.name;
+      for (int b = s.start; b < s.start + s.length; ++b) {
+        EXPECT_FALSE(used[static_cast<std::size_t>(b)]) << s.name << " overlaps at bit " << b;
+        used[static_cast<std::size_t>(b)] = true;
+      }
+      const auto want = expected(m.name, s.name, p, c);
+      ASSERT_TRUE(want.has_value()) << "no documented meaning for " << m.name << "." << s.name;
+      EXPECT_NEAR(decode(s, f), *want, s.factor / 2 + 1e-9) << m.name << "." << s.name;
+    }
+  }
+  EXPECT_EQ(seen.size(), db.size()) << "a DBC message is never sent";
+}
+
+TEST(CanDbc, EveryPackedSignalDecodesToItsValue) {
+  checkAgainstDbc(test::samplePose(), can::Counters{42, 7});
+}
+
+TEST(CanDbc, NegativeAnglesAndCountersNearWrap) {
+  TrackedPose p = test::samplePose(0xFFFFFFFFull + 5);  // frame wraps to its low 32 bits
+  for (int i = 6; i < kDofCount; ++i) p.pose[i] = -1.5f + 0.13f * static_cast<float>(i - 6);
+  p.pose[4] = -3.1f;
+  checkAgainstDbc(p, can::Counters{255, 255});
+}
+
+TEST(CanDbc, LostGloveSendsZerosWithFoundClear) {
+  TrackedPose p = test::samplePose();
+  p.found = false;
+  checkAgainstDbc(p, can::Counters{1, 0});
+  for (const can::Frame& f : packAll(p, {}, can::kDefaultBaseId)) {
+    if (f.id == can::kDefaultBaseId + can::kPosition) {
+      for (int i = 0; i < 6; ++i) EXPECT_EQ(f.data[static_cast<std::size_t>(i)], 0);
+    }
+  }
+}
+
+TEST(CanDbc, BaseIdShiftsEveryMessage) {
+  const auto frames = packAll(test::samplePose(), {}, 0x120);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    EXPECT_EQ(frames[i].id, 0x120u + static_cast<std::uint32_t>(i));
+  }
+}
+
+TEST(CanBits, SignedFieldsRoundTripAtOddOffsets) {
+  std::array<std::uint8_t, 8> d{};
+  can::putBits(d, 14, 14, static_cast<std::uint64_t>(-1234) & 0x3FFF);
+  can::putBits(d, 28, 14, 4321);
+  EXPECT_EQ(can::getBits(d, 14, 14), static_cast<std::uint64_t>(-1234) & 0x3FFF);
+  EXPECT_EQ(can::getBits(d, 28, 14), 4321u);
+  EXPECT_EQ(can::getBits(d, 0, 14), 0u);  // neighbours untouched
+}
+
+}  // namespace
+}  // namespace chromocap
