@@ -1,0 +1,5 @@
+# tests/tools/poses
+chromocap_add_test(NAME pose_library_test SOURCES pose_library_test.cpp
+  LIBS chromocap::poses LABELS tools)
+chromocap_add_test(NAME sequence_test SOURCES sequence_test.cpp
+  LIBS chromocap::poses LABELS tools)
