@@ -1,3 +1,2 @@
 # tests/tools
-add_subdirectory(sim)
 add_subdirectory(poses)
