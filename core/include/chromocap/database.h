@@ -52,7 +52,8 @@ struct DatabaseEntry {
 // What open() checks. Both check the header, the directory against the file size, the
 // element sizes against the entry count, and the checksums of the small sections (metadata,
 // stumps). Full also checksums the per-entry sections and checks every tiny pixel id, which
-// reads the whole file (about 30 ms for 100k entries, and it pages the whole mapping in);
+// reads the whole file (90 MB for 100k entries: 50-150 ms on the development machine, and it
+// pages the whole mapping in);
 // HeaderOnly opens in microseconds and lets the lookup page in only what it touches, at the
 // price of not noticing a flipped bit inside an entry. Accessors stay memory-safe either way:
 // an invalid tiny id decodes as background.

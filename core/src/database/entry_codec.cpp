@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 namespace chromocap::detail {
@@ -134,6 +135,18 @@ void decodeTiny(const std::byte* record, TinyImage& out) {
 }
 
 int firstInvalidTinyPixel(const std::byte* record) {
+  // Eight bytes at a time: a nibble n is invalid iff n > 10, i.e. n + 5 carries into bit 4.
+  // Each nibble gets its own byte lane, so the additions cannot carry across lanes.
+  static_assert(kColourCount == 10 && fmt::tiny::kRecordSize % 8 == 0);
+  constexpr std::uint64_t kLow = 0x0F0F0F0F0F0F0F0Full, kFive = 0x0505050505050505ull,
+                          kCarry = 0x1010101010101010ull;
+  bool any = false;
+  for (std::size_t k = 0; k < fmt::tiny::kRecordSize && !any; k += 8) {
+    std::uint64_t w;
+    std::memcpy(&w, record + k, 8);  // byte order is irrelevant to "any lane invalid"
+    any = ((((w & kLow) + kFive) | (((w >> 4) & kLow) + kFive)) & kCarry) != 0;
+  }
+  if (!any) return -1;
   for (std::size_t k = 0; k < fmt::tiny::kRecordSize; ++k) {
     const unsigned b = std::to_integer<unsigned>(record[k]);
     if ((b & 0xFu) > kColourCount) return static_cast<int>(2 * k);

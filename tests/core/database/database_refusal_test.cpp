@@ -127,6 +127,26 @@ TEST(DatabaseRefusal, InvalidColourIdBehindAValidChecksum) {
   expectRefused(bytes, "entry 2 has an invalid colour id at tiny pixel 21");
 }
 
+TEST(DatabaseRefusal, EveryInvalidColourIdIsFoundAtItsPixel) {
+  const auto good = goodFile();
+  const std::uint64_t tiny = sectionOffset(good, SectionId::kTiny);
+  for (unsigned id = 11; id <= 15; ++id)
+    for (std::size_t byte : {0u, 7u, 8u, 399u, 799u})
+      for (bool high : {false, true}) {
+        auto bytes = good;
+        std::byte& b = bytes[tiny + 800 * 5 + byte];
+        b = high ? (b & std::byte{0x0F}) | static_cast<std::byte>(id << 4)
+                 : (b & std::byte{0xF0}) | static_cast<std::byte>(id);
+        resealSection(bytes, SectionId::kTiny);
+        expectRefused(bytes, "entry 5 has an invalid colour id at tiny pixel " + std::to_string(2 * byte + high));
+      }
+  // Id 10 is the largest valid one.
+  auto bytes = good;
+  bytes[tiny + 3] = std::byte{0xAA};
+  resealSection(bytes, SectionId::kTiny);
+  EXPECT_TRUE(openBytes(bytes).view.isOk());
+}
+
 TEST(DatabaseRefusal, OffsetPastTheEnd) {
   auto bytes = goodFile();
   const std::size_t dir = directoryEntry(bytes, SectionId::kCentroids);
