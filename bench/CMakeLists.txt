@@ -1,1 +1,58 @@
-# bench: Google Benchmark programs
+# bench: Google Benchmark programs. The Hamming benchmark compares our scan against FAISS
+# (IndexBinaryFlat) and OpenCV (BFMatcher, NORM_HAMMING); each peer is optional and the program
+# says at start-up which ones it was built with.
+
+# FAISS: Debian's libfaiss-dev ships a CMake package (static libfaiss.a needing OpenMP and BLAS);
+# fall back to a plain library search for other layouts.
+find_package(OpenMP QUIET COMPONENTS CXX)
+find_package(faiss CONFIG QUIET)
+if(TARGET faiss AND TARGET OpenMP::OpenMP_CXX)
+  set(_bench_faiss faiss OpenMP::OpenMP_CXX)
+else()
+  find_path(FAISS_INCLUDE_DIR faiss/IndexBinaryFlat.h)
+  find_library(FAISS_LIBRARY faiss)
+  find_package(BLAS QUIET)
+  find_package(LAPACK QUIET)
+  if(FAISS_INCLUDE_DIR AND FAISS_LIBRARY AND TARGET OpenMP::OpenMP_CXX AND BLAS_FOUND
+     AND LAPACK_FOUND)
+    add_library(bench_faiss INTERFACE)
+    target_include_directories(bench_faiss SYSTEM INTERFACE ${FAISS_INCLUDE_DIR})
+    target_link_libraries(bench_faiss INTERFACE ${FAISS_LIBRARY} OpenMP::OpenMP_CXX
+      ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES})
+    set(_bench_faiss bench_faiss)
+  endif()
+endif()
+if(_bench_faiss)
+  message(STATUS "hamming_bench: FAISS peer enabled")
+else()
+  message(STATUS "hamming_bench: FAISS not found, benchmark runs without that peer")
+endif()
+
+find_package(OpenCV QUIET COMPONENTS core features2d)
+if(OpenCV_FOUND)
+  message(STATUS "hamming_bench: OpenCV ${OpenCV_VERSION} peer enabled")
+else()
+  message(STATUS "hamming_bench: OpenCV features2d not found, benchmark runs without that peer")
+endif()
+
+# Shared by the benchmark and the instruction-count driver.
+add_library(bench_hamming_peers STATIC hamming_peers.cpp)
+target_link_libraries(bench_hamming_peers PUBLIC chromocap::core PRIVATE chromocap::warnings)
+if(_bench_faiss)
+  target_link_libraries(bench_hamming_peers PRIVATE ${_bench_faiss})
+  target_compile_definitions(bench_hamming_peers PRIVATE BENCH_HAVE_FAISS=1)
+endif()
+if(OpenCV_FOUND)
+  target_include_directories(bench_hamming_peers SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(bench_hamming_peers PRIVATE ${OpenCV_LIBS})
+  target_compile_definitions(bench_hamming_peers PRIVATE BENCH_HAVE_OPENCV=1)
+endif()
+
+add_executable(hamming_bench hamming_bench.cpp)
+target_link_libraries(hamming_bench PRIVATE bench_hamming_peers benchmark::benchmark
+  chromocap::warnings)
+
+# Runs a fixed number of queries with one method, for valgrind --tool=callgrind (instructions per
+# query) — see docs/bench-hamming.md.
+add_executable(hamming_count hamming_count.cpp)
+target_link_libraries(hamming_count PRIVATE bench_hamming_peers chromocap::warnings)

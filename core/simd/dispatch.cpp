@@ -39,16 +39,25 @@ constexpr std::array kPreference = {HammingKernel::Avx512Vpopcnt, HammingKernel:
 
 }  // namespace
 
-HammingDistanceFn distanceKernelFor(HammingKernel kernel) {
-  switch (kernel) {
-    case HammingKernel::Scalar: return &hammingDistancesScalar;
+const HammingOps* hammingOpsFor(HammingKernel kernel) {
+  static constexpr HammingOps kScalar{&hammingDistancesScalar, &hammingBelowScalar};
 #if CHROMOCAP_SIMD_X86
-    case HammingKernel::Sse42: return cpu().sse42 ? &hammingDistancesSse42 : nullptr;
-    case HammingKernel::Avx2: return cpu().avx2 ? &hammingDistancesAvx2 : nullptr;
-    case HammingKernel::Avx512Vpopcnt: return cpu().avx512 ? &hammingDistancesAvx512 : nullptr;
+  static constexpr HammingOps kSse42{&hammingDistancesSse42, &hammingBelowSse42};
+  static constexpr HammingOps kAvx2{&hammingDistancesAvx2, &hammingBelowAvx2};
+  static constexpr HammingOps kAvx512{&hammingDistancesAvx512, &hammingBelowAvx512};
 #endif
 #if CHROMOCAP_SIMD_ARM && defined(__ARM_NEON)
-    case HammingKernel::Neon: return &hammingDistancesNeon;
+  static constexpr HammingOps kNeon{&hammingDistancesNeon, &hammingBelowNeon};
+#endif
+  switch (kernel) {
+    case HammingKernel::Scalar: return &kScalar;
+#if CHROMOCAP_SIMD_X86
+    case HammingKernel::Sse42: return cpu().sse42 ? &kSse42 : nullptr;
+    case HammingKernel::Avx2: return cpu().avx2 ? &kAvx2 : nullptr;
+    case HammingKernel::Avx512Vpopcnt: return cpu().avx512 ? &kAvx512 : nullptr;
+#endif
+#if CHROMOCAP_SIMD_ARM && defined(__ARM_NEON)
+    case HammingKernel::Neon: return &kNeon;
 #endif
     default: return nullptr;
   }
@@ -70,7 +79,7 @@ const char* kernelName(HammingKernel kernel) {
 HammingKernel activeHammingKernel() {
   static const HammingKernel active = [] {
     for (HammingKernel k : simd::kPreference) {
-      if (simd::distanceKernelFor(k) != nullptr) return k;
+      if (simd::hammingOpsFor(k) != nullptr) return k;
     }
     return HammingKernel::Scalar;
   }();
@@ -81,7 +90,7 @@ std::vector<HammingKernel> availableHammingKernels() {
   std::vector<HammingKernel> kernels;
   for (HammingKernel k : {HammingKernel::Scalar, HammingKernel::Sse42, HammingKernel::Avx2,
                           HammingKernel::Avx512Vpopcnt, HammingKernel::Neon}) {
-    if (simd::distanceKernelFor(k) != nullptr) kernels.push_back(k);
+    if (simd::hammingOpsFor(k) != nullptr) kernels.push_back(k);
   }
   return kernels;
 }
@@ -89,9 +98,9 @@ std::vector<HammingKernel> availableHammingKernels() {
 std::size_t hammingDistances(HammingKernel kernel, const std::uint64_t* codes, std::size_t n,
                              std::size_t words, const std::uint64_t* query,
                              std::uint16_t* distancesOut) {
-  const simd::HammingDistanceFn fn = simd::distanceKernelFor(kernel);
-  if (fn == nullptr || words == 0 || words > kHammingMaxWords) return 0;
-  fn(codes, n, words, query, distancesOut);
+  const simd::HammingOps* ops = simd::hammingOpsFor(kernel);
+  if (ops == nullptr || words == 0 || words > kHammingMaxWords) return 0;
+  ops->distances(codes, n, words, query, distancesOut);
   return n;
 }
 

@@ -6,8 +6,12 @@
 
 namespace chromocap::simd {
 
-// The distance kernel for `kernel` if it is compiled into this build and the CPU runs it,
-// else nullptr.
-HammingDistanceFn distanceKernelFor(HammingKernel kernel);
+struct HammingOps {
+  HammingDistanceFn distances;
+  HammingBelowFn below;
+};
+
+// The primitives of `kernel` if it is compiled into this build and the CPU runs it, else nullptr.
+const HammingOps* hammingOpsFor(HammingKernel kernel);
 
 }  // namespace chromocap::simd

@@ -18,24 +18,41 @@
 
 namespace chromocap::simd {
 
+// Second primitive: positions (ascending) of the d[i] < bound, i < n <= 65536; returns their
+// count. The top-K selection runs it over each block of distances with the bound as it stood at
+// the start of the block, so the common case (nothing below the bound) costs one vector compare
+// per 8-32 distances. Distances and bound are below 0x8000, so signed 16-bit compares are exact.
+using HammingBelowFn = std::size_t (*)(const std::uint16_t* d, std::size_t n, std::uint16_t bound,
+                                       std::uint16_t* positions);
+
 using HammingDistanceFn = void (*)(const std::uint64_t* codes, std::size_t n, std::size_t words,
                                    const std::uint64_t* query, std::uint16_t* out);
 
 void hammingDistancesScalar(const std::uint64_t* codes, std::size_t n, std::size_t words,
                             const std::uint64_t* query, std::uint16_t* out);
+std::size_t hammingBelowScalar(const std::uint16_t* d, std::size_t n, std::uint16_t bound,
+                          std::uint16_t* positions);
 
 #if CHROMOCAP_SIMD_X86
 void hammingDistancesSse42(const std::uint64_t* codes, std::size_t n, std::size_t words,
                            const std::uint64_t* query, std::uint16_t* out);
+std::size_t hammingBelowSse42(const std::uint16_t* d, std::size_t n, std::uint16_t bound,
+                          std::uint16_t* positions);
 void hammingDistancesAvx2(const std::uint64_t* codes, std::size_t n, std::size_t words,
                           const std::uint64_t* query, std::uint16_t* out);
+std::size_t hammingBelowAvx2(const std::uint16_t* d, std::size_t n, std::uint16_t bound,
+                          std::uint16_t* positions);
 void hammingDistancesAvx512(const std::uint64_t* codes, std::size_t n, std::size_t words,
                             const std::uint64_t* query, std::uint16_t* out);
+std::size_t hammingBelowAvx512(const std::uint16_t* d, std::size_t n, std::uint16_t bound,
+                          std::uint16_t* positions);
 #endif
 
 #if CHROMOCAP_SIMD_ARM && defined(__ARM_NEON)
 void hammingDistancesNeon(const std::uint64_t* codes, std::size_t n, std::size_t words,
                           const std::uint64_t* query, std::uint16_t* out);
+std::size_t hammingBelowNeon(const std::uint16_t* d, std::size_t n, std::uint16_t bound,
+                          std::uint16_t* positions);
 #endif
 
 }  // namespace chromocap::simd

@@ -8,7 +8,7 @@
 //  - a running bound U is kept *exact* with a histogram of accepted distances: U is the smallest
 //    distance u such that at least K accepted codes have distance <= u. A new code (whose index
 //    is larger than every earlier one) can only enter the result if its distance is < U, so the
-//    filter is a single compare, done four lanes at a time in a 64-bit word (SWAR);
+//    filter is a single compare, done by the ISA (8 to 32 lanes per instruction) per block;
 //  - accepted codes are appended to a buffer, which therefore stays in index order. At most 2K-1
 //    of them have distance <= U at any time, so when the buffer fills it is compacted in one
 //    stable pass without any sorting;
@@ -34,19 +34,17 @@ class TopKSelector {
     std::memset(hist_, 0, sizeof(std::uint32_t) * (maxDistance + 2));
   }
 
-  // Offers the distances of codes base .. base + count - 1.
-  void offerBlock(const std::uint16_t* d, std::size_t count, std::uint32_t base) {
-    constexpr std::uint64_t kHigh = 0x8000800080008000ull;
-    std::size_t i = 0;
-    for (; i + 4 <= count; i += 4) {
-      std::uint64_t lanes;
-      std::memcpy(&lanes, d + i, sizeof lanes);
-      // Lane x (< 0x8000) is below the bound iff the high bit of (x | 0x8000) - bound is clear.
-      const std::uint64_t bounds = 0x0001000100010001ull * bound_;
-      if ((((lanes | kHigh) - bounds) & kHigh) == kHigh) continue;
-      for (std::size_t j = i; j < i + 4; ++j) offer(d[j], base + static_cast<std::uint32_t>(j));
+  // Offers the distances of codes base .. base + count - 1 (count <= kBlock). The ISA's filter
+  // runs with the bound as it is now; the bound only falls, so nothing it drops could be kept,
+  // and offer() re-checks each survivor against the bound as it falls within the block.
+  void offerBlock(const simd::HammingOps& ops, const std::uint16_t* d, std::size_t count,
+                  std::uint32_t base) {
+    const std::size_t survivors =
+        ops.below(d, count, static_cast<std::uint16_t>(bound_), positions_);
+    for (std::size_t j = 0; j < survivors; ++j) {
+      const std::uint16_t pos = positions_[j];
+      offer(d[pos], base + pos);
     }
-    for (; i < count; ++i) offer(d[i], base + static_cast<std::uint32_t>(i));
   }
 
   // Writes the K best by (distance, index) to out; returns K.
@@ -102,6 +100,7 @@ class TopKSelector {
   std::size_t below_ = 0;   // accepted codes with distance < bound_ (always < k_ between offers)
   std::size_t size_ = 0;
   std::uint32_t hist_[kMaxDistance + 2];
+  std::uint16_t positions_[kBlock];
   HammingCandidate buffer_[kCapacity];
 };
 
@@ -110,8 +109,8 @@ class TopKSelector {
 std::size_t hammingTopKWith(HammingKernel kernel, const std::uint64_t* codes, std::size_t n,
                             std::size_t words, const std::uint64_t* query, std::size_t k,
                             HammingCandidate* out) {
-  const simd::HammingDistanceFn scan = simd::distanceKernelFor(kernel);
-  if (scan == nullptr || words == 0 || words > kHammingMaxWords || n > UINT32_MAX) return 0;
+  const simd::HammingOps* ops = simd::hammingOpsFor(kernel);
+  if (ops == nullptr || words == 0 || words > kHammingMaxWords || n > UINT32_MAX) return 0;
   if (k > n) k = n;
   if (k > kHammingMaxK) k = kHammingMaxK;
   if (k == 0) return 0;
@@ -120,8 +119,8 @@ std::size_t hammingTopKWith(HammingKernel kernel, const std::uint64_t* codes, st
   std::uint16_t distances[kBlock];
   for (std::size_t base = 0; base < n; base += kBlock) {
     const std::size_t count = n - base < kBlock ? n - base : kBlock;
-    scan(codes + base * words, count, words, query, distances);
-    selector.offerBlock(distances, count, static_cast<std::uint32_t>(base));
+    ops->distances(codes + base * words, count, words, query, distances);
+    selector.offerBlock(*ops, distances, count, static_cast<std::uint32_t>(base));
   }
   return selector.finish(out);
 }

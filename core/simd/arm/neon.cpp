@@ -87,6 +87,25 @@ void hammingDistancesNeon(const std::uint64_t* codes, std::size_t n, std::size_t
   }
 }
 
+// Eight lanes per step: one compare, narrowed to bytes and tested as a single 64-bit lane.
+std::size_t hammingBelowNeon(const std::uint16_t* d, std::size_t n, std::uint16_t bound,
+                             std::uint16_t* positions) {
+  const uint16x8_t b = vdupq_n_u16(bound);
+  std::size_t count = 0;
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const uint8x8_t below = vmovn_u16(vcltq_u16(vld1q_u16(d + i), b));
+    if (vget_lane_u64(vreinterpret_u64_u8(below), 0) == 0) continue;
+    for (std::size_t j = i; j < i + 8; ++j) {
+      if (d[j] < bound) positions[count++] = static_cast<std::uint16_t>(j);
+    }
+  }
+  for (; i < n; ++i) {
+    if (d[i] < bound) positions[count++] = static_cast<std::uint16_t>(i);
+  }
+  return count;
+}
+
 }  // namespace chromocap::simd
 
 #endif

@@ -1,6 +1,7 @@
 // The reference Hamming scan: plain C++20, no ISA assumptions. Every other kernel is tested
 // against this one (tests/core/simd/hamming_kernels_test.cpp).
 #include <bit>
+#include <cstring>
 
 #include "simd/hamming_kernels.h"
 
@@ -35,6 +36,28 @@ void hammingDistancesScalar(const std::uint64_t* codes, std::size_t n, std::size
     case 8: return scan<8>(codes, n, query, out);
     default: return;
   }
+}
+
+// Four lanes per 64-bit word (SWAR): lane x < bound iff the high bit of (x | 0x8000) - bound is
+// clear, and no lane borrows from its neighbour because both are below 0x8000.
+std::size_t hammingBelowScalar(const std::uint16_t* d, std::size_t n, std::uint16_t bound,
+                               std::uint16_t* positions) {
+  constexpr std::uint64_t kHigh = 0x8000800080008000ull;
+  const std::uint64_t bounds = 0x0001000100010001ull * bound;
+  std::size_t count = 0;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    std::uint64_t lanes;
+    std::memcpy(&lanes, d + i, sizeof lanes);
+    if ((((lanes | kHigh) - bounds) & kHigh) == kHigh) continue;
+    for (std::size_t j = i; j < i + 4; ++j) {
+      if (d[j] < bound) positions[count++] = static_cast<std::uint16_t>(j);
+    }
+  }
+  for (; i < n; ++i) {
+    if (d[i] < bound) positions[count++] = static_cast<std::uint16_t>(i);
+  }
+  return count;
 }
 
 }  // namespace chromocap::simd

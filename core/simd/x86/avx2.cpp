@@ -121,6 +121,17 @@ void scan(const std::uint64_t* codes, std::size_t n, const std::uint64_t* query,
   kernel.scan(codes, n, out);
 }
 
+
+// Appends base + the index of every set bit of mask, lowest first.
+inline std::size_t emitBits(std::uint32_t mask, std::size_t base, std::uint16_t* positions,
+                            std::size_t count) {
+  while (mask != 0) {
+    positions[count++] = static_cast<std::uint16_t>(base + static_cast<std::size_t>(__builtin_ctz(mask)));
+    mask &= mask - 1;
+  }
+  return count;
+}
+
 }  // namespace
 
 void hammingDistancesAvx2(const std::uint64_t* codes, std::size_t n, std::size_t words,
@@ -136,6 +147,28 @@ void hammingDistancesAvx2(const std::uint64_t* codes, std::size_t n, std::size_t
     case 8: return scan<8>(codes, n, query, out);
     default: return;
   }
+}
+
+// Thirty-two lanes per step: two 16-lane compares, packed to bytes (VPACKSSWB interleaves the
+// 128-bit halves, VPERMQ restores the order), one movemask.
+std::size_t hammingBelowAvx2(const std::uint16_t* d, std::size_t n, std::uint16_t bound,
+                             std::uint16_t* positions) {
+  const __m256i b = _mm256_set1_epi16(static_cast<short>(bound));
+  std::size_t count = 0;
+  std::size_t i = 0;
+  for (; i + 32 <= n; i += 32) {
+    const __m256i lo =
+        _mm256_cmpgt_epi16(b, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(d + i)));
+    const __m256i hi =
+        _mm256_cmpgt_epi16(b, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(d + i + 16)));
+    const __m256i packed = _mm256_permute4x64_epi64(_mm256_packs_epi16(lo, hi), 0xD8);
+    const auto mask = static_cast<std::uint32_t>(_mm256_movemask_epi8(packed));
+    if (mask != 0) count = emitBits(mask, i, positions, count);
+  }
+  for (; i < n; ++i) {
+    if (d[i] < bound) positions[count++] = static_cast<std::uint16_t>(i);
+  }
+  return count;
 }
 
 }  // namespace chromocap::simd

@@ -8,6 +8,12 @@
 // (f % 8) * 4 + (f / 8) % 4 of pack (f / 8) / 4), and W VPERMW gather word w of all eight codes
 // into lanes 0..7, where 16-bit adds produce the eight distances in place. This avoids both
 // gathers and the 8-lane horizontal reductions a per-code loop would need.
+// GCC 12's AVX-512 intrinsics initialise their "undefined" pass-through operands from themselves
+// (`__m512i __Y = __Y;`), which -Wmaybe-uninitialized reports once inlined at -O2 (GCC bug
+// 105593, fixed in GCC 13). The warning is about the header, not this code.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <immintrin.h>
 
 #include "simd/hamming_kernels.h"
@@ -108,6 +114,17 @@ void scan(const std::uint64_t* codes, std::size_t n, const std::uint64_t* query,
   kernel.scan(codes, n, out);
 }
 
+
+// Appends base + the index of every set bit of mask, lowest first.
+inline std::size_t emitBits(std::uint32_t mask, std::size_t base, std::uint16_t* positions,
+                            std::size_t count) {
+  while (mask != 0) {
+    positions[count++] = static_cast<std::uint16_t>(base + static_cast<std::size_t>(__builtin_ctz(mask)));
+    mask &= mask - 1;
+  }
+  return count;
+}
+
 }  // namespace
 
 void hammingDistancesAvx512(const std::uint64_t* codes, std::size_t n, std::size_t words,
@@ -123,6 +140,22 @@ void hammingDistancesAvx512(const std::uint64_t* codes, std::size_t n, std::size
     case 8: return scan<8>(codes, n, query, out);
     default: return;
   }
+}
+
+// Thirty-two lanes per step with one AVX512BW compare into a mask register.
+std::size_t hammingBelowAvx512(const std::uint16_t* d, std::size_t n, std::uint16_t bound,
+                               std::uint16_t* positions) {
+  const __m512i b = _mm512_set1_epi16(static_cast<short>(bound));
+  std::size_t count = 0;
+  std::size_t i = 0;
+  for (; i + 32 <= n; i += 32) {
+    const __mmask32 mask = _mm512_cmplt_epu16_mask(_mm512_loadu_si512(d + i), b);
+    if (mask != 0) count = emitBits(static_cast<std::uint32_t>(mask), i, positions, count);
+  }
+  for (; i < n; ++i) {
+    if (d[i] < bound) positions[count++] = static_cast<std::uint16_t>(i);
+  }
+  return count;
 }
 
 }  // namespace chromocap::simd

@@ -21,6 +21,17 @@ void scan(const std::uint64_t* codes, std::size_t n, const std::uint64_t* query,
   }
 }
 
+
+// Appends base + the index of every set bit of mask, lowest first.
+inline std::size_t emitBits(std::uint32_t mask, std::size_t base, std::uint16_t* positions,
+                            std::size_t count) {
+  while (mask != 0) {
+    positions[count++] = static_cast<std::uint16_t>(base + static_cast<std::size_t>(__builtin_ctz(mask)));
+    mask &= mask - 1;
+  }
+  return count;
+}
+
 }  // namespace
 
 void hammingDistancesSse42(const std::uint64_t* codes, std::size_t n, std::size_t words,
@@ -36,6 +47,25 @@ void hammingDistancesSse42(const std::uint64_t* codes, std::size_t n, std::size_
     case 8: return scan<8>(codes, n, query, out);
     default: return;
   }
+}
+
+// Sixteen lanes per step: two signed 16-bit compares packed to bytes, one movemask.
+std::size_t hammingBelowSse42(const std::uint16_t* d, std::size_t n, std::uint16_t bound,
+                              std::uint16_t* positions) {
+  const __m128i b = _mm_set1_epi16(static_cast<short>(bound));
+  std::size_t count = 0;
+  std::size_t i = 0;
+  for (; i + 16 <= n; i += 16) {
+    const __m128i lo = _mm_cmplt_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(d + i)), b);
+    const __m128i hi =
+        _mm_cmplt_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(d + i + 8)), b);
+    const auto mask = static_cast<std::uint32_t>(_mm_movemask_epi8(_mm_packs_epi16(lo, hi)));
+    if (mask != 0) count = emitBits(mask, i, positions, count);
+  }
+  for (; i < n; ++i) {
+    if (d[i] < bound) positions[count++] = static_cast<std::uint16_t>(i);
+  }
+  return count;
 }
 
 }  // namespace chromocap::simd
