@@ -1,2 +1,3 @@
 # tests/tools
+add_subdirectory(sim)
 add_subdirectory(poses)

@@ -1,0 +1,2 @@
+chromocap_add_test(NAME frame_simulator_test SOURCES frame_simulator_test.cpp
+  LIBS chromocap::sim chromocap::platform LABELS tools)

@@ -1,0 +1,142 @@
+// The photometric frame simulator: renders the posed glove into an RGB camera frame with
+// ground truth (host-side; not part of the embedded core). §6.1.1: a 640x480 camera; §5.1 /
+// Figure 5-3: cluttered, colourful backgrounds with glove-coloured distractors.
+//
+// Image formation, in linear light:
+//   hand pixel        albedo(patch) * (ambient + sum_l colour_l * intensity_l * max(0, n . L_l))
+//                     with n interpolated from the posed vertex normals, albedo from the
+//                     garment's sRGB colour converted to linear;
+//   background pixel  reflectance * (ambient + sum_l colour_l * intensity_l * max(0, -L_l.z)),
+//                     i.e. the flat scene faces the camera and sees the same lights;
+//   motion blur       the mean over `motionBlurSamples` poses spread over the exposure;
+//   occluders         painted last, opaque, in front of everything;
+// then sRGB-encoded to 8 bits with Gaussian noise of variance noiseSigma^2 + shotNoise * value
+// (value in 8-bit units), rounded and clipped.
+//
+// Determinism: a frame depends only on the model, garment, config (including seed), the poses
+// and the frame index. Noise streams are derived from (seed, frame index) with our own PRNG.
+#pragma once
+
+#include "chromocap/camera.h"
+#include "chromocap/garment.h"
+#include "chromocap/hand_model.h"
+#include "chromocap/image.h"
+#include "chromocap/rasterizer.h"
+#include "chromocap/status.h"
+#include "chromocap/types.h"
+#include "sim/colour_space.h"
+#include "sim/scene_2d.h"
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace chromocap::sim {
+
+struct Light {
+  Vec3f direction = Vec3f(0, 0, -1);  // camera frame, from the surface toward the light
+  Vec3f colour{1, 1, 1};
+  float intensity = 1.0f;
+};
+
+// One key light above and to the left of the camera.
+inline Light defaultKeyLight() { return {Vec3f(-0.3f, -0.6f, -1.0f).normalized(), {1, 1, 1}, 0.75f}; }
+
+struct SimulationConfig {
+  using Background = BackgroundKind;
+
+  CameraIntrinsics camera;                          // 640x480 default
+  std::vector<Light> lights{defaultKeyLight()};     // mixed lights = several colours
+  Vec3f ambient{0.25f, 0.25f, 0.25f};
+  float noiseSigma = 2.0f;      // sensor read noise, 8-bit units (standard deviation)
+  float shotNoise = 0.02f;      // signal-dependent noise: variance added per 8-bit unit of value
+  int motionBlurSamples = 1;    // sub-frame poses averaged over the exposure
+  float exposureFraction = 0.5f;  // of the frame period
+  Background background = Background::Desk;
+  bool distractors = false;     // a Rubik's-cube-like block and a striped mousepad, glove colours
+  int occluders = 0;            // objects in front of the hand (alternately a pen and a mug)
+  std::uint64_t seed = 1;
+};
+
+// Names the first invalid field, e.g. "SimulationConfig.motionBlurSamples must be 1..64 (got 0)".
+Status validate(const SimulationConfig& config);
+
+// Ground truth of the sharp (centre-of-exposure) pose. Occluded pixels are background in both
+// id maps.
+struct GroundTruth {
+  HandPose pose = HandPose::Zero();
+  Joints3 joints3{};                 // mm, camera frame
+  Joints2 joints2{};                 // px, camera.project(joints3), distortion included
+  Image<std::uint8_t> patchIds;      // 0 or 1..kPatchCount
+  Image<std::uint8_t> colourIds;     // 0 or 1..kColourCount (the garment's patch colours)
+};
+
+struct SimulatedFrame {
+  RgbImage image;
+  GroundTruth truth;
+  int index = 0;
+  double timeSeconds = 0.0;
+};
+
+// Sub-frame sample times of frame `frameIndex`: `samples` times centred on frameIndex / fps,
+// evenly spread over exposureFraction / fps.
+void exposureTimes(int frameIndex, double fps, float exposureFraction, std::span<double> times);
+
+class FrameSimulator {
+ public:
+  // `config` should pass validate(); out-of-range values are clamped.
+  FrameSimulator(const HandModel& model, const Garment& garment, SimulationConfig config);
+
+  // Frame `frameIndex` of a sequence (anything with `HandPose at(double seconds) const` and
+  // `double fps() const`, e.g. tools/poses' Sequence), blurred over the exposure.
+  template <typename SequenceLike>
+  SimulatedFrame render(const SequenceLike& seq, int frameIndex) {
+    const double fps = static_cast<double>(seq.fps());
+    std::vector<double> times(static_cast<std::size_t>(config_.motionBlurSamples));
+    exposureTimes(frameIndex, fps, config_.exposureFraction, times);
+    std::vector<HandPose> poses;
+    for (double t : times) poses.push_back(seq.at(t));
+    const double centre = frameIndex / fps;
+    return renderExposure(poses, seq.at(centre), frameIndex, centre);
+  }
+
+  // A single pose, no blur. The frame time is frameIndex / 30 s.
+  SimulatedFrame renderPose(const HandPose& pose, int frameIndex);
+
+  // The general case: the mean of `samples` (sub-frame poses over the exposure; at least one)
+  // with ground truth from `sharp`.
+  SimulatedFrame renderExposure(std::span<const HandPose> samples, const HandPose& sharp,
+                                int frameIndex, double timeSeconds);
+
+  const SimulationConfig& config() const { return config_; }
+  // The static background's reflectance (without distractors), for tests and tools.
+  const LinearImage& backgroundReflectance() const { return background_; }
+  // The garment albedo of each patch in linear light (index 0 unused).
+  const std::array<Vec3f, kPatchCount + 1>& patchAlbedo() const { return albedo_; }
+  // Irradiance on a camera-facing surface with normal n under the configured lights.
+  Vec3f irradiance(const Vec3f& normal) const;
+
+ private:
+  void rasterize(const HandPose& pose);
+  PixelRect visibleHandBounds() const;
+  void addShadedHand(LinearImage& accumulator, const LinearImage& scene);
+  void encode(const LinearImage& radiance, int frameIndex, RgbImage& out) const;
+
+  HandModel model_;
+  Garment garment_;
+  SimulationConfig config_;
+  Rasterizer rasterizer_;
+  PosedMesh posed_;
+  std::vector<Vec2f> projected_;
+  Image<std::uint8_t> patchIds_;
+  Image<std::int32_t> triangles_;
+  LinearImage background_;
+  std::optional<Distractors> distractors_;
+  std::array<Vec3f, kPatchCount + 1> albedo_{};
+  std::array<std::uint8_t, kPatchCount + 1> colourOfPatch_{};
+  Vec3f backgroundIrradiance_ = Vec3f::Ones();
+  SrgbEncoder encoder_;
+};
+
+}  // namespace chromocap::sim
