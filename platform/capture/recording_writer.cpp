@@ -93,6 +93,7 @@ Status RecordingWriter::append(const Frame& frame) {
 
 Status RecordingWriter::finish() {
   if (!file_) return Status::error(path_ + ": recording already finished");
+  if (failed_) return Status::error(partial_ + ": an earlier write failed; the recording is not complete");
   const std::uint64_t indexOffset = position_;
   std::vector<std::uint8_t> index(ccrec::kIndexHeaderBytes + 8 * offsets_.size(), 0);
   std::memcpy(index.data(), ccrec::kIndexTag, 4);

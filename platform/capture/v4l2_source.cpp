@@ -222,16 +222,19 @@ int V4l2Source::next(Frame& out, int timeoutMs) {
       converted = convert(buffers_[buf.index], buf.bytesused);
       if (converted != 0) ++stats_.corrupt;
     }
+    // QBUF rewrites the struct, so keep what the frame needs first.
+    const std::uint32_t sequence = buf.sequence;
+    const bool monotonic = (buf.flags & V4L2_BUF_FLAG_TIMESTAMP_MASK) == V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC;
+    const std::uint64_t stamp = monotonic ? timestampNs(buf) : monotonicNs();
     // The pixels are copied out; hand the buffer straight back to the driver.
     if (int q = xioctl(fd_, VIDIOC_QBUF, &buf); q != 0) {
       error_ = path_ + ": VIDIOC_QBUF: " + errnoText(q);
       return q == -ENODEV ? kErrNoDevice : kErrInvalid;
     }
     if (converted != 0) continue;
-    const bool monotonic = (buf.flags & V4L2_BUF_FLAG_TIMESTAMP_MASK) == V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC;
     out.image = rgb_.view();
-    out.sequence = buf.sequence;
-    out.timestampNs = monotonic ? timestampNs(buf) : monotonicNs();
+    out.sequence = sequence;
+    out.timestampNs = stamp;
     ++stats_.delivered;
     return 0;
   }

@@ -17,3 +17,16 @@ if(CHROMOCAP_HAVE_OPENCV)
     LIBS chromocap::platform ${OpenCV_LIBS} LABELS platform)
   target_include_directories(capture_file_sources_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 endif()
+
+# VM tests (label vm): real drivers under qemu through tests/vm/run-vm-test.sh.
+include(${PROJECT_SOURCE_DIR}/tests/vm/vm_test.cmake)
+chromocap_add_vm_test(NAME vm_harness_selftest
+  SCRIPT ${PROJECT_SOURCE_DIR}/tests/vm/selftest/harness_pass.sh ARGS one "two words" TIMEOUT 120)
+chromocap_add_vm_test(NAME vm_harness_failure_is_reported
+  SCRIPT ${PROJECT_SOURCE_DIR}/tests/vm/selftest/harness_fail.sh TIMEOUT 120)
+set_tests_properties(vm_harness_failure_is_reported PROPERTIES WILL_FAIL TRUE)
+
+add_executable(capture_vivid_vm_test vivid_vm_test.cpp)
+target_link_libraries(capture_vivid_vm_test PRIVATE chromocap::platform GTest::gtest GTest::gtest_main chromocap::warnings)
+chromocap_add_vm_test(NAME vm_capture_vivid
+  SCRIPT ${PROJECT_SOURCE_DIR}/tests/vm/capture/vivid.sh ARGS $<TARGET_FILE:capture_vivid_vm_test> TIMEOUT 240)

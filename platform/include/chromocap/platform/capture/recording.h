@@ -93,6 +93,8 @@ class RecordingTee final : public FrameSource {
   std::string name() const override { return inner_->name(); }
   std::string lastError() const override { return error_.empty() ? inner_->lastError() : error_; }
   Status finish() { return writer_->finish(); }
+  // Empty unless a frame could not be recorded (tracking continues regardless).
+  const std::string& recordingError() const { return error_; }
 
  private:
   std::unique_ptr<FrameSource> inner_;
