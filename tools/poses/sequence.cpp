@@ -60,10 +60,11 @@ void alphabet(int keys, Random&, std::vector<HandPose>& shapes, SequenceStyle& s
   }
 }
 
-// "medley": random library shapes (some held, some jiggled), moderate global motion and the
-// occasional turn from palm to back.
+// "medley": random library shapes (some held, some jiggled) with moderate global motion,
+// palm or back (by seed) toward the camera.
 void medley(int keys, Random& r, std::vector<HandPose>& shapes, SequenceStyle& s) {
-  s = {0.6, 90, 35, 25, 30, -50, 230, 45, 90};
+  const float facing = r.uniform() < 0.5 ? 0.0f : 180.0f;
+  s = {0.6, 90, 30, 25, 30, facing - 45, facing + 45, 40, 60};
   const auto& lib = poseLibrary();
   const HandModel& model = limitsModel();
   HandPose current = libraryPose("open");
@@ -135,7 +136,8 @@ Result<Sequence> Sequence::make(std::string_view name, int frameCount, std::uint
   SequenceStyle style;
   // Styles fix the knot interval; generate enough knots for the duration plus the spline's
   // support (four control points per segment).
-  entry->generate(0, random, shapes, style);
+  Random probe = random;  // the style probe must not advance the real generator
+  entry->generate(0, probe, shapes, style);
   const int keys = static_cast<int>(s.durationSeconds() / style.keyInterval) + 4;
   shapes.clear();
   entry->generate(keys, random, shapes, style);

@@ -168,13 +168,22 @@ TEST(Sequence, AlphabetSpellsAtoZAndOpenCloseAlternates) {
 }
 
 TEST(Sequence, NonRigidSequencesFaceTheCamera) {
-  for (const char* name : {"open-close", "jiggle", "alphabet"}) {
-    for (std::uint64_t seed : {1u, 2u}) {
+  // Palm or back toward the camera within about 60 degrees (medley: about 65).
+  for (const char* name : {"open-close", "jiggle", "alphabet", "medley"}) {
+    const float minCos = std::string_view(name) == "medley" ? 0.42f : 0.5f;
+    bool palm = false, back = false;
+    for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
       const Sequence s = makeOrDie(name, kFrames, seed);
       for (int i = 0; i < s.frameCount(); ++i) {
         const float dorsal = (poseRotation(s.frame(i)) * Vec3f::UnitZ()).z();
-        ASSERT_GT(std::abs(dorsal), 0.5f) << name << " frame " << i;
+        ASSERT_GT(std::abs(dorsal), minCos) << name << " frame " << i;
+        palm = palm || dorsal > 0.0f;
+        back = back || dorsal < 0.0f;
       }
+    }
+    EXPECT_TRUE(palm) << name;
+    if (std::string_view(name) != "alphabet") {
+      EXPECT_TRUE(back) << name << ": no seed shows the back";
     }
   }
 }
