@@ -1,5 +1,5 @@
 #!/bin/bash
-# run-vm-test.sh [--mem MB] [--timeout SECONDS] <guest-script> [args...]
+# run-vm-test.sh [--mem MB] [--timeout SECONDS] [--with-vimc] <guest-script> [args...]
 #
 # Boots the stock Debian 12 kernel under qemu-system-x86_64 (TCG, no KVM, -smp 1) from a
 # busybox initramfs, shares this machine's root read-only over 9p and runs <guest-script>
@@ -20,21 +20,29 @@ REPO=$(cd "$VM_LIB/../../.." && pwd)
 VM_CACHE=${CHROMOCAP_VM_CACHE:-$REPO/build/vm-cache}
 MEM=${CHROMOCAP_VM_MEM:-1024}
 TIMEOUT=${CHROMOCAP_VM_TIMEOUT:-300}
+WITH_VIMC=0
 while [ $# -gt 0 ]; do
   case $1 in
     --mem) MEM=$2; shift 2;;
     --timeout) TIMEOUT=$2; shift 2;;
+    --with-vimc) WITH_VIMC=1; shift;;
     --) shift; break;;
     -*) echo "run-vm-test: unknown option $1" >&2; exit 2;;
     *) break;;
   esac
 done
-[ $# -ge 1 ] || { echo "usage: $0 [--mem MB] [--timeout S] <guest-script> [args...]" >&2; exit 2; }
+[ $# -ge 1 ] || { echo "usage: $0 [--mem MB] [--timeout S] [--with-vimc] <guest-script> [args...]" >&2; exit 2; }
 SCRIPT=$(realpath "$1"); shift
 [ -f "$SCRIPT" ] || { echo "run-vm-test: FAIL: no guest script $SCRIPT" >&2; exit 1; }
 
 . "$VM_LIB/kernel.sh"
 vm_prepare_kernel
+if [ "$WITH_VIMC" = 1 ]; then
+  . "$VM_LIB/vimc.sh"
+  exec 9>"$VM_CACHE/.lock"; flock 9
+  vm_build_vimc
+  flock -u 9
+fi
 
 mkdir -p "$VM_CACHE/runs"
 RUNDIR=$(mktemp -d "$VM_CACHE/runs/$(basename "$SCRIPT" .sh).XXXXXX")

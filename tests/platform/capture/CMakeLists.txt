@@ -30,3 +30,11 @@ add_executable(capture_vivid_vm_test vivid_vm_test.cpp)
 target_link_libraries(capture_vivid_vm_test PRIVATE chromocap::platform GTest::gtest GTest::gtest_main chromocap::warnings)
 chromocap_add_vm_test(NAME vm_capture_vivid
   SCRIPT ${PROJECT_SOURCE_DIR}/tests/vm/capture/vivid.sh ARGS $<TARGET_FILE:capture_vivid_vm_test> TIMEOUT 240)
+
+if(CHROMOCAP_HAVE_LIBCAMERA)
+  add_executable(capture_libcamera_vm_test libcamera_vm_test.cpp)
+  target_link_libraries(capture_libcamera_vm_test PRIVATE chromocap::platform GTest::gtest GTest::gtest_main chromocap::warnings)
+  chromocap_add_vm_test(NAME vm_capture_libcamera_vimc
+    SCRIPT ${PROJECT_SOURCE_DIR}/tests/vm/capture/libcamera_vimc.sh ARGS $<TARGET_FILE:capture_libcamera_vm_test>
+    TIMEOUT 240 VM_ARGS --with-vimc)
+endif()

@@ -20,10 +20,9 @@ for fd in 0 1; do
   "$probe" can-send vcan0 40 $fd "expected$fd.jsonl" || vm_fail "can-send fd=$fd"
   sleep 0.5
   kill $dump; wait $dump 2>/dev/null || true
-  /usr/bin/python3 "$here/decode_can.py" "$dbc" "can$fd.log" "expected$fd.jsonl" $fd \
-    || vm_fail "DBC decode fd=$fd"
 done
+/usr/bin/python3 "$here/decode_can.py" "$dbc" can0.log expected0.jsonl 0 can1.log expected1.jsonl 1 \
+  || vm_fail "DBC decode"
 
-ip link set vcan0 mtu 16
 "$probe" can-down vcan0 || vm_fail "can-down"
 vm_log "can: PASS"

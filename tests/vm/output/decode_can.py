@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Decodes a `candump -L` log with firmware/chromocap.dbc (python3-canmatrix, an independent
 DBC implementation) and checks every signal of every pose against the poses the sender
-published (JSON lines, pose_json.h). Usage: decode_can.py DBC LOG EXPECTED.jsonl FD(0|1)"""
+published (JSON lines, pose_json.h).
+Usage: decode_can.py DBC LOG EXPECTED.jsonl FD(0|1) [LOG EXPECTED.jsonl FD ...]
+(one Python start for all logs: importing canmatrix is slow in the emulated VM)"""
 import json
 import sys
 from collections import defaultdict
@@ -45,8 +47,15 @@ def expected(msg, sig, p, alive):
 
 
 def main():
-    dbc, log, exp_path, fd = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4] == "1"
-    db = canmatrix.formats.loadp_flat(dbc)
+    db = canmatrix.formats.loadp_flat(sys.argv[1])
+    args = sys.argv[2:]
+    if not args or len(args) % 3:
+        sys.exit(__doc__)
+    for k in range(0, len(args), 3):
+        check(db, args[k], args[k + 1], args[k + 2] == "1")
+
+
+def check(db, log, exp_path, fd):
     poses = [json.loads(l) for l in open(exp_path)]
     by_alive = defaultdict(dict)  # alive counter -> message name -> decoded signals
     frames = 0
@@ -81,7 +90,7 @@ def main():
                 if abs(got - want) > float(s.factor) / 2 + 1e-9:
                     sys.exit("pose %d %s.%s: decoded %s, sent %s" % (i, name, s.name, got, want))
                 checked += 1
-    print("decode_can: %d poses, %d frames, %d signals match the DBC decoding" % (len(poses), frames, checked))
+    print("decode_can: %s: %d poses, %d frames, %d signals match the DBC decoding" % (log, len(poses), frames, checked))
 
 
 main()

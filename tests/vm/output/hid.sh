@@ -9,6 +9,9 @@ source "$CHROMOCAP_VM_LIB/guest.sh"
 probe=$1 host=$2
 out=$CHROMOCAP_VM_OUT
 for m in dummy_hcd libcomposite usb_f_hid usbhid hid_generic evdev; do vm_modprobe $m; done
+# configfs is a module in Debian's kernel: it exists only now that libcomposite pulled it in.
+mountpoint -q /sys/kernel/config || mount -t configfs configfs /sys/kernel/config \
+  || vm_fail "mount configfs"
 
 set +e
 "$host" --idle-ms 500 > /dev/null 2> nodev.err; rc=$?
