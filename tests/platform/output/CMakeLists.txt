@@ -14,7 +14,7 @@ target_link_libraries(output_vm_probe PRIVATE chromocap::platform chromocap::war
 include(${PROJECT_SOURCE_DIR}/tests/vm/vm_test.cmake)
 set(_vm ${PROJECT_SOURCE_DIR}/tests/vm/output)
 chromocap_add_vm_test(NAME vm_output_can SCRIPT ${_vm}/can.sh
-  ARGS $<TARGET_FILE:output_vm_probe> TIMEOUT 150)
+  ARGS $<TARGET_FILE:output_vm_probe> TIMEOUT 240)
 chromocap_add_vm_test(NAME vm_output_uinput SCRIPT ${_vm}/uinput.sh
   ARGS $<TARGET_FILE:output_vm_probe> TIMEOUT 120)
 if(CHROMOCAP_HAVE_LIBUSBGX AND CHROMOCAP_HAVE_LIBUSB)

@@ -138,10 +138,15 @@ void checkGamepadCaps(int fd) {
 }
 
 // Publishes `pose` until evdev shows its mapped axes (the host polls at its own pace).
-void expectAxes(PoseSink& sink, int evfd, const TrackedPose& pose, const char* what) {
+// Every published pose is also logged to `sent` (when given) with a fresh frame number.
+void expectAxes(PoseSink& sink, int evfd, TrackedPose pose, const char* what,
+                std::ofstream* sent = nullptr) {
+  static std::uint64_t frame = 1;
   const GamepadState want = mapGamepad(pose, MappingConfig{});
   for (int i = 0; i < 200; ++i) {
+    pose.frame = frame++;
     sink.publish(pose);
+    if (sent) *sent << formatPoseJson(hid::quantisePose(pose)) << '\n';
     pollfd p{evfd, POLLIN, 0};
     ::poll(&p, 1, 20);
     input_event ev[64];
@@ -175,13 +180,12 @@ int hidServe(const std::string& dir) {
   checkGamepadCaps(evfd);
   findEventNode("chromocap", EV_REL);
   check(true, "the mouse interface is a relative pointer on evdev");
-  expectAxes(*sink, evfd, stickPose(75, -150), "stick half right, full up");
+  std::ofstream expected(dir + "/expected.jsonl");
+  expectAxes(*sink, evfd, stickPose(75, -150), "stick half right, full up", &expected);
   TrackedPose lost = stickPose(75, -150);
   lost.found = false;
-  expectAxes(*sink, evfd, lost, "glove lost: centred");
+  expectAxes(*sink, evfd, lost, "glove lost: centred", &expected);
   ::close(evfd);
-
-  std::ofstream expected(dir + "/expected.jsonl");
   std::ofstream(dir + "/gadget_ready").put('1');
   std::uint64_t i = 0;
   for (; i < 20000 && !std::filesystem::exists(dir + "/host_done"); ++i) {
@@ -225,6 +229,9 @@ int hidCheck(const std::string& hostPath, const std::string& expectedPath, int m
     if (!sent.count(frame)) fail("host read frame " + std::to_string(frame) + " never sent");
     if (sent[frame] != line) fail("frame " + std::to_string(frame) + " differs:\n  sent " +
                                   sent[frame] + "\n  read " + line);
+    // f_hid holds one report in flight: the first read may be the one queued before the
+    // host started reading. Any later one must be from the serving phase (no backlog).
+    if (n > 0 && frame < 1000) fail("stale report (frame " + std::to_string(frame) + ") read");
   }
   check(n >= minLines, std::to_string(n) + " host-read poses equal to the sent ones");
   return 0;
@@ -258,6 +265,7 @@ int uinput() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   const std::string cmd = argc > 1 ? argv[1] : "";
   if (cmd == "can-send" && argc == 6) {
     return canSend(argv[2], std::atoi(argv[3]), std::string(argv[4]) == "1", argv[5]);
