@@ -166,7 +166,9 @@ TEST_F(LookupTest, BlendingOneNeighbourReturnsItsPoseAndGeometry) {
   const BlendedEstimate e = blendNeighbours(view(), n);
   const HandPose want = view().pose(17);
   EXPECT_EQ(e.pose.head<3>(), Vec3f::Zero());
-  for (int k = dof::kFirstFinger; k < kDofCount; ++k) EXPECT_NEAR(e.pose[k], want[k], 1e-6f);
+  // Within float rounding (armv7 NEON divides by reciprocal estimate, ~4e-6 relative), far
+  // below the 1e-4 rad storage step.
+  for (int k = dof::kFirstFinger; k < kDofCount; ++k) EXPECT_NEAR(e.pose[k], want[k], 1e-5f);
   EXPECT_LT(poseRotation(e.pose).angularDistance(poseRotation(want)), 1e-4f);
   const EntryGeometry g = view().geometry(17);
   EXPECT_NEAR((e.geometry.wristTiny - g.wristTiny).norm(), 0.f, 1e-5f);
