@@ -191,3 +191,30 @@ TEST(DatabaseWriter, OverlongMetadataFailsSerialisation) {
 
 }  // namespace
 }  // namespace chromocap
+
+namespace chromocap {
+namespace {
+
+// The bytes of a fixed small database, pinned: the format may not change by accident, and a
+// file written on one architecture is byte-identical to one written on another (this test also
+// runs on aarch64 and armhf). Update the constant only together with kFormatVersion or with a
+// deliberate, documented change to the writer.
+TEST(DatabaseGolden, AFixedDatabaseHasFixedBytes) {
+  DatabaseWriter w(testing::testMetadata());
+  for (int i = 0; i < 4; ++i) {
+    DatabaseEntry e;
+    for (int k = dof::kFirstFinger; k < kDofCount; ++k) e.pose[k] = 0.01f * static_cast<float>(k * (i + 1));
+    e.pose[dof::kRx + i % 3] = 0.25f * static_cast<float>(i + 1);
+    e.geometry = EntryGeometry{Vec2f(10.5f + i, 30.25f), 80.f + i, -2.5f};
+    for (int p = 0; p < kTinyPixels; p += 7) e.tiny.ids[static_cast<std::size_t>(p)] = static_cast<std::uint8_t>(1 + (p + i) % 10);
+    e.centroids.position[3] = Vec2f(5.25f, 6.5f);
+    e.centroids.pixelCount[3] = static_cast<std::uint16_t>(12 + i);
+    ASSERT_TRUE(w.add(e).isOk());
+  }
+  const auto bytes = serialised(w);
+  EXPECT_EQ(bytes.size(), 4080u);
+  EXPECT_EQ(crc32c(bytes), 0xE4F5F254u) << std::hex << crc32c(bytes);
+}
+
+}  // namespace
+}  // namespace chromocap
