@@ -1,1 +1,10 @@
-# tools/chromocap
+# tools/chromocap: the command-line program (db build/info, colours, simulate, track, evaluate).
+add_executable(chromocap
+  main.cpp
+  colours_command.cpp
+  db_command.cpp
+  evaluate_command.cpp
+  simulate_command.cpp
+  track_command.cpp)
+target_link_libraries(chromocap PRIVATE chromocap::session chromocap::dbbuild chromocap::platform
+  CLI11::CLI11 nlohmann_json::nlohmann_json chromocap::warnings)

@@ -1,0 +1,63 @@
+#include "appliance_config.h"
+
+#include <charconv>
+
+namespace chromocap::firmware {
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+bool parseInt(std::string_view text, int min, int max, int& out) {
+  int value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || value < min || value > max) return false;
+  out = value;
+  return true;
+}
+
+}  // namespace
+
+Status parseApplianceConfig(std::string_view text, std::string_view sourceName, ApplianceConfig& config) {
+  int lineNumber = 0;
+  while (!text.empty()) {
+    const std::size_t eol = text.find('\n');
+    std::string_view line = text.substr(0, eol);
+    text = eol == std::string_view::npos ? std::string_view() : text.substr(eol + 1);
+    ++lineNumber;
+    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    line = trim(line);
+    if (line.empty()) continue;
+    const std::string where = std::string(sourceName) + ":" + std::to_string(lineNumber) + ": ";
+    const std::size_t eq = line.find('=');
+    if (eq == std::string_view::npos) return Status::error(where + "expected 'key = value'");
+    const std::string_view key = trim(line.substr(0, eq));
+    const std::string value(trim(line.substr(eq + 1)));
+    if (value.empty()) return Status::error(where + std::string(key) + ": empty value");
+    if (key == "database") config.database = value;
+    else if (key == "garment") config.garment = value;
+    else if (key == "colours") config.colours = value;
+    else if (key == "source") config.source = value;
+    else if (key == "sink") config.sinks.push_back(value);
+    else if (key == "sequence") config.sequence = value;
+    else if (key == "strip") config.strip = value;
+    else if (key == "frames") {
+      if (!parseInt(value, 0, 1 << 30, config.frames))
+        return Status::error(where + "frames: '" + value + "' is not a count >= 0");
+    } else if (key == "neighbours") {
+      if (!parseInt(value, 1, 32, config.neighbours))
+        return Status::error(where + "neighbours: '" + value + "' is not within 1..32");
+    } else {
+      return Status::error(where + "unknown key '" + std::string(key) +
+                           "' (known: database, garment, colours, source, sink, sequence, frames, "
+                           "neighbours, strip)");
+    }
+  }
+  return Status::ok();
+}
+
+}  // namespace chromocap::firmware

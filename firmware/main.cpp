@@ -1,0 +1,183 @@
+// chromocapd: the tracker appliance. Frames from a camera (or, with no camera attached, the
+// built-in synthetic glove sequence) go through the tracker; poses go to USB HID, CAN, uinput
+// or JSON lines.
+#include "appliance_config.h"
+
+#include "assets.h"
+#include "sequence_run.h"
+#include "session.h"
+
+#include "chromocap/config.h"
+#include "chromocap/platform/capture/frame_source_factory.h"
+#include "chromocap/platform/capture/v4l2_source.h"
+#include "chromocap/platform/output/pose_sink_factory.h"
+#include "chromocap/platform/png_file.h"
+
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <vector>
+
+namespace chromocap::firmware {
+
+namespace {
+
+std::atomic<bool> stopRequested{false};
+void onSignal(int) { stopRequested = true; }
+
+using Sinks = std::vector<std::unique_ptr<PoseSink>>;
+
+void publish(Sinks& sinks, const TrackedPose& pose) {
+  for (auto& sink : sinks)
+    if (sink->publish(pose) < 0)
+      std::fprintf(stderr, "chromocapd: %s: %s\n", sink->name().c_str(), sink->lastError().c_str());
+}
+
+int runSynthetic(const ApplianceConfig& config, eval::Session& session, Sinks& sinks) {
+  Result<poses::Sequence> sequence =
+      poses::Sequence::make(config.sequence, config.frames > 0 ? config.frames : 150, 1);
+  if (!sequence) {
+    std::fprintf(stderr, "chromocapd: sequence: %s\n", sequence.message().c_str());
+    return 2;
+  }
+  std::printf("chromocapd: no camera, tracking the synthetic '%s' sequence (%d frames) with %s\n",
+              config.sequence.c_str(), sequence->frameCount(), config.database.c_str());
+  eval::SimulatedFrameSource source(session.model, session.garment, sim::SimulationConfig{},
+                                    std::move(sequence.value()));
+  eval::SequenceRunner runner(session.model, session.garment, session.tracker->camera());
+  eval::RunOptions options;
+  options.perFrame = &std::cout;
+  options.stripTiles = config.strip.empty() ? 0 : 6;
+  options.onPose = [&](const TrackedPose& pose) { publish(sinks, pose); };
+  const eval::SequenceRun run = runner.run(*session.tracker, source, options);
+  const eval::SequenceMetrics& m = run.metrics;
+  std::printf("\n%s: tracked %d of %d frames\n  joint error   %.1f mm mean, %.1f mm median "
+              "(root-relative; answering the mean pose: %.1f mm)\n  2-D error     %.1f px\n"
+              "  jitter        %.2f mm (ground truth's own: %.2f mm)\n  time/frame    %.2f ms median "
+              "(classify %.2f, crop %.2f, tiny %.2f, lookup %.2f, blend %.2f)\n",
+              m.name.c_str(), m.found, m.frames, m.jointErrorMm, m.jointErrorMedianMm,
+              m.meanPoseErrorMm, m.keypointErrorPx, m.jitterMm, m.truthJitterMm,
+              m.medianTimes.total * 1e-6, m.medianTimes.classify * 1e-6, m.medianTimes.crop * 1e-6,
+              m.medianTimes.normalise * 1e-6, m.medianTimes.lookup * 1e-6, m.medianTimes.blend * 1e-6);
+  if (!config.strip.empty()) {
+    if (Status s = platform::writePng(config.strip, run.strip.view()); !s) {
+      std::fprintf(stderr, "chromocapd: %s\n", s.message().c_str());
+      return 1;
+    }
+    std::printf("  picture       %s (top: frames with the true skeleton; bottom: the tracked hand)\n",
+                config.strip.c_str());
+  }
+  return 0;
+}
+
+int runCamera(const ApplianceConfig& config, const std::string& uri, eval::Session& session,
+              Sinks& sinks) {
+  Result<std::unique_ptr<FrameSource>> source = platform::openFrameSource(uri);
+  if (!source) {
+    std::fprintf(stderr, "chromocapd: %s\n", source.message().c_str());
+    return 2;
+  }
+  std::printf("chromocapd: tracking %s\n", (*source)->name().c_str());
+  Frame frame;
+  int frames = 0, lost = 0;
+  while (!stopRequested && (config.frames == 0 || frames < config.frames)) {
+    const int rc = (*source)->next(frame, 500);
+    if (rc == kErrAgain || rc == kErrNoDevice) {
+      // A vanished camera: the reconnecting source reopens it; the outputs show 'no glove'
+      // meanwhile rather than the last pose.
+      if (rc == kErrNoDevice) publish(sinks, TrackedPose{});
+      continue;
+    }
+    if (rc == kErrEndOfStream) break;
+    if (rc < 0) {
+      std::fprintf(stderr, "chromocapd: %s: %s\n", (*source)->name().c_str(), (*source)->lastError().c_str());
+      return 1;
+    }
+    const TrackedPose pose = session.tracker->track(frame);
+    lost += !pose.found;
+    publish(sinks, pose);
+    ++frames;
+  }
+  std::printf("chromocapd: %d frames, glove lost in %d\n", frames, lost);
+  return 0;
+}
+
+std::string chooseSource(const std::string& requested) {
+  if (requested != "auto") return requested;
+  const auto cameras = platform::enumerateV4l2Devices();
+  return cameras.empty() ? "sim" : "v4l2:" + cameras.front().path;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"chromocapd " CHROMOCAP_VERSION " - the chromocap tracker appliance"};
+  std::string configPath;
+  ApplianceConfig cli;
+  std::vector<std::string> sinks;
+  app.add_option("-c,--config", configPath, "Configuration file (key = value lines)");
+  app.add_option("--db", cli.database, "Pose database file");
+  app.add_option("--garment", cli.garment, "Garment file");
+  app.add_option("--colours", cli.colours, "Colour model file");
+  app.add_option("--source", cli.source, "auto | sim | v4l2:/dev/videoN | libcamera:N | video:F | folder:D | recording:F");
+  app.add_option("--sink", sinks, "Pose output (repeatable): hid:..., hidraw:/dev/hidg0, can:can0, uinput:gamepad, json:-");
+  app.add_option("--sequence", cli.sequence, "Synthetic sequence when there is no camera");
+  app.add_option("--frames", cli.frames, "Stop after this many frames (0: until stopped)");
+  app.add_option("--strip", cli.strip, "Synthetic mode: write a PNG of truth vs estimate");
+  CLI11_PARSE(app, argc, argv);
+
+  ApplianceConfig config;
+  if (!configPath.empty()) {
+    Result<std::string> text = eval::readTextFile(configPath);
+    if (!text) {
+      std::fprintf(stderr, "chromocapd: %s\n", text.message().c_str());
+      return 2;
+    }
+    if (Status s = parseApplianceConfig(*text, configPath, config); !s) {
+      std::fprintf(stderr, "chromocapd: %s\n", s.message().c_str());
+      return 2;
+    }
+  }
+  // Command-line values override the file.
+  if (app.count("--db")) config.database = cli.database;
+  if (app.count("--garment")) config.garment = cli.garment;
+  if (app.count("--colours")) config.colours = cli.colours;
+  if (app.count("--source")) config.source = cli.source;
+  if (app.count("--sequence")) config.sequence = cli.sequence;
+  if (app.count("--frames")) config.frames = cli.frames;
+  if (app.count("--strip")) config.strip = cli.strip;
+  if (!sinks.empty()) config.sinks = sinks;
+
+  eval::SessionOptions options;
+  options.database = config.database;
+  options.garment = config.garment;
+  options.colours = config.colours;
+  options.tracker.neighbours = config.neighbours;
+  Result<std::unique_ptr<eval::Session>> session = eval::openSession(options);
+  if (!session) {
+    std::fprintf(stderr, "chromocapd: %s\n", session.message().c_str());
+    return 2;
+  }
+  Sinks opened;
+  for (const std::string& uri : config.sinks) {
+    Result<std::unique_ptr<PoseSink>> sink = platform::openPoseSink(uri);
+    if (!sink) {
+      std::fprintf(stderr, "chromocapd: sink %s: %s\n", uri.c_str(), sink.message().c_str());
+      return 2;
+    }
+    opened.push_back(std::move(sink.value()));
+  }
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  const std::string source = chooseSource(config.source);
+  if (source == "sim") return runSynthetic(config, **session, opened);
+  return runCamera(config, source, **session, opened);
+}
+
+}  // namespace
+
+}  // namespace chromocap::firmware
+
+int main(int argc, char** argv) { return chromocap::firmware::run(argc, argv); }

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The main job: installs what is missing, builds, makes the default pose database once, and runs
+# the appliance. With no camera attached it tracks the built-in synthetic glove sequence, prints
+# per-frame accuracy and timing, and writes out/demo.png (frames with the true skeleton on top,
+# the tracked hand below). Extra arguments go to chromocapd (see --help).
+set -euo pipefail
+cd "$(dirname "$0")"
+tools/install-deps.sh
+cmake --preset host-relwithdebinfo >/dev/null
+cmake --build --preset host-relwithdebinfo --target chromocap chromocapd
+bin=build/host-relwithdebinfo
+entries=${CHROMOCAP_DEMO_ENTRIES:-6000}
+db=$bin/data/default-$entries.chromodb
+mkdir -p "$bin/data" out
+if ! "$bin/tools/chromocap/chromocap" db info "$db" >/dev/null 2>&1; then
+  echo "== building the default pose database ($entries entries, once)"
+  "$bin/tools/chromocap/chromocap" db build -n "$entries" -o "$db"
+fi
+exec "$bin/firmware/chromocapd" --db "$db" --frames "${CHROMOCAP_DEMO_FRAMES:-90}" --strip out/demo.png "$@"

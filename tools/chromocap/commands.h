@@ -1,0 +1,21 @@
+// The `chromocap` command-line tool: one function per subcommand, each registering its options
+// on the CLI11 app and running when chosen.
+#pragma once
+
+#include "session.h"
+
+#include <CLI/CLI.hpp>
+
+namespace chromocap::cli {
+
+// Each adds its subcommand to `app`; the callback runs it and sets the process exit code.
+void addDatabaseCommands(CLI::App& app, int& exitCode);
+void addColoursCommand(CLI::App& app, int& exitCode);
+void addSimulateCommand(CLI::App& app, int& exitCode);
+void addTrackCommand(CLI::App& app, int& exitCode);
+void addEvaluateCommand(CLI::App& app, int& exitCode);
+
+// --db, --garment, --colours, -k: shared by track and evaluate.
+void addSessionOptions(CLI::App& command, eval::SessionOptions& session);
+
+}  // namespace chromocap::cli

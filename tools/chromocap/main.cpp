@@ -1,0 +1,19 @@
+// chromocap: build pose databases, simulate the glove, track video and evaluate the tracker.
+#include "commands.h"
+
+#include "chromocap/config.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"chromocap " CHROMOCAP_VERSION
+               " - colour-glove hand tracking (Wang, Practical Color-Based Motion Capture, 2011).\n"
+               "Run 'chromocap <command> --help' for a command's options."};
+  app.require_subcommand(1);
+  int exitCode = 0;
+  chromocap::cli::addDatabaseCommands(app, exitCode);
+  chromocap::cli::addColoursCommand(app, exitCode);
+  chromocap::cli::addSimulateCommand(app, exitCode);
+  chromocap::cli::addTrackCommand(app, exitCode);
+  chromocap::cli::addEvaluateCommand(app, exitCode);
+  CLI11_PARSE(app, argc, argv);
+  return exitCode;
+}

@@ -1,0 +1,121 @@
+// chromocap track: frames in (simulated, files, cameras), poses out (JSON lines and any sink).
+#include "commands.h"
+#include "sim_options.h"
+
+#include "assets.h"
+#include "sequence_run.h"
+#include "session.h"
+
+#include "chromocap/platform/capture/frame_source_factory.h"
+#include "chromocap/platform/output/pose_sink_factory.h"
+#include "chromocap/platform/png_file.h"
+
+#include <iostream>
+#include <memory>
+#include <vector>
+
+namespace chromocap::cli {
+
+namespace {
+
+struct TrackArgs {
+  eval::SessionOptions session;
+  std::string input;
+  std::vector<std::string> sinks{"json:-"};
+  std::string overlay;
+  int maxFrames = 0;
+  SimOptions sim;
+};
+
+int runTrack(TrackArgs& a) {
+  Result<std::unique_ptr<eval::Session>> session = eval::openSession(a.session);
+  if (!session) {
+    std::cerr << "chromocap track: " << session.message() << "\n";
+    return 2;
+  }
+  std::vector<std::unique_ptr<PoseSink>> sinks;
+  for (const std::string& uri : a.sinks) {
+    Result<std::unique_ptr<PoseSink>> sink = platform::openPoseSink(uri);
+    if (!sink) {
+      std::cerr << "chromocap track: --sink " << uri << ": " << sink.message() << "\n";
+      return 2;
+    }
+    sinks.push_back(std::move(sink.value()));
+  }
+  eval::Session& s = **session;
+  std::unique_ptr<FrameSource> source;
+  eval::SimulatedFrameSource* simulated = nullptr;
+  if (a.input.rfind("sim:", 0) == 0) {
+    Result<poses::Sequence> seq = poses::Sequence::make(a.input.substr(4), a.sim.frames, a.sim.seed);
+    if (!seq) {
+      std::cerr << "chromocap track: " << a.input << ": " << seq.message() << "\n";
+      return 2;
+    }
+    auto sim = std::make_unique<eval::SimulatedFrameSource>(s.model, s.garment, a.sim.config(), std::move(seq.value()));
+    simulated = sim.get();
+    source = std::move(sim);
+  } else {
+    Result<std::unique_ptr<FrameSource>> opened = platform::openFrameSource(a.input);
+    if (!opened) {
+      std::cerr << "chromocap track: " << opened.message() << "\n";
+      return 2;
+    }
+    source = std::move(opened.value());
+  }
+  eval::HandOverlay overlay(s.model, s.garment, a.session.camera);
+  Frame frame;
+  int count = 0, lost = 0;
+  for (;;) {
+    if (a.maxFrames > 0 && count >= a.maxFrames) break;
+    const int rc = source->next(frame, 1000);
+    if (rc == kErrEndOfStream) break;
+    if (rc == kErrAgain) continue;
+    if (rc != 0) {
+      std::cerr << "chromocap track: " << source->name() << ": " << source->lastError() << "\n";
+      return 1;
+    }
+    const TrackedPose pose = s.tracker->track(frame);
+    lost += !pose.found;
+    for (auto& sink : sinks)
+      if (sink->publish(pose) < 0)
+        std::cerr << "chromocap track: " << sink->name() << ": " << sink->lastError() << "\n";
+    ++count;
+    if (!a.overlay.empty() && simulated != nullptr && count == 1) {
+      RgbImage picture = simulated->current().image;
+      if (pose.found) overlay.draw(picture, pose.pose);
+      if (Status st = platform::writePng(a.overlay, picture.view()); !st)
+        std::cerr << "chromocap track: " << st.message() << "\n";
+    }
+  }
+  std::cerr << "chromocap track: " << count << " frames, glove lost in " << lost << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void addSessionOptions(CLI::App& command, eval::SessionOptions& s) {
+  command.add_option("--db", s.database, "Pose database file (chromocap db build)")->required();
+  command.add_option("--garment", s.garment, "Garment file (default: deploy/garments/glove20.garment)");
+  command.add_option("--colours", s.colours,
+                     "Colour model file (default: fitted on simulated calibration frames)");
+  command.add_option("-k,--neighbours", s.tracker.neighbours, "Neighbours blended (Eq. 4.1)")->capture_default_str();
+}
+
+void addTrackCommand(CLI::App& app, int& exitCode) {
+  auto args = std::make_shared<TrackArgs>();
+  CLI::App* track = app.add_subcommand(
+      "track", "Track the glove in a video, an image folder, a camera or a simulated sequence;\n"
+               "writes one JSON line per frame (frame, timestamp, 26 DOFs, 21 joints, confidence)");
+  addSessionOptions(*track, args->session);
+  track->add_option("input", args->input,
+                    "sim:<rigid|open-close|jiggle|alphabet|medley>, folder:<dir>, video:<file>,\n"
+                    "recording:<file>, v4l2:/dev/videoN, libcamera:<id>")->required();
+  track->add_option("--sink", args->sinks, "Pose outputs: json:-, json:<file>, can:<if>, hidraw:<dev>, uinput:gamepad ...")
+      ->capture_default_str();
+  track->add_option("--max-frames", args->maxFrames, "Stop after this many frames (0: all)");
+  track->add_option("--overlay", args->overlay, "PNG of the first frame with the estimated hand (sim: inputs)");
+  args->sim.addTo(*track);
+  track->callback([args, &exitCode] { exitCode = runTrack(*args); });
+}
+
+}  // namespace chromocap::cli

@@ -1,0 +1,16 @@
+# tools/common: what the command-line tool and the appliance share on the host — loading assets,
+# the simulated frame source, evaluation measures and pictures.
+add_library(chromocap_session STATIC
+  assets.cpp
+  colour_calibration.cpp
+  metrics.cpp
+  overlay.cpp
+  session.cpp
+  sequence_run.cpp
+  sim_source.cpp)
+add_library(chromocap::session ALIAS chromocap_session)
+target_include_directories(chromocap_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(chromocap_session PRIVATE
+  CHROMOCAP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/deploy")
+target_link_libraries(chromocap_session PUBLIC chromocap::core chromocap::sim chromocap::poses
+  chromocap::platform PRIVATE chromocap::warnings)

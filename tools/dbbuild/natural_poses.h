@@ -1,0 +1,36 @@
+// §4.1.1 database sampling: a dense collection of natural hand configurations and its
+// low-dispersion subset under the RMS vertex distance.
+#pragma once
+
+#include "chromocap/hand_model.h"
+#include "chromocap/types.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace chromocap::dbbuild {
+
+using Progress = std::function<void(const char* stage, std::size_t done, std::size_t total)>;
+
+// The thesis records 18,000 CyberGlove configurations spanning the sign-language alphabet,
+// gestures and jiggling. We synthesise the equivalent from the authored pose library: every
+// library pose, blends of random pairs (transitions between gestures) and jiggles (library
+// poses with Gaussian joint noise), all clamped to the joint limits. Global DOFs are zero.
+std::vector<HandPose> naturalPoseCollection(const HandModel& model, std::size_t count,
+                                            std::uint64_t seed);
+
+// Greedy farthest-point sampling (§4.1.1): each new sample is the candidate farthest, in RMS
+// vertex distance, from all samples chosen so far. Starts from candidate 0. Returns indices in
+// selection order, so every prefix is itself a low-dispersion sample. `threads` > 0.
+std::vector<std::size_t> lowDispersionSample(const HandModel& model,
+                                             const std::vector<HandPose>& candidates,
+                                             std::size_t count, int threads,
+                                             const Progress& progress = {});
+
+// RMS distance (mm) between the vertices of two articulations (global DOFs ignored), over the
+// same vertex subset lowDispersionSample() uses.
+float rmsVertexDistance(const HandModel& model, const HandPose& a, const HandPose& b);
+
+}  // namespace chromocap::dbbuild
