@@ -62,6 +62,13 @@ SourceResult openV4l2(const CaptureUri& uri) {
 
 }  // namespace
 
+const AppliedSettings* appliedSettings(FrameSource& source) {
+  FrameSource* s = &source;
+  if (auto* r = dynamic_cast<ReconnectingSource*>(s)) s = r->inner();
+  const auto* info = dynamic_cast<const CaptureInfo*>(s);
+  return info ? &info->applied() : nullptr;
+}
+
 std::vector<std::string> availableCaptureSchemes() {
   std::vector<std::string> s = {"v4l2", "recording"};
   if (CHROMOCAP_HAVE_LIBCAMERA) s.push_back("libcamera");

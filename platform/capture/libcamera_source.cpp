@@ -51,7 +51,7 @@ const LcFormat kFormats[] = {{lc::formats::BGR888, 3, 0, 1, 2},
                              {lc::formats::XBGR8888, 4, 0, 1, 2},
                              {lc::formats::YUYV, 2, -1, -1, -1}};
 
-class LibcameraSource final : public FrameSource {
+class LibcameraSource final : public FrameSource, public CaptureInfo {
  public:
   ~LibcameraSource() override {
     if (camera_) {
@@ -69,6 +69,7 @@ class LibcameraSource final : public FrameSource {
   int next(Frame& out, int timeoutMs) override;
   std::string name() const override { return "libcamera:" + (camera_ ? camera_->id() : std::string("?")); }
   std::string lastError() const override { return error_; }
+  const AppliedSettings& applied() const override { return applied_; }
 
  private:
   void onComplete(lc::Request* request) {

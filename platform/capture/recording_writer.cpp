@@ -1,5 +1,6 @@
 #include "chromocap/platform/capture/recording.h"
 
+#include "chromocap/platform/capture/frame_source_factory.h"
 #include "recording_format.h"
 
 #include <unistd.h>
@@ -119,11 +120,43 @@ Status RecordingWriter::finish() {
 RecordingTee::RecordingTee(std::unique_ptr<FrameSource> inner, std::unique_ptr<RecordingWriter> writer)
     : inner_(std::move(inner)), writer_(std::move(writer)) {}
 
+RecordingTee::RecordingTee(std::unique_ptr<FrameSource> inner, std::string path, RecordingCodec codec)
+    : inner_(std::move(inner)), path_(std::move(path)), codec_(codec) {}
+
+namespace {
+
+std::string jsonString(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
 int RecordingTee::next(Frame& out, int timeoutMs) {
   const int r = inner_->next(out, timeoutMs);
   if (r != 0) return r;
-  if (Status s = writer_->append(out); !s) error_ = s.message();  // recording fails, tracking goes on
+  if (!writer_ && !path_.empty() && error_.empty()) {
+    const AppliedSettings* applied = appliedSettings(*inner_);
+    RecordingInfo info{out.image.width, out.image.height, codec_,
+                       "{\"source\":" + jsonString(inner_->name()) +
+                           ",\"camera\":" + jsonString(applied ? applied->describe() : "") + "}"};
+    auto created = RecordingWriter::create(path_, info);
+    if (created) writer_ = std::move(created.value());
+    else error_ = created.message();
+  }
+  if (writer_) {
+    if (Status s = writer_->append(out); !s) error_ = s.message();  // recording fails, tracking goes on
+  }
   return 0;
+}
+
+Status RecordingTee::finish() {
+  if (!writer_) return Status::error(error_.empty() ? path_ + ": no frame was recorded" : error_);
+  return writer_->finish();
 }
 
 }  // namespace chromocap::platform

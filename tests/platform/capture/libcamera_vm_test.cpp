@@ -20,6 +20,11 @@ TEST(LibcameraVimc, EnumeratesTheVimcCamera) {
 TEST(LibcameraVimc, StreamsRgbFramesThroughRecycledRequests) {
   auto source = openFrameSource("libcamera:0?width=640&height=480&exposure=10000&gain=2&red_gain=1.5&blue_gain=1.2");
   ASSERT_TRUE(source) << source.message();
+  const AppliedSettings* applied = appliedSettings(**source);
+  ASSERT_NE(applied, nullptr);
+  std::printf("libcamera applied: %s\n", applied->describe().c_str());
+  // Every requested control is either set or reported missing, never silently ignored.
+  EXPECT_EQ(applied->applied.size() + applied->missing.size(), 5u) << applied->describe();
   Frame f, previous;
   int got = 0;
   for (int i = 0; i < 40 && got < 12; ++i) {

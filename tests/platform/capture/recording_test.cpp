@@ -168,5 +168,25 @@ TEST(Recording, TeeRecordsWhatItDelivers) {
   expectReplay(**out, clip);
 }
 
+TEST(Recording, LazyTeeSizesTheRecordingFromTheFirstFrameAndNamesTheSource) {
+  TestDir dir;
+  const Clip clip = makeClip(3, 12, 4, 6);
+  writeClip(dir.file("in.ccrec"), clip, RecordingCodec::Raw);
+  auto in = RecordingSource::open(dir.file("in.ccrec"));
+  ASSERT_TRUE(in);
+  RecordingTee tee(std::move(in.value()), dir.file("lazy.ccrec"));
+  EXPECT_FALSE(tee.finish());  // nothing recorded yet
+  Frame f;
+  while (tee.next(f, 0) == 0) {
+  }
+  ASSERT_EQ(tee.recordingError(), "");
+  ASSERT_TRUE(tee.finish());
+  auto out = RecordingSource::open(dir.file("lazy.ccrec"));
+  ASSERT_TRUE(out) << out.message();
+  EXPECT_EQ((*out)->info().width, 12);
+  EXPECT_EQ((*out)->info().settings, "{\"source\":\"" + dir.file("in.ccrec") + "\",\"camera\":\"\"}");
+  expectReplay(**out, clip);
+}
+
 }  // namespace
 }  // namespace chromocap::platform

@@ -216,9 +216,7 @@ TEST(Vivid, RecordingOfALiveSessionReplaysBitIdentically) {
   EXPECT_EQ(w, 320);
   EXPECT_EQ(h, 180);
   const std::string path = outDir() + "/vivid_session.ccrec";
-  auto writer = RecordingWriter::create(path, {w, h, RecordingCodec::Deflate, R"({"source":"vivid"})"});
-  ASSERT_TRUE(writer) << writer.message();
-  RecordingTee tee(std::move(live.value()), std::move(writer.value()));
+  RecordingTee tee(std::move(live.value()), path);  // created on the first frame
   std::vector<std::vector<std::uint8_t>> pixels;
   std::vector<std::uint64_t> seq, ts;
   for (int i = 0; i < 12; ++i) {
@@ -230,17 +228,21 @@ TEST(Vivid, RecordingOfALiveSessionReplaysBitIdentically) {
     ts.push_back(f.timestampNs);
   }
   ASSERT_TRUE(tee.finish());
-  auto replay = openFrameSource("recording:" + path);
-  ASSERT_TRUE(replay) << replay.message();
+  auto recording = RecordingSource::open(path);
+  ASSERT_TRUE(recording) << recording.message();
+  // The header carries the source and the camera settings it ran with.
+  EXPECT_NE((*recording)->info().settings.find(device()), std::string::npos) << (*recording)->info().settings;
+  EXPECT_NE((*recording)->info().settings.find("320x180 yuyv"), std::string::npos) << (*recording)->info().settings;
+  std::unique_ptr<FrameSource> replay = std::move(recording.value());
   for (std::size_t i = 0; i < pixels.size(); ++i) {
     Frame f;
-    ASSERT_EQ((*replay)->next(f, 0), 0) << (*replay)->lastError();
+    ASSERT_EQ(replay->next(f, 0), 0) << replay->lastError();
     EXPECT_EQ(f.sequence, seq[i]);
     EXPECT_EQ(f.timestampNs, ts[i]);
     EXPECT_EQ(0, std::memcmp(f.image.data, pixels[i].data(), pixels[i].size())) << "frame " << i;
   }
   Frame end;
-  EXPECT_EQ((*replay)->next(end, 0), kErrEndOfStream);
+  EXPECT_EQ(replay->next(end, 0), kErrEndOfStream);
 }
 
 }  // namespace

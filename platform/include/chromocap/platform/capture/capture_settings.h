@@ -38,4 +38,12 @@ struct AppliedSettings {
   std::string describe() const;      // one line
 };
 
+// Implemented by the camera sources (V4L2, libcamera) so callers holding a FrameSource can
+// log or record what the camera was set to.
+class CaptureInfo {
+ public:
+  virtual ~CaptureInfo() = default;
+  virtual const AppliedSettings& applied() const = 0;
+};
+
 }  // namespace chromocap::platform

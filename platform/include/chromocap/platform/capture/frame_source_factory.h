@@ -9,6 +9,7 @@
 #pragma once
 
 #include "chromocap/io.h"
+#include "chromocap/platform/capture/capture_settings.h"
 #include "chromocap/status.h"
 
 #include <memory>
@@ -19,6 +20,10 @@
 namespace chromocap::platform {
 
 Result<std::unique_ptr<FrameSource>> openFrameSource(std::string_view uri);
+
+// What a camera source (also inside a ReconnectingSource) was set to; nullptr for files,
+// recordings and a disconnected camera.
+const AppliedSettings* appliedSettings(FrameSource& source);
 
 // The schemes this build can open (e.g. for --help): "v4l2", "folder", ...
 std::vector<std::string> availableCaptureSchemes();

@@ -89,16 +89,22 @@ class RecordingSource final : public FrameSource {
 class RecordingTee final : public FrameSource {
  public:
   RecordingTee(std::unique_ptr<FrameSource> inner, std::unique_ptr<RecordingWriter> writer);
+  // Creates the recording at `path` on the first frame, sized by it, with the source's name
+  // and applied camera settings as the settings text (JSON).
+  RecordingTee(std::unique_ptr<FrameSource> inner, std::string path,
+               RecordingCodec codec = RecordingCodec::Deflate);
   int next(Frame& out, int timeoutMs) override;
   std::string name() const override { return inner_->name(); }
   std::string lastError() const override { return error_.empty() ? inner_->lastError() : error_; }
-  Status finish() { return writer_->finish(); }
+  Status finish();
   // Empty unless a frame could not be recorded (tracking continues regardless).
   const std::string& recordingError() const { return error_; }
 
  private:
   std::unique_ptr<FrameSource> inner_;
   std::unique_ptr<RecordingWriter> writer_;
+  std::string path_;
+  RecordingCodec codec_ = RecordingCodec::Deflate;
   std::string error_;
 };
 

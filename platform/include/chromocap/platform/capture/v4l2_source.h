@@ -35,7 +35,7 @@ struct CaptureStats {
   std::uint64_t driverErrors = 0;   // buffers the driver flagged V4L2_BUF_FLAG_ERROR
 };
 
-class V4l2Source final : public FrameSource {
+class V4l2Source final : public FrameSource, public CaptureInfo {
  public:
   // Opens `device` (a /dev/videoN or /dev/v4l/by-id path), configures it and starts streaming.
   static Result<std::unique_ptr<V4l2Source>> open(const std::string& device,
@@ -49,7 +49,7 @@ class V4l2Source final : public FrameSource {
   std::string name() const override { return path_; }
   std::string lastError() const override { return error_; }
 
-  const AppliedSettings& applied() const { return applied_; }
+  const AppliedSettings& applied() const override { return applied_; }
   const CaptureStats& stats() const { return stats_; }
   int fd() const { return fd_; }
 
