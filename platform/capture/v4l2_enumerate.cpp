@@ -30,9 +30,10 @@ std::vector<V4l2DeviceInfo> enumerateV4l2Devices() {
   namespace fs = std::filesystem;
   std::vector<std::string> nodes;
   std::error_code ec;
-  for (const auto& entry : fs::directory_iterator("/dev", ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("video", 0) == 0 && name.size() > 5) nodes.push_back(entry.path().string());
+  // increment(ec), not range-for: a directory that changes under us must not throw.
+  for (fs::directory_iterator it("/dev", ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind("video", 0) == 0 && name.size() > 5) nodes.push_back(it->path().string());
   }
   std::sort(nodes.begin(), nodes.end(),
             [](const std::string& a, const std::string& b) { return nodeNumber(a) < nodeNumber(b); });
@@ -64,11 +65,13 @@ std::vector<V4l2DeviceInfo> enumerateV4l2Devices() {
     ::close(fd);
   }
   // Stable names (udev's /dev/v4l/by-id links) for the same nodes.
-  for (const auto& entry : fs::directory_iterator("/dev/v4l/by-id", ec)) {
-    const fs::path target = fs::canonical(entry.path(), ec);
-    if (ec) continue;
+  ec.clear();
+  for (fs::directory_iterator it("/dev/v4l/by-id", ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code linkError;
+    const fs::path target = fs::canonical(it->path(), linkError);
+    if (linkError) continue;
     for (V4l2DeviceInfo& d : devices)
-      if (target == fs::path(d.path)) d.byId.push_back(entry.path().string());
+      if (target == fs::path(d.path)) d.byId.push_back(it->path().string());
   }
   return devices;
 }

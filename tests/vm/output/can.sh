@@ -13,13 +13,18 @@ vm_modprobe can-raw
 ip link add dev vcan0 type vcan || vm_fail "ip link add vcan0"
 ip link set vcan0 mtu 72 up || vm_fail "vcan0 up (FD MTU)"
 
+count=40
 for fd in 0 1; do
-  candump -L vcan0 > "can$fd.log" &
+  frames=$(( count * (fd ? 2 : 8) ))
+  # -n: candump exits (and flushes its log) after exactly the frames we send.
+  timeout 90 candump -L -n $frames vcan0 > "can$fd.log" &
   dump=$!
-  sleep 0.5
-  "$probe" can-send vcan0 40 $fd "expected$fd.jsonl" || vm_fail "can-send fd=$fd"
-  sleep 0.5
-  kill $dump; wait $dump 2>/dev/null || true
+  for i in $(seq 1 100); do  # bounded wait until candump holds its CAN socket
+    ls -l /proc/$dump/fd 2>/dev/null | grep -q socket && break; sleep 0.05
+  done
+  sleep 0.2
+  "$probe" can-send vcan0 $count $fd "expected$fd.jsonl" || vm_fail "can-send fd=$fd"
+  wait $dump || vm_fail "candump did not receive $frames frames (fd=$fd)"
 done
 /usr/bin/python3 "$here/decode_can.py" "$dbc" can0.log expected0.jsonl 0 can1.log expected1.jsonl 1 \
   || vm_fail "DBC decode"
