@@ -70,6 +70,7 @@ int canSend(const std::string& iface, int count, bool fd, const std::string& exp
     const TrackedPose p = poseFor(static_cast<std::uint64_t>(i));
     if (sink->publish(p) != 0) fail("publish: " + sink->lastError());
     out << formatPoseJson(p) << '\n';  // the decoder compares within the DBC's steps
+    ::usleep(10000);  // a tracker's pace; unpaced, candump's socket buffer overflows under TCG
   }
   check(can->stats().posesSent == static_cast<std::uint64_t>(count), "all poses sent");
   return 0;

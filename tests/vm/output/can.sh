@@ -15,16 +15,18 @@ ip link set vcan0 mtu 72 up || vm_fail "vcan0 up (FD MTU)"
 
 count=40
 for fd in 0 1; do
-  frames=$(( count * (fd ? 2 : 8) ))
-  # -n: candump exits (and flushes its log) after exactly the frames we send.
-  timeout 90 candump -L -n $frames vcan0 > "can$fd.log" &
+  candump -L vcan0 > "can$fd.log" &
   dump=$!
-  for i in $(seq 1 100); do  # bounded wait until candump holds its CAN socket
-    ls -l /proc/$dump/fd 2>/dev/null | grep -q socket && break; sleep 0.05
+  # Bounded wait until candump's receive filter is registered on vcan0 (frames sent
+  # before that would be missed, not lost by us).
+  for i in $(seq 1 200); do
+    grep -qs vcan0 /proc/net/can/rcvlist_all && break; sleep 0.05
   done
-  sleep 0.2
+  grep -qs vcan0 /proc/net/can/rcvlist_all || vm_fail "candump never bound to vcan0"
   "$probe" can-send vcan0 $count $fd "expected$fd.jsonl" || vm_fail "can-send fd=$fd"
-  wait $dump || vm_fail "candump did not receive $frames frames (fd=$fd)"
+  sleep 1
+  kill -TERM $dump; wait $dump 2>/dev/null || true  # candump flushes its log on SIGTERM
+  vm_log "candump fd=$fd: $(wc -l < "can$fd.log") frames"
 done
 /usr/bin/python3 "$here/decode_can.py" "$dbc" can0.log expected0.jsonl 0 can1.log expected1.jsonl 1 \
   || vm_fail "DBC decode"
