@@ -1,12 +1,9 @@
 // Integer Felzenszwalb-Huttenlocher distance transform (§4.2 D_xyz); contract in the header.
 #include "chromocap/distance_field.h"
 
-#include "vision/fixed_point.h"
-
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <limits>
 
 namespace chromocap {
 namespace {
@@ -15,43 +12,65 @@ namespace {
 // small enough that sums of two stay far from overflow.
 constexpr std::int32_t kFar = 1 << 20;
 
-// One pass of the 1-D lower envelope of parabolas p -> f[q] + (p - q)^2 over n samples,
-// read with `stride` (rows or columns of a 40x40 grid), written back in place.
+// The second, horizontal pass: the 1-D lower envelope of parabolas p -> f[q] + (p - q)^2 over kTinySize
+// samples read with `stride` (a row of the grid here), written back in place.
 //
-// The textbook version keeps the real abscissas z[k] where parabola v[k] starts to win. At
-// integer p only, parabola q beats v (q > v) for p >= s(v, q) = ((f[q] + q^2) - (f[v] + v^2))
-// / (2 (q - v)), so we keep z[k] = ceil(s) as an integer, the first sample where v[k] is on
-// the envelope; q removes v[k] when ceil(s(v[k], q)) <= z[k]. The envelope is then exact at
-// every sample, in integers. Samples with f >= kFar are never the minimum of a sample that
-// has a finite one, so they are skipped, and a line with none stays kFar.
+// Textbook Felzenszwalb-Huttenlocher, kept exact in integers: parabola q (> v) is below v
+// for p > s(v, q) = ((f[q] + q^2) - (f[v] + v^2)) / (2 (q - v)). The abscissas z[k] where
+// v[k] joins the envelope are kept as fractions num / den with den > 0, so "s <= z[k]"
+// and "z <= p" become cross-multiplications: no division, no rounding, and int32 suffices
+// (|num| <= 2 * 2 * 39^2 + 2 * 39^2, den <= 78). Samples with f >= kFar (no pixel of the
+// colour in that column) are skipped: they never win where a finite sample exists, and a
+// line without one stays kFar.
 void envelope1d(std::int32_t* f, int stride) {
-  std::array<int, kTinySize> v{};
-  std::array<std::int32_t, kTinySize + 1> z{};
-  std::array<std::int32_t, kTinySize> g{};
+  std::array<std::int32_t, kTinySize> g{}, v{}, zNum{}, zDen{};
   int k = -1;
   for (int q = 0; q < kTinySize; ++q) {
     const std::int32_t fq = f[q * stride];
     g[static_cast<std::size_t>(q)] = fq;
     if (fq >= kFar) continue;
-    std::int32_t s = 0;
+    std::int32_t num = 0, den = 1;
     while (k >= 0) {
-      const int p = v[static_cast<std::size_t>(k)];
-      const std::int64_t num = (fq + q * q) - (g[static_cast<std::size_t>(p)] + p * p);
-      s = static_cast<std::int32_t>(vision::ceilDiv(num, 2 * (q - p)));
-      if (s > z[static_cast<std::size_t>(k)]) break;
+      const std::int32_t p = v[static_cast<std::size_t>(k)];
+      num = (fq + q * q) - (g[static_cast<std::size_t>(p)] + p * p);
+      den = 2 * (q - p);
+      // Pop v[k] when q overtakes it no later than v[k] joined (k = 0 joined at -infinity).
+      if (k == 0 || num * zDen[static_cast<std::size_t>(k)] > zNum[static_cast<std::size_t>(k)] * den) break;
       --k;
     }
     ++k;
     v[static_cast<std::size_t>(k)] = q;
-    z[static_cast<std::size_t>(k)] = k == 0 ? std::numeric_limits<std::int32_t>::min() : s;
+    zNum[static_cast<std::size_t>(k)] = num;
+    zDen[static_cast<std::size_t>(k)] = den;
   }
-  if (k < 0) return;  // no finite sample: the line stays kFar
-  z[static_cast<std::size_t>(k + 1)] = std::numeric_limits<std::int32_t>::max();
+  if (k < 0) return;
   int j = 0;
   for (int p = 0; p < kTinySize; ++p) {
-    while (z[static_cast<std::size_t>(j + 1)] <= p) ++j;
-    const int q = v[static_cast<std::size_t>(j)];
+    // Advance while the next parabola has joined at or before p: z[j + 1] <= p.
+    while (j < k && zNum[static_cast<std::size_t>(j + 1)] <= p * zDen[static_cast<std::size_t>(j + 1)]) ++j;
+    const std::int32_t q = v[static_cast<std::size_t>(j)];
     f[p * stride] = g[static_cast<std::size_t>(q)] + (p - q) * (p - q);
+  }
+}
+
+// The first, vertical pass: for binary input the envelope reduces to the distance to the
+// nearest pixel of the colour in the same column (two sweeps), squared; kFar when none.
+void columnDistances(const TinyImage& image, std::uint8_t colour,
+                     std::array<std::int32_t, kTinyPixels>& work) {
+  constexpr std::int32_t kNone = 2 * kTinySize;  // farther than any in-column distance
+  for (int x = 0; x < kTinySize; ++x) {
+    std::int32_t d = kNone;
+    for (int y = 0; y < kTinySize; ++y) {
+      d = image.at(x, y) == colour ? 0 : std::min(d + 1, kNone);
+      work[static_cast<std::size_t>(y * kTinySize + x)] = d;
+    }
+    d = kNone;
+    for (int y = kTinySize - 1; y >= 0; --y) {
+      std::int32_t& w = work[static_cast<std::size_t>(y * kTinySize + x)];
+      d = w == 0 ? 0 : std::min(d + 1, kNone);
+      const std::int32_t nearest = std::min(w, d);
+      w = nearest >= kTinySize ? kFar : nearest * nearest;
+    }
   }
 }
 
@@ -67,10 +86,7 @@ void computeDistanceField(const TinyImage& image, TinyDistanceField& out) {
       std::fill(field, field + kTinyPixels, static_cast<std::uint16_t>(kDistanceCapSquared));
       continue;
     }
-    for (int i = 0; i < kTinyPixels; ++i) {
-      work[static_cast<std::size_t>(i)] = image.ids[static_cast<std::size_t>(i)] == colour ? 0 : kFar;
-    }
-    for (int x = 0; x < kTinySize; ++x) envelope1d(work.data() + x, kTinySize);  // columns
+    columnDistances(image, static_cast<std::uint8_t>(colour), work);
     for (int y = 0; y < kTinySize; ++y) envelope1d(work.data() + y * kTinySize, 1);  // rows
     for (int i = 0; i < kTinyPixels; ++i) {
       field[i] = static_cast<std::uint16_t>(std::min(work[static_cast<std::size_t>(i)], kDistanceCapSquared));

@@ -47,7 +47,11 @@ Image<std::uint8_t> randomFrame(SplitMix& rng) {
     testing::fillRect(img, x + 1, cy - s / 2 - len, x + s / 4 - 1, cy - s / 2, static_cast<std::uint8_t>(5 + f));
   }
   testing::fillRect(img, cx - s / 2 - rng.below(s / 2 + 1) - 2, cy, cx - s / 2, cy + s / 6 + 2, 9);
-  for (int i = 0; i < 200; ++i) img.at(rng.below(320), rng.below(240)) = static_cast<std::uint8_t>(rng.below(kColourCount + 1));
+  for (int i = 0; i < 200; ++i) {  // separate statements: argument order is unspecified
+    const int x = rng.below(320);
+    const int y = rng.below(240);
+    img.at(x, y) = static_cast<std::uint8_t>(rng.below(kColourCount + 1));
+  }
   return img;
 }
 
@@ -73,7 +77,7 @@ TEST(VisionGolden, CropAndTinyImagesAreBitIdenticalEverywhere) {
     for (const std::uint8_t id : tiny.ids) hash.add(id, 1);
   }
   EXPECT_GT(found, 50);
-  EXPECT_EQ(hash.value(), 0x11f1f5f47a1c9359ull) << std::hex << hash.value();
+  EXPECT_EQ(hash.value(), 0xea758816e15fee8cull) << std::hex << hash.value();
 }
 
 TEST(VisionGolden, DistanceFieldsAndDistancesAreBitIdenticalEverywhere) {
