@@ -8,7 +8,13 @@ add_library(chromocap_sim STATIC
   painter.cpp)
 add_library(chromocap::sim ALIAS chromocap_sim)
 target_include_directories(chromocap_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(chromocap_sim PUBLIC chromocap::core PRIVATE chromocap::warnings)
-if(TARGET chromocap::poses)
-  target_link_libraries(chromocap_sim PUBLIC chromocap::poses)
+target_link_libraries(chromocap_sim PUBLIC chromocap::core chromocap::poses PRIVATE chromocap::warnings)
+
+# A look at the simulator: one frame per background kind as PNG, with timings.
+add_executable(chromocap-sim-preview sim_preview.cpp)
+target_link_libraries(chromocap-sim-preview PRIVATE chromocap::sim chromocap::platform chromocap::warnings)
+
+if(CHROMOCAP_BUILD_BENCH)
+  add_executable(chromocap-render-bench render_bench.cpp)
+  target_link_libraries(chromocap-render-bench PRIVATE chromocap::sim benchmark::benchmark chromocap::warnings)
 endif()

@@ -39,7 +39,11 @@ Distractors::Distractors(int width, int height, std::uint64_t seed, std::span<co
   };
   for (auto& s : stickers_) s = pick();
   const int stripes = rng.uniformInt(5, 7);
-  for (int i = 0; i < stripes; ++i) stripes_.push_back(pick());
+  for (int i = 0; i < stripes; ++i) {
+    Vec3f colour = pick();
+    for (int retry = 0; retry < 8 && !stripes_.empty() && colour == stripes_.back(); ++retry) colour = pick();
+    stripes_.push_back(colour);
+  }
 }
 
 PixelRect Distractors::boundsAt(int object, const Spot& spot) const {

@@ -73,7 +73,8 @@ FrameSimulator::FrameSimulator(const HandModel& model, const Garment& garment, S
       projected_(model.mesh().vertices.size()),
       patchIds_(config_.camera.width, config_.camera.height),
       triangles_(config_.camera.width, config_.camera.height),
-      background_(makeBackground(config_.background, config_.camera.width, config_.camera.height, config_.seed)) {
+      background_(makeBackground(config_.background, config_.camera.width, config_.camera.height, config_.seed)),
+      occluded_(config_.camera.width, config_.camera.height) {
   model_.pose(HandModel::neutralPose(), posed_);  // sizes the posed buffers once
   std::vector<Vec3f> palette;
   for (const auto& rgb : garment_.albedo) palette.push_back(srgb8ToLinear(rgb));
@@ -125,9 +126,9 @@ PixelRect FrameSimulator::visibleHandBounds() const {
   return r.empty() ? PixelRect{} : r;
 }
 
-// Adds (hand radiance - scene radiance) at the hand's pixels of the last rasterize(): with the
-// accumulator pre-filled with N copies of the scene, N calls leave the sum of N sub-frames.
-void FrameSimulator::addShadedHand(LinearImage& accumulator, const LinearImage& scene) {
+// Adds weight * (hand radiance - scene radiance) at the hand's pixels of the last rasterize():
+// starting from the scene, N calls with weight 1/N leave the mean of N sub-frames.
+void FrameSimulator::addShadedHand(LinearImage& accumulator, const LinearImage& scene, float weight) {
   const Mesh& mesh = model_.mesh();
   for (int y = 0; y < triangles_.height(); ++y) {
     for (int x = 0; x < triangles_.width(); ++x) {
@@ -150,7 +151,7 @@ void FrameSimulator::addShadedHand(LinearImage& accumulator, const LinearImage& 
       }
       const std::uint8_t patch = mesh.trianglePatch[static_cast<std::size_t>(t)];
       const Vec3f radiance = albedo_[patch <= kPatchCount ? patch : 0].cwiseProduct(irradiance(n));
-      accumulator.at(x, y) += radiance - scene.at(x, y);
+      accumulator.at(x, y) += weight * (radiance - scene.at(x, y));
     }
   }
 }
@@ -190,32 +191,30 @@ SimulatedFrame FrameSimulator::renderExposure(std::span<const HandPose> samples,
   rasterize(sharp);
   truth.patchIds = patchIds_;
   const PixelRect hand = visibleHandBounds();
-  LinearImage scene = background_;
-  if (distractors_) distractors_->paint(scene, hand);
-  for (Vec3f& px : scene.pixels) px = px.cwiseProduct(backgroundIrradiance_);
+  scene_ = background_;
+  if (distractors_) distractors_->paint(scene_, hand);
+  for (Vec3f& px : scene_.pixels) px = px.cwiseProduct(backgroundIrradiance_);
 
+  // Sub-frames: the scene plus, at each sub-frame's hand pixels, (hand - scene) / N.
   const std::span<const HandPose> poses = samples.empty() ? std::span<const HandPose>(&sharp, 1) : samples;
-  const auto n = static_cast<float>(poses.size());
-  LinearImage radiance = scene;
-  for (Vec3f& px : radiance.pixels) px *= n;
+  radiance_ = scene_;
   for (const HandPose& q : poses) {
     rasterize(q);
-    addShadedHand(radiance, scene);
+    addShadedHand(radiance_, scene_, 1.0f / static_cast<float>(poses.size()));
   }
-  for (Vec3f& px : radiance.pixels) px /= n;
 
-  Image<std::uint8_t> occluded(cam.width, cam.height, 0);
-  paintOccluders(radiance, occluded, config_.occluders, hand, config_.seed, backgroundIrradiance_);
+  occluded_.fill(0);
+  paintOccluders(radiance_, occluded_, config_.occluders, hand, config_.seed, backgroundIrradiance_);
   truth.colourIds = Image<std::uint8_t>(cam.width, cam.height);
   for (int y = 0; y < cam.height; ++y) {
     for (int x = 0; x < cam.width; ++x) {
       std::uint8_t& id = truth.patchIds.at(x, y);
-      if (occluded.at(x, y)) id = kBackground;
+      if (occluded_.at(x, y)) id = kBackground;
       truth.colourIds.at(x, y) = id <= kPatchCount ? colourOfPatch_[id] : kBackground;
     }
   }
   frame.image = RgbImage(cam.width, cam.height);
-  encode(radiance, frameIndex, frame.image);
+  encode(radiance_, frameIndex, frame.image);
   return frame;
 }
 

@@ -120,7 +120,7 @@ class FrameSimulator {
  private:
   void rasterize(const HandPose& pose);
   PixelRect visibleHandBounds() const;
-  void addShadedHand(LinearImage& accumulator, const LinearImage& scene);
+  void addShadedHand(LinearImage& accumulator, const LinearImage& scene, float weight);
   void encode(const LinearImage& radiance, int frameIndex, RgbImage& out) const;
 
   HandModel model_;
@@ -132,6 +132,9 @@ class FrameSimulator {
   Image<std::uint8_t> patchIds_;
   Image<std::int32_t> triangles_;
   LinearImage background_;
+  LinearImage scene_;      // per frame: background + distractors, lit (reused buffer)
+  LinearImage radiance_;   // per frame: the exposure's mean radiance (reused buffer)
+  Image<std::uint8_t> occluded_;
   std::optional<Distractors> distractors_;
   std::array<Vec3f, kPatchCount + 1> albedo_{};
   std::array<std::uint8_t, kPatchCount + 1> colourOfPatch_{};

@@ -13,6 +13,10 @@
 namespace {
 std::atomic<long> gAllocations{0};
 }  // namespace
+// GCC flags free() on memory from operator new; here both sides are ours and use malloc.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 void* operator new(std::size_t size) {
   ++gAllocations;
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
