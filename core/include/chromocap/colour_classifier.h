@@ -10,9 +10,11 @@
 // decision boundary crosses.
 //
 // Cost of a rebuild (setWhiteBalance / setThreshold / construction): 32768 bins x 10 colours
-// = 327,680 3x3 quadratic forms, about 0.5 ms on one x86 core (Release) and a few ms on a
-// Cortex-A53, so re-estimating W every frame (§5.3.5) is affordable; classification itself
-// is one table read per pixel. No allocation after construction.
+// = 327,680 3x3 quadratic forms: measured 1.0 ms on one core of the (shared, loaded) AMD EPYC
+// development machine, -O2; expect several ms on a Cortex-A53 (not measured on hardware).
+// Re-estimating W every frame (§5.3.5) is affordable at 30 fps; if it is not on a given
+// board, rebuild every few frames. Classification itself is one table read per pixel.
+// No allocation after construction.
 #pragma once
 
 #include "chromocap/colour_model.h"

@@ -32,8 +32,9 @@ struct TinyDistanceField {
 };
 
 // Felzenszwalb-Huttenlocher separable squared-distance transform in integer arithmetic:
-// exact, bit-identical everywhere, no allocation (about 20k integer operations per colour
-// present; an absent colour is filled with the cap).
+// exact, bit-identical everywhere, no allocation. About 10k integer operations per colour
+// present (an absent colour is filled with the cap): 0.12 ms for all ten colours on the
+// loaded development machine, -O2.
 void computeDistanceField(const TinyImage& image, TinyDistanceField& out);
 
 }  // namespace chromocap

@@ -239,3 +239,33 @@ TEST(DenoiseIds, RemovesPairsAndLinesButKeepsCorners) {
 
 }  // namespace
 }  // namespace chromocap
+
+namespace chromocap {
+namespace {
+
+TEST(ColourClassifier, ClassifyReadsPaddedRowsAndMatchesClassifyPixel) {
+  const ColourClassifier classifier(fittedModel(5.0f));
+  const int w = 37, h = 11, rgbStride = 3 * w + 5, idStride = w + 3;
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(rgbStride * h));
+  std::mt19937 rng(3);
+  for (auto& v : rgb) v = static_cast<std::uint8_t>(rng());
+  for (int i = 0; i < w * h; i += 3) {  // some glove colours among the random pixels
+    const auto& c = testing::kTestPalette[static_cast<std::size_t>(i % kColourCount)];
+    for (int ch = 0; ch < 3; ++ch) rgb[static_cast<std::size_t>((i / w) * rgbStride + 3 * (i % w) + ch)] = static_cast<std::uint8_t>(c[static_cast<std::size_t>(ch)]);
+  }
+  std::vector<std::uint8_t> ids(static_cast<std::size_t>(idStride * h), 0xEE);
+  classifier.classify(RgbImageView{rgb.data(), w, h, rgbStride}, IdImageView{ids.data(), w, h, idStride});
+  int glove = 0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const std::uint8_t* p = rgb.data() + y * rgbStride + 3 * x;
+      ASSERT_EQ(ids[static_cast<std::size_t>(y * idStride + x)], classifier.classifyPixel(p[0], p[1], p[2]));
+      glove += ids[static_cast<std::size_t>(y * idStride + x)] != kBackground;
+    }
+    for (int x = w; x < idStride; ++x) EXPECT_EQ(ids[static_cast<std::size_t>(y * idStride + x)], 0xEE);  // padding untouched
+  }
+  EXPECT_GE(glove, w * h / 3 - 1);
+}
+
+}  // namespace
+}  // namespace chromocap
