@@ -17,6 +17,7 @@ constexpr double kPoseFps = 30.0;  // frame clock of renderPose()
 
 SimulationConfig sanitised(SimulationConfig c) {
   c.motionBlurSamples = std::clamp(c.motionBlurSamples, 1, kMaxBlurSamples);
+  c.antialiasing = std::clamp(c.antialiasing, 1, kMaxBlurSamples);
   c.exposureFraction = std::clamp(c.exposureFraction, 0.0f, 1.0f);
   c.noiseSigma = std::max(c.noiseSigma, 0.0f);
   c.shotNoise = std::max(c.shotNoise, 0.0f);
@@ -25,6 +26,14 @@ SimulationConfig sanitised(SimulationConfig c) {
     l.direction = l.direction.norm() > 0.0f ? l.direction.normalized() : Vec3f(0, 0, -1);
   }
   return c;
+}
+
+// Sub-pixel offsets from the R2 low-discrepancy sequence (Roberts 2018), centred on zero.
+Vec2f jitterOffset(int j, int count) {
+  if (count <= 1) return Vec2f::Zero();
+  constexpr double kA1 = 0.7548776662466927, kA2 = 0.5698402909980532;
+  const double u = std::fmod(0.5 + kA1 * j, 1.0), v = std::fmod(0.5 + kA2 * j, 1.0);
+  return {static_cast<float>(u - 0.5), static_cast<float>(v - 0.5)};
 }
 
 }  // namespace
@@ -40,6 +49,9 @@ Status validate(const SimulationConfig& c) {
   if (!(c.camera.fx > 0.0) || !(c.camera.fy > 0.0)) return fail("camera.fx/fy", "positive", std::to_string(c.camera.fx));
   if (c.motionBlurSamples < 1 || c.motionBlurSamples > kMaxBlurSamples) {
     return fail("motionBlurSamples", "1..64", std::to_string(c.motionBlurSamples));
+  }
+  if (c.antialiasing < 1 || c.antialiasing > kMaxBlurSamples) {
+    return fail("antialiasing", "1..64", std::to_string(c.antialiasing));
   }
   if (!(c.exposureFraction >= 0.0f && c.exposureFraction <= 1.0f)) {
     return fail("exposureFraction", "in [0, 1]", std::to_string(c.exposureFraction));
@@ -102,9 +114,11 @@ SimulatedFrame FrameSimulator::renderPose(const HandPose& pose, int frameIndex) 
   return renderExposure(std::span<const HandPose>(&pose, 1), pose, frameIndex, frameIndex / kPoseFps);
 }
 
-void FrameSimulator::rasterize(const HandPose& pose) {
+void FrameSimulator::rasterize(const HandPose& pose, const Vec2f& pixelOffset) {
   model_.pose(pose, posed_);
-  const CameraIntrinsics& cam = config_.camera;
+  CameraIntrinsics cam = config_.camera;
+  cam.cx += pixelOffset.x();
+  cam.cy += pixelOffset.y();
   for (std::size_t i = 0; i < posed_.vertices.size(); ++i) {
     const Vec3f& v = posed_.vertices[i];
     projected_[i] = v.z() >= kNearPlaneMm
@@ -188,19 +202,24 @@ SimulatedFrame FrameSimulator::renderExposure(std::span<const HandPose> samples,
   }
 
   // The sharp pose decides the ground truth and where distractors and occluders go.
-  rasterize(sharp);
+  rasterize(sharp, Vec2f::Zero());
   truth.patchIds = patchIds_;
   const PixelRect hand = visibleHandBounds();
   scene_ = background_;
   if (distractors_) distractors_->paint(scene_, hand);
   for (Vec3f& px : scene_.pixels) px = px.cwiseProduct(backgroundIrradiance_);
 
-  // Sub-frames: the scene plus, at each sub-frame's hand pixels, (hand - scene) / N.
+  // Sub-frames x sub-pixel jitters: the scene plus, at each sample's hand pixels,
+  // (hand - scene) / samples. Jittering the image by sub-pixel offsets anti-aliases the edges.
   const std::span<const HandPose> poses = samples.empty() ? std::span<const HandPose>(&sharp, 1) : samples;
+  const int jitters = config_.antialiasing;
+  const float weight = 1.0f / static_cast<float>(poses.size() * static_cast<std::size_t>(jitters));
   radiance_ = scene_;
   for (const HandPose& q : poses) {
-    rasterize(q);
-    addShadedHand(radiance_, scene_, 1.0f / static_cast<float>(poses.size()));
+    for (int j = 0; j < jitters; ++j) {
+      rasterize(q, jitterOffset(j, jitters));
+      addShadedHand(radiance_, scene_, weight);
+    }
   }
 
   occluded_.fill(0);

@@ -8,7 +8,8 @@
 //                     garment's sRGB colour converted to linear;
 //   background pixel  reflectance * (ambient + sum_l colour_l * intensity_l * max(0, -L_l.z)),
 //                     i.e. the flat scene faces the camera and sees the same lights;
-//   motion blur       the mean over `motionBlurSamples` poses spread over the exposure;
+//   motion blur       the mean over `motionBlurSamples` poses spread over the exposure, each
+//                     rendered `antialiasing` times with sub-pixel jitter;
 //   occluders         painted last, opaque, in front of everything;
 // then sRGB-encoded to 8 bits with Gaussian noise of variance noiseSigma^2 + shotNoise * value
 // (value in 8-bit units), rounded and clipped.
@@ -53,6 +54,7 @@ struct SimulationConfig {
   float shotNoise = 0.02f;      // signal-dependent noise: variance added per 8-bit unit of value
   int motionBlurSamples = 1;    // sub-frame poses averaged over the exposure
   float exposureFraction = 0.5f;  // of the frame period
+  int antialiasing = 1;         // sub-pixel jittered renders per sub-frame (4: smooth glove edges)
   Background background = Background::Desk;
   bool distractors = false;     // a Rubik's-cube-like block and a striped mousepad, glove colours
   int occluders = 0;            // objects in front of the hand (alternately a pen and a mug)
@@ -118,7 +120,7 @@ class FrameSimulator {
   Vec3f irradiance(const Vec3f& normal) const;
 
  private:
-  void rasterize(const HandPose& pose);
+  void rasterize(const HandPose& pose, const Vec2f& pixelOffset);
   PixelRect visibleHandBounds() const;
   void addShadedHand(LinearImage& accumulator, const LinearImage& scene, float weight);
   void encode(const LinearImage& radiance, int frameIndex, RgbImage& out) const;

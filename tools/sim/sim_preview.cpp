@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
     config.distractors = k >= 1;
     config.occluders = k == 3 ? 1 : 0;
     config.motionBlurSamples = 4;
+    config.antialiasing = 2;
     sim::FrameSimulator simulator(model, defaultGlove(), config);
     const auto start = std::chrono::steady_clock::now();
     const sim::SimulatedFrame f = simulator.render(*seq, frame);

@@ -244,6 +244,34 @@ TEST(FrameSimulator, MotionBlurChangesPixelsOnlyNearTheMovingHand) {
   EXPECT_EQ(changedFar, 0);
 }
 
+TEST(FrameSimulator, AntialiasingBlendsOnlyTheHandsEdges) {
+  SimulationConfig c = quietConfig();
+  c.background = SimulationConfig::Background::Plain;
+  FrameSimulator sharp(model(), defaultGlove(), c);
+  c.antialiasing = 4;
+  FrameSimulator smooth(model(), defaultGlove(), c);
+  const SimulatedFrame a = sharp.renderPose(HandModel::neutralPose(), 0);
+  const SimulatedFrame b = smooth.renderPose(HandModel::neutralPose(), 0);
+  EXPECT_TRUE(sameIds(a.truth.patchIds, b.truth.patchIds));
+  // Inside the hand the jitter may move shading by a unit; outside, only the edge may change.
+  int changed = 0, changedFarOutside = 0;
+  const auto id = [&](int x, int y) {
+    return a.truth.patchIds.at(std::clamp(x, 0, c.camera.width - 1), std::clamp(y, 0, c.camera.height - 1));
+  };
+  for (int y = 0; y < c.camera.height; ++y) {
+    for (int x = 0; x < c.camera.width; ++x) {
+      if (std::memcmp(pixelOf(a.image, x, y), pixelOf(b.image, x, y), 3) == 0) continue;
+      ++changed;
+      bool anyHand = false;  // in the 3x3 neighbourhood
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) anyHand |= id(x + dx, y + dy) != kBackground;
+      changedFarOutside += !anyHand;
+    }
+  }
+  EXPECT_GT(changed, 300);
+  EXPECT_EQ(changedFarOutside, 0);
+}
+
 // Saturated, bright pixels that are not the glove: what a colour classifier could mistake.
 int saturatedNonHandPixels(const SimulatedFrame& f, int* insideHandBox) {
   int minX = 1 << 30, minY = 1 << 30, maxX = -1, maxY = -1;
