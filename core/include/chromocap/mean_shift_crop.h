@@ -2,6 +2,7 @@
 #pragma once
 
 #include "chromocap/image.h"
+#include "chromocap/status.h"
 #include "chromocap/types.h"
 
 namespace chromocap {
@@ -29,6 +30,10 @@ struct MeanShiftParams {
   float enclosureScale = 1.6f;
 };
 
+// Checks settings before use (a config file is outside data): bandwidthScale in (0, 100],
+// enclosureScale in [1, 100], maxIterations >= 1, minPixels >= 1. The message names the field.
+Status validateMeanShiftParams(const MeanShiftParams& params);
+
 // §4.1.2: a uniform (square) kernel starts at the image centre with a window spanning the
 // image; each iteration recentres on the mean of the glove pixels (id != kBackground) inside
 // the window and sets the half-size to bandwidthScale standard deviations. It stops when the
@@ -42,7 +47,7 @@ struct MeanShiftParams {
 // side. The same code normalises database renders and camera frames, so both get the same
 // crop of the same hand.
 //
-// Returns false, leaving `out` untouched, when the converged window holds fewer than
+// `params` must pass validateMeanShiftParams (asserted). Returns false, leaving `out` untouched, when the converged window holds fewer than
 // minPixels glove pixels (or holds only isolated pixels). Deterministic: window statistics
 // are integer sums; the few floating-point steps are IEEE-exact operations (add, multiply,
 // divide, sqrt) with no contraction, so the result is bit-identical on x86 and ARM.

@@ -25,7 +25,9 @@ namespace chromocap {
 //
 // Cell bounds are integers computed from the crop converted once to Q16 fixed point, so the
 // result is bit-identical on every architecture. No allocation.
-// Ids above kColourCount are a caller bug (asserted; counted as background in release).
+// Ids above kColourCount are a caller bug (asserted; counted as background in release). A crop
+// with a non-positive, non-finite or absurd (beyond 2^20 px) size or centre, or an empty
+// image, gives an all-background tiny image.
 void normaliseToTiny(ConstIdImageView colourIds, const Crop& crop, TinyImage& out);
 
 // Maps between image pixels and tiny-image pixels (same centre convention: tiny pixel (i, j)

@@ -4,6 +4,8 @@
 #include "vision/fixed_point.h"
 
 #include <algorithm>
+#include <cassert>
+#include <string>
 #include <cstdint>
 
 namespace chromocap {
@@ -99,10 +101,27 @@ Window connectedBounds(ConstIdImageView ids, const Window& w) {
 
 }  // namespace
 
+Status validateMeanShiftParams(const MeanShiftParams& p) {
+  if (!(p.bandwidthScale > 0.0f && p.bandwidthScale <= 100.0f)) {
+    return Status::error("mean-shift bandwidthScale must be in (0, 100], got " + std::to_string(p.bandwidthScale));
+  }
+  if (!(p.enclosureScale >= 1.0f && p.enclosureScale <= 100.0f)) {
+    return Status::error("mean-shift enclosureScale must be in [1, 100], got " + std::to_string(p.enclosureScale));
+  }
+  if (p.maxIterations < 1) {
+    return Status::error("mean-shift maxIterations must be >= 1, got " + std::to_string(p.maxIterations));
+  }
+  if (p.minPixels < 1) {
+    return Status::error("mean-shift minPixels must be >= 1, got " + std::to_string(p.minPixels));
+  }
+  return Status::ok();
+}
+
 bool meanShiftCrop(ConstIdImageView ids, const MeanShiftParams& params, Crop& out) {
+  assert(validateMeanShiftParams(params).isOk());
   if (ids.empty()) return false;
   const std::int64_t scaleQ8 = toFixed(params.bandwidthScale, kQ);
-  const std::int64_t minPixels = std::max(params.minPixels, 1);
+  const std::int64_t minPixels = std::max(params.minPixels, 1);  // also in release builds
   Window window{0, 0, ids.width - 1, ids.height - 1};  // spans the image
   Moments m = accumulate(ids, window);
   if (m.n < minPixels) return false;

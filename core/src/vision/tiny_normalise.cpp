@@ -77,6 +77,15 @@ std::uint8_t cellValue(ConstIdImageView ids, int x0, int x1, int y0, int y1) {
 }  // namespace
 
 void normaliseToTiny(ConstIdImageView colourIds, const Crop& crop, TinyImage& out) {
+  // A crop that is not a finite square within reach of Q16 arithmetic is a caller's fault
+  // from outside data (a corrupt record, a diverged tracker): answer "no glove", not UB.
+  constexpr float kLimit = 1 << 20;
+  const auto finite = [kLimit](float v) { return v > -kLimit && v < kLimit; };
+  if (!(crop.halfSize > 0.0f) || !finite(crop.halfSize) || !finite(crop.centreX) ||
+      !finite(crop.centreY) || colourIds.empty()) {
+    out.ids.fill(kBackground);
+    return;
+  }
   const CellBounds bx = cellBounds(crop.centreX, crop.halfSize);
   const CellBounds by = cellBounds(crop.centreY, crop.halfSize);
   for (int ty = 0; ty < kTinySize; ++ty) {

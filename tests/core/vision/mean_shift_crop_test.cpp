@@ -114,5 +114,21 @@ TEST(MeanShiftCrop, ReadsAViewWithPaddedRows) {
   EXPECT_LT(crop.centreX + crop.halfSize, 640.0f);
 }
 
+TEST(MeanShiftParams, ValidationNamesTheBadField) {
+  EXPECT_TRUE(validateMeanShiftParams(MeanShiftParams{}).isOk());
+  MeanShiftParams p;
+  p.bandwidthScale = 0.0f;
+  EXPECT_NE(validateMeanShiftParams(p).message().find("bandwidthScale"), std::string::npos);
+  p = {};
+  p.enclosureScale = 0.5f;
+  EXPECT_NE(validateMeanShiftParams(p).message().find("enclosureScale"), std::string::npos);
+  p = {};
+  p.maxIterations = 0;
+  EXPECT_NE(validateMeanShiftParams(p).message().find("maxIterations"), std::string::npos);
+  p = {};
+  p.minPixels = -3;
+  EXPECT_NE(validateMeanShiftParams(p).message().find("minPixels"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace chromocap

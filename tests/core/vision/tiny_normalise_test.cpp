@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace chromocap {
 namespace {
 
@@ -95,6 +97,21 @@ TEST(NormaliseToTiny, UpsamplesACropSmallerThanTheTinyImage) {
       ASSERT_EQ(tiny.at(x, y), img.at(5 + x / 4, 5 + y / 4)) << x << "," << y;
     }
   }
+}
+
+TEST(NormaliseToTiny, AnInvalidCropGivesAnEmptyTinyImage) {
+  Image<std::uint8_t> img(50, 50, 3);
+  TinyImage tiny;
+  for (const Crop& crop : {Crop{25.0f, 25.0f, 0.0f}, Crop{25.0f, 25.0f, -4.0f},
+                           Crop{25.0f, 25.0f, std::numeric_limits<float>::quiet_NaN()},
+                           Crop{std::numeric_limits<float>::infinity(), 25.0f, 10.0f},
+                           Crop{25.0f, 25.0f, 1e30f}}) {
+    tiny.ids.fill(7);
+    normaliseToTiny(std::as_const(img).view(), crop, tiny);
+    EXPECT_EQ(tiny, TinyImage{}) << crop.centreX << "," << crop.centreY << "," << crop.halfSize;
+  }
+  normaliseToTiny(std::as_const(img).view(), Crop{25.0f, 25.0f, 10.0f}, tiny);
+  EXPECT_EQ(tiny.at(20, 20), 3);
 }
 
 TEST(TinyCoordinates, MapCropCornersAndInvertEachOther) {
