@@ -276,6 +276,52 @@ TEST(Rasterizer, ScaledIntrinsicsRenderTheSameShapeAtLowerResolution) {
   EXPECT_NEAR(cs[4].y(), (cf[4].y() + 0.5f) / 4.0f - 0.5f, 1e-3f);
 }
 
+TEST(Rasterizer, ProjectsVerticesWithTheCamerasDistortion) {
+  CameraIntrinsics cam;  // 640x480, f = 600
+  cam.distortion = {-0.25, 0.1, 0.002, -0.001, 0.0};
+  Scene s;
+  const std::array<Vec3f, 4> corners{Vec3f(80, 40, 400), Vec3f(80, 110, 400), Vec3f(150, 110, 400), Vec3f(150, 40, 400)};
+  std::array<std::uint32_t, 4> v{};
+  for (int i = 0; i < 4; ++i) v[static_cast<std::size_t>(i)] = s.add(corners[static_cast<std::size_t>(i)]);
+  s.triangle(v[0], v[1], v[2], 1);
+  s.triangle(v[0], v[2], v[3], 1);
+  Rasterizer r(640, 480);
+  Maps m(cam);
+  ASSERT_EQ(r.render(s.mesh, s.posed, cam, m.targets()), RenderStatus::kOk);
+  double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+  for (const Vec3f& c : corners) {
+    const Vec2d p = cam.project(c.cast<double>());
+    x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
+  }
+  const Box b = coverage(m.ids, 1);
+  EXPECT_NEAR(b.x0, x0, 1.0);
+  EXPECT_NEAR(b.y0, y0, 1.0);
+  EXPECT_NEAR(b.x1, x1, 1.0);
+  EXPECT_NEAR(b.y1, y1, 1.0);
+  // The undistorted projection would be visibly elsewhere: the test sees the distortion.
+  EXPECT_GT(std::abs(600.0 * 150.0 / 400.0 + cam.cx - x1), 3.0);
+}
+
+// With strong barrel distortion the polynomial folds back: points far outside the view would
+// project into the image on the opposite side. Such triangles must not be drawn.
+TEST(Rasterizer, DropsTrianglesWhereTheDistortionFoldsBack) {
+  CameraIntrinsics cam;
+  cam.fx = cam.fy = 300.0;
+  cam.distortion = {-0.4, 0.0, 0.0, 0.0, 0.0};
+  Scene s;
+  const auto a = s.add(Vec3f(1.8f, 0.0f, 1.0f) * 300.0f), b = s.add(Vec3f(2.0f, 0.1f, 1.0f) * 300.0f);
+  const auto c = s.add(Vec3f(2.0f, -0.1f, 1.0f) * 300.0f);
+  s.triangle(a, b, c, 1);
+  const Vec2d folded = cam.project(Vec3d(540, 0, 300));
+  ASSERT_GT(folded.x(), 0.0);  // the naive projection lands inside the image
+  ASSERT_LT(folded.x(), 640.0);
+  Rasterizer r(640, 480);
+  Maps m(cam);
+  ASSERT_EQ(r.render(s.mesh, s.posed, cam, m.targets()), RenderStatus::kOk);
+  EXPECT_EQ(coverage(m.ids, 1).count, 0);
+  EXPECT_EQ(r.stats().trianglesDrawn, 0);
+}
+
 TEST(Rasterizer, RejectsBadTargetsAndOversizedInput) {
   const CameraIntrinsics cam = unitCamera();
   Scene s;
