@@ -44,7 +44,7 @@ std::vector<HammingKernel> availableHammingKernels();
 // number written. `out` must have room for that many. Returns 0 when words is 0 or above
 // kHammingMaxWords, or when n does not fit the 32-bit index.
 //
-// No heap allocation: the selection state (about 28 KB) lives on the caller's stack. Safe to call
+// No heap allocation: the selection state (about 30 KB) lives on the caller's stack. Safe to call
 // from several threads at once.
 std::size_t hammingTopK(const std::uint64_t* codes, std::size_t n, std::size_t words,
                         const std::uint64_t* query, std::size_t k, HammingCandidate* out);
