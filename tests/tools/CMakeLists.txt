@@ -1,3 +1,4 @@
 # tests/tools
 add_subdirectory(sim)
 add_subdirectory(poses)
+add_subdirectory(tracking)

@@ -63,7 +63,7 @@ Result<DatabaseWriter> buildDatabase(const HandModel& model, const Garment& garm
   const std::vector<HandPose> collection = naturalPoseCollection(
       model, std::max(articulations * options.candidatesPerArticulation, articulations), options.seed);
   const std::vector<std::size_t> chosen =
-      lowDispersionSample(model, collection, articulations, threads, progress);
+      lowDispersionSample(model, collection, articulations, libraryPoseCount(), threads, progress);
 
   // Entry e renders articulation e / perArticulation at orientation e of the sequence.
   std::vector<std::optional<DatabaseEntry>> entries(options.entries);

@@ -79,6 +79,8 @@ std::vector<HandPose> naturalPoseCollection(const HandModel& model, std::size_t 
   return out;
 }
 
+std::size_t libraryPoseCount() { return poses::poseLibrary().size(); }
+
 float rmsVertexDistance(const HandModel& model, const HandPose& a, const HandPose& b) {
   PosedMesh scratch;
   const auto sa = vertexSignature(model, a, scratch);
@@ -88,7 +90,7 @@ float rmsVertexDistance(const HandModel& model, const HandPose& a, const HandPos
 
 std::vector<std::size_t> lowDispersionSample(const HandModel& model,
                                              const std::vector<HandPose>& candidates,
-                                             std::size_t count, int threads,
+                                             std::size_t count, std::size_t seeded, int threads,
                                              const Progress& progress) {
   count = std::min(count, candidates.size());
   std::vector<std::vector<float>> signatures(candidates.size());
@@ -104,6 +106,7 @@ std::vector<std::size_t> lowDispersionSample(const HandModel& model,
   const std::size_t n = candidates.size();
   const std::size_t workers = static_cast<std::size_t>(std::max(1, threads));
   while (chosen.size() < count) {
+    if (chosen.size() < std::min(seeded, n)) next = chosen.size();
     chosen.push_back(next);
     const std::vector<float>& s = signatures[next];
     // Update every candidate's distance to the chosen set, in parallel slices; then pick the

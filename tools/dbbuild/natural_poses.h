@@ -22,12 +22,17 @@ std::vector<HandPose> naturalPoseCollection(const HandModel& model, std::size_t 
                                             std::uint64_t seed);
 
 // Greedy farthest-point sampling (§4.1.1): each new sample is the candidate farthest, in RMS
-// vertex distance, from all samples chosen so far. Starts from candidate 0. Returns indices in
-// selection order, so every prefix is itself a low-dispersion sample. `threads` > 0.
+// vertex distance, from all samples chosen so far. The first `seeded` candidates are taken as
+// they are (the authored library poses: farthest-point sampling alone favours the extremes of
+// the collection, and a small database would then miss the gestures people actually make).
+// Returns indices in selection order, so every prefix is itself a low-dispersion sample.
 std::vector<std::size_t> lowDispersionSample(const HandModel& model,
                                              const std::vector<HandPose>& candidates,
-                                             std::size_t count, int threads,
+                                             std::size_t count, std::size_t seeded, int threads,
                                              const Progress& progress = {});
+
+// How many of naturalPoseCollection()'s first poses are the library's own.
+std::size_t libraryPoseCount();
 
 // RMS distance (mm) between the vertices of two articulations (global DOFs ignored), over the
 // same vertex subset lowDispersionSample() uses.

@@ -1,0 +1,11 @@
+# End-to-end: database builder + simulator + tracker. The database is built once per test run
+# by the chromocap CLI (a CTest fixture), exactly as a user builds one.
+set(TEST_DB ${CMAKE_CURRENT_BINARY_DIR}/e2e-test.chromodb)
+add_test(NAME build_test_database
+  COMMAND chromocap db build -q -n 4000 --seed 3 -o ${TEST_DB})
+set_tests_properties(build_test_database PROPERTIES FIXTURES_SETUP test_database LABELS tools TIMEOUT 900)
+
+chromocap_add_test(NAME tracker_end_to_end_test SOURCES tracker_end_to_end_test.cpp
+  LIBS chromocap::session chromocap::dbbuild LABELS tools)
+set_tests_properties(tracker_end_to_end_test PROPERTIES FIXTURES_REQUIRED test_database
+  ENVIRONMENT "CHROMOCAP_TEST_DB=${TEST_DB};CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

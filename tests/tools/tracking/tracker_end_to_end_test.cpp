@@ -1,0 +1,132 @@
+// The whole v0 pipeline against ground truth: simulated frames -> tracker -> pose, with the
+// database that the CLI built for this run.
+#include "assets.h"
+#include "entry_renderer.h"
+#include "sequence_run.h"
+#include "sequence.h"
+#include "session.h"
+
+#include "chromocap/tiny_distance.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <memory>
+
+namespace chromocap {
+namespace {
+
+std::string testDatabase() {
+  const char* path = std::getenv("CHROMOCAP_TEST_DB");
+  return path ? path : "";
+}
+
+class TrackerEndToEnd : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    eval::SessionOptions options;
+    options.database = testDatabase();
+    auto opened = eval::openSession(options);
+    ASSERT_TRUE(opened) << opened.message();
+    session_ = std::move(opened.value()).release();
+  }
+  static void TearDownTestSuite() { delete session_; }
+  static eval::Session* session_;
+};
+eval::Session* TrackerEndToEnd::session_ = nullptr;
+
+// A frame rendered from a database entry's own pose must look it up again: the query path and
+// the database path normalise the same way.
+TEST_F(TrackerEndToEnd, FindsADatabaseEntryFromItsOwnRendering) {
+  eval::Session& s = *session_;
+  const DatabaseView& db = s.database.view();
+  sim::SimulationConfig config;
+  config.background = sim::BackgroundKind::Plain;
+  config.noiseSigma = 1.0f;
+  sim::FrameSimulator simulator(s.model, s.garment, config);
+  PosedMesh scratch;
+  int selfFound = 0;
+  for (std::size_t i = 0; i < db.size(); i += db.size() / 20) {
+    const HandPose q = dbbuild::placeAtReference(s.model, db.pose(i), db.metadata().referenceDepthMm, scratch);
+    const sim::SimulatedFrame frame = simulator.renderPose(q, 0);
+    Frame f;
+    f.image = frame.image.view();
+    const TrackedPose pose = s.tracker->track(f);
+    ASSERT_TRUE(pose.found) << "entry " << i;
+    const auto& d = s.tracker->diagnostics();
+    selfFound += d.neighbours[0].index == i;
+  }
+  // Two of twenty may lose to a near-identical entry (a finger hidden either way).
+  EXPECT_GE(selfFound, 18);
+}
+
+struct SequenceBound {
+  const char* name;
+  double maxErrorFraction;  // of the mean-pose baseline
+};
+
+// Tracking must find the glove in every frame, stay on the hand in the image, and on the
+// "rigid" sequence (whole-hand rotation) beat answering the sequence's mean pose by a clear
+// margin, which a tracker that ignores the image cannot. v0 (no IK, a 4,000-entry database)
+// does not yet beat the mean pose on the articulated sequences — docs/RESULTS.md has the
+// numbers — so for those the test holds the error to the level measured, as a regression guard.
+TEST_F(TrackerEndToEnd, TracksSimulatedSequences) {
+  eval::Session& s = *session_;
+  eval::SequenceRunner runner(s.model, s.garment, s.tracker->camera());
+  for (const SequenceBound bound : {SequenceBound{"rigid", 0.7}, SequenceBound{"alphabet", 1.25},
+                                    SequenceBound{"medley", 2.0}}) {
+    auto seq = poses::Sequence::make(bound.name, 40, 5);
+    ASSERT_TRUE(seq) << seq.message();
+    eval::SimulatedFrameSource source(s.model, s.garment, sim::SimulationConfig{}, std::move(seq.value()));
+    eval::RunOptions options;
+    options.stripTiles = 0;
+    const eval::SequenceMetrics m = runner.run(*s.tracker, source, options).metrics;
+    std::printf("%s: %.1f mm (mean pose %.1f mm), %.1f px, jitter %.2f mm\n", bound.name,
+                m.jointErrorMm, m.meanPoseErrorMm, m.keypointErrorPx, m.jitterMm);
+    EXPECT_EQ(m.found, m.frames) << bound.name;
+    EXPECT_LT(m.jointErrorMm, bound.maxErrorFraction * m.meanPoseErrorMm) << bound.name;
+    EXPECT_LT(m.keypointErrorPx, 15.0) << bound.name;  // the hand is ~160 px tall
+  }
+}
+
+TEST_F(TrackerEndToEnd, ReportsNoGloveWithANeutralPoseWhenTheHandIsAbsent) {
+  eval::Session& s = *session_;
+  sim::SimulationConfig config;
+  config.background = sim::BackgroundKind::Clutter;
+  sim::FrameSimulator simulator(s.model, s.garment, config);
+  HandPose behind = HandModel::neutralPose();
+  behind[dof::kTz] = -500.0f;  // behind the camera: nothing of the glove is rendered
+  const sim::SimulatedFrame frame = simulator.renderPose(behind, 3);
+  Frame f;
+  f.image = frame.image.view();
+  f.sequence = 42;
+  const TrackedPose pose = s.tracker->track(f);
+  EXPECT_FALSE(pose.found);
+  EXPECT_EQ(pose.frame, 42u);
+  EXPECT_EQ(pose.confidence, 0.0f);
+  EXPECT_TRUE(pose.pose.isZero());
+}
+
+TEST_F(TrackerEndToEnd, RefusesADatabaseBuiltForAnotherGarment) {
+  Garment other = defaultGlove();
+  std::swap(other.patchColour[0], other.patchColour[1]);
+  const std::string path = ::testing::TempDir() + "/swapped.garment";
+  ASSERT_TRUE(eval::writeTextFile(path, formatGarment(other)));
+  eval::SessionOptions options;
+  options.database = testDatabase();
+  options.garment = path;
+  auto opened = eval::openSession(options);
+  ASSERT_FALSE(opened);
+  EXPECT_NE(opened.message().find(path), std::string::npos) << opened.message();
+  EXPECT_NE(opened.message().find(testDatabase()), std::string::npos) << opened.message();
+}
+
+TEST_F(TrackerEndToEnd, RefusesAFrameOfTheWrongSize) {
+  RgbImage small(320, 240);
+  Frame f;
+  f.image = small.view();
+  EXPECT_FALSE(session_->tracker->track(f).found);
+}
+
+}  // namespace
+}  // namespace chromocap
