@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   chromocap::cli::addSimulateCommand(app, exitCode);
   chromocap::cli::addTrackCommand(app, exitCode);
   chromocap::cli::addEvaluateCommand(app, exitCode);
+  chromocap::cli::addFigureCommand(app, exitCode);
   CLI11_PARSE(app, argc, argv);
   return exitCode;
 }

@@ -3,6 +3,7 @@
 add_library(chromocap_session STATIC
   assets.cpp
   colour_calibration.cpp
+  coverage.cpp
   metrics.cpp
   overlay.cpp
   session.cpp
@@ -12,5 +13,5 @@ add_library(chromocap::session ALIAS chromocap_session)
 target_include_directories(chromocap_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(chromocap_session PRIVATE
   CHROMOCAP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/deploy")
-target_link_libraries(chromocap_session PUBLIC chromocap::core chromocap::sim chromocap::poses
+target_link_libraries(chromocap_session PUBLIC chromocap::core chromocap::sim chromocap::poses chromocap::dbbuild
   chromocap::platform PRIVATE chromocap::warnings)

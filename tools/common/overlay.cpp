@@ -14,6 +14,8 @@ void putPixel(RgbImage& image, int x, int y, Rgb c) {
   std::memcpy(image.pixel(x, y), c.data(), 3);
 }
 
+}  // namespace
+
 void drawDisc(RgbImage& image, Vec2f centre, float radius, Rgb c) {
   const int r = static_cast<int>(std::ceil(radius));
   for (int dy = -r; dy <= r; ++dy)
@@ -23,12 +25,15 @@ void drawDisc(RgbImage& image, Vec2f centre, float radius, Rgb c) {
                  static_cast<int>(std::lround(centre.y())) + dy, c);
 }
 
-void drawLine(RgbImage& image, Vec2f a, Vec2f b, Rgb c) {
+void drawLine(RgbImage& image, Vec2f a, Vec2f b, Rgb c, float width) {
   const float length = (b - a).norm();
   const int steps = std::max(1, static_cast<int>(std::ceil(length * 2.0f)));
   if (steps > 10000) return;  // a wild estimate far off screen
-  for (int i = 0; i <= steps; ++i) drawDisc(image, a + (b - a) * (static_cast<float>(i) / steps), 1.0f, c);
+  for (int i = 0; i <= steps; ++i)
+    drawDisc(image, a + (b - a) * (static_cast<float>(i) / steps), 0.5f * width, c);
 }
+
+namespace {
 
 // 5x7 glyphs, one byte per row, bit 4 = leftmost column.
 struct Glyph { char c; std::uint8_t rows[7]; };

@@ -16,6 +16,10 @@ namespace chromocap::eval {
 
 using Rgb = std::array<std::uint8_t, 3>;
 
+// A line of the given width (pixels) and a filled disc; both clip at the image border.
+void drawLine(RgbImage& image, Vec2f a, Vec2f b, Rgb colour, float width = 2.0f);
+void drawDisc(RgbImage& image, Vec2f centre, float radius, Rgb colour);
+
 // The 21-joint skeleton as lines between joints and dots at them.
 void drawSkeleton(RgbImage& image, const Joints2& joints, Rgb colour);
 

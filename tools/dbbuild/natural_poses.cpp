@@ -18,10 +18,13 @@ namespace {
 // within 1% of the full-mesh distance and 20x cheaper.
 constexpr std::size_t kVertexSamples = 240;
 
-std::vector<float> vertexSignature(const HandModel& model, const HandPose& articulation,
-                                   PosedMesh& scratch) {
-  HandPose q = articulation;
-  q.head<6>().setZero();
+}  // namespace
+
+std::vector<float> vertexSignature(const HandModel& model, const HandPose& pose,
+                                   bool withRotation, PosedMesh& scratch) {
+  HandPose q = pose;
+  q.head<3>().setZero();
+  if (!withRotation) q.segment<3>(3).setZero();
   model.pose(q, scratch);
   const std::size_t step = std::max<std::size_t>(1, scratch.vertices.size() / kVertexSamples);
   std::vector<float> out;
@@ -30,6 +33,8 @@ std::vector<float> vertexSignature(const HandModel& model, const HandPose& artic
     for (int c = 0; c < 3; ++c) out.push_back(scratch.vertices[i][c]);
   return out;
 }
+
+namespace {
 
 float squaredDistance(const std::vector<float>& a, const std::vector<float>& b) {
   float sum = 0.0f;
@@ -83,8 +88,8 @@ std::size_t libraryPoseCount() { return poses::poseLibrary().size(); }
 
 float rmsVertexDistance(const HandModel& model, const HandPose& a, const HandPose& b) {
   PosedMesh scratch;
-  const auto sa = vertexSignature(model, a, scratch);
-  const auto sb = vertexSignature(model, b, scratch);
+  const auto sa = vertexSignature(model, a, false, scratch);
+  const auto sb = vertexSignature(model, b, false, scratch);
   return std::sqrt(squaredDistance(sa, sb) / static_cast<float>(sa.size() / 3));
 }
 
@@ -97,7 +102,7 @@ std::vector<std::size_t> lowDispersionSample(const HandModel& model,
   {
     PosedMesh scratch;
     for (std::size_t i = 0; i < candidates.size(); ++i)
-      signatures[i] = vertexSignature(model, candidates[i], scratch);
+      signatures[i] = vertexSignature(model, candidates[i], false, scratch);
   }
   std::vector<float> nearest(candidates.size(), std::numeric_limits<float>::infinity());
   std::vector<std::size_t> chosen;

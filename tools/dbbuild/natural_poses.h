@@ -34,6 +34,12 @@ std::vector<std::size_t> lowDispersionSample(const HandModel& model,
 // How many of naturalPoseCollection()'s first poses are the library's own.
 std::size_t libraryPoseCount();
 
+// The vertices (every k-th, about 240) of the posed hand with the wrist at the origin, as
+// x,y,z floats: with or without the global rotation. The RMS distance between two poses is
+// sqrt(|a - b|^2 / (size / 3)).
+std::vector<float> vertexSignature(const HandModel& model, const HandPose& pose,
+                                   bool withRotation, PosedMesh& scratch);
+
 // RMS distance (mm) between the vertices of two articulations (global DOFs ignored), over the
 // same vertex subset lowDispersionSample() uses.
 float rmsVertexDistance(const HandModel& model, const HandPose& a, const HandPose& b);
