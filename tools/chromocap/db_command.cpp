@@ -99,6 +99,8 @@ void addDatabaseCommands(CLI::App& app, int& exitCode) {
   build->add_option("--max-tilt", args->options.orientations.maxTiltDeg, "Largest out-of-plane tilt, degrees")->capture_default_str();
   build->add_option("--max-roll", args->options.orientations.maxRollDeg, "Largest in-plane roll, degrees")->capture_default_str();
   build->add_option("--threads", args->options.threads, "Worker threads (0: all cores)")->capture_default_str();
+  build->add_option("--code-bits", args->options.codeBits,
+                    "Learned §4.2 code length in bits (0: no codes, brute-force lookup only)")->capture_default_str();
   build->add_option("--description", args->options.description, "Free text stored in the file");
   build->add_flag("-q,--quiet", args->quiet, "No progress output");
   build->callback([args, &exitCode] { exitCode = runBuild(*args); });

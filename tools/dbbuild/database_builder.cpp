@@ -1,8 +1,10 @@
 #include "database_builder.h"
 
+#include "code_trainer.h"
 #include "entry_renderer.h"
 
 #include "chromocap/pose_math.h"
+#include "chromocap/code_features.h"
 #include "chromocap/config.h"
 
 #include <algorithm>
@@ -26,6 +28,9 @@ Status BuildOptions::validate() const {
   if (camera.width < 64 || camera.height < 64)
     return Status::error("camera: render size must be at least 64x64");
   if (threads < 0) return Status::error("threads: must not be negative");
+  if (codeBits < 0 || codeBits > static_cast<int>(kMaxCodeBits))
+    return Status::error("code_bits: " + std::to_string(codeBits) + " is outside 0.." +
+                         std::to_string(kMaxCodeBits));
   return orientations.validate();
 }
 
@@ -48,6 +53,23 @@ DatabaseMetadata makeMetadata(const HandModel& model, const Garment& garment,
   m.builderSeed = options.seed;
   m.description = options.description;
   return m;
+}
+
+// §4.2: learns the codes on the finished entries (read back through a view of the serialised
+// file, so training sees exactly what the tracker will) and stores stumps and rows.
+Status addCodes(DatabaseWriter& writer, const BuildOptions& options, int threads,
+                const Progress& progress) {
+  Result<std::vector<std::byte>> bytes = writer.serialise();
+  if (!bytes) return bytes.status();
+  Result<DatabaseView> view = DatabaseView::open(*bytes, "database being built", Verify::HeaderOnly);
+  if (!view) return view.status();
+  CodeTrainingOptions training;
+  training.bits = options.codeBits;
+  training.seed = options.seed;
+  training.threads = threads;
+  Result<TrainedCodes> codes = trainCodes(*view, training, progress);
+  if (!codes) return codes.status();
+  return writer.setCodes(codes->stumps, codes->stride, codes->rows);
 }
 
 }  // namespace
@@ -100,6 +122,8 @@ Result<DatabaseWriter> buildDatabase(const HandModel& model, const Garment& garm
   for (std::size_t e = 0; e < entries.size(); ++e)
     if (Status s = writer.add(*entries[e]); !s)
       return Status::error("entry " + std::to_string(e) + ": " + s.message());
+  if (options.codeBits > 0)
+    if (Status s = addCodes(writer, options, threads, progress); !s) return s;
   return writer;
 }
 

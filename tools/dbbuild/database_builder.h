@@ -28,6 +28,9 @@ struct BuildOptions {
   std::uint64_t seed = 1;
   int threads = 0;                             // 0: all hardware threads
   std::string description;
+  // §4.2 learned code length (code_trainer.h), trained after the entries are rendered;
+  // 0 = no codes (the tracker then needs the brute-force lookup).
+  int codeBits = 192;
 
   Status validate() const;
 };

@@ -9,6 +9,7 @@
 #include "chromocap/camera.h"
 #include "chromocap/colour_classifier.h"
 #include "chromocap/database.h"
+#include "chromocap/hamming_lookup.h"
 #include "chromocap/hand_model.h"
 #include "chromocap/image.h"
 #include "chromocap/io.h"
@@ -24,7 +25,13 @@
 
 namespace chromocap {
 
+// Which nearest-neighbour search the tracker runs. Auto: the §4.2 Hamming lookup when the
+// database has codes, else brute force. Hamming on a database without codes fails create().
+enum class LookupMethod { Auto, BruteForce, Hamming };
+
 struct TrackerConfig {
+  LookupMethod lookup = LookupMethod::Auto;
+  int rerank = static_cast<int>(kDefaultRerank);  // K of §4.2: Hamming candidates re-ranked exactly
   int neighbours = 10;                            // k of §4.1.4
   float colourThreshold = kDefaultColourThreshold;  // T of §5.3.1 (Mahalanobis units)
   int minGlovePixels = 150;   // fewer classified pixels than this: 'no glove'
@@ -72,10 +79,13 @@ class Tracker {
   ConstIdImageView classified() const { return ids_.view(); }
   const CameraIntrinsics& camera() const { return camera_; }
   const HandModel& model() const { return model_; }
+  // The search create() chose (never Auto).
+  LookupMethod lookupMethod() const { return hamming_ ? LookupMethod::Hamming : LookupMethod::BruteForce; }
 
  private:
   Tracker(const TrackerConfig& config, const DatabaseView& database, const HandModel& model,
-          const ColourModel& colours, const CameraIntrinsics& camera, const Clock* clock);
+          const ColourModel& colours, const CameraIntrinsics& camera, const Clock* clock,
+          std::unique_ptr<HammingLookup> hamming);
   std::uint64_t now() const;
   HandPose placeInCamera(const BlendedEstimate& blended) const;
   TrackedPose notFound(const Frame& frame) const;
@@ -86,7 +96,10 @@ class Tracker {
   CameraIntrinsics camera_;
   const Clock* clock_;
   ColourClassifier classifier_;
-  BruteForceLookup lookup_;
+  std::size_t search(const TinyImage& query, std::span<Neighbour> out);
+
+  std::unique_ptr<BruteForceLookup> bruteForce_;  // exactly one of the two is set
+  std::unique_ptr<HammingLookup> hamming_;
   Image<std::uint8_t> raw_;  // classified ids before denoising
   Image<std::uint8_t> ids_;
   Vec3f handCentreOffset_ = Vec3f::Zero();

@@ -2,4 +2,5 @@
 target_sources(chromocap_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/neighbour_selector.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/brute_force_lookup.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/blend.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/blend.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/hamming_lookup.cpp)

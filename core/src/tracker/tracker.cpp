@@ -20,6 +20,9 @@ Status TrackerConfig::validate() const {
   if (minGlovePixels < crop.minPixels)
     return Status::error("tracker.min_glove_pixels: must be at least crop.min_pixels (" +
                          std::to_string(crop.minPixels) + ")");
+  if (rerank < 1 || rerank > static_cast<int>(kHammingMaxK))
+    return Status::error("tracker.rerank: " + std::to_string(rerank) + " is outside 1.." +
+                         std::to_string(kHammingMaxK));
   if (!(confidenceScalePx > 0.0f))
     return Status::error("tracker.confidence_scale_px: must be positive");
   return Status::ok();
@@ -40,22 +43,39 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
                          std::to_string(model.handLengthMm()) + " mm");
   if (camera.width <= 0 || camera.height <= 0)
     return Status::error("camera: width and height must be positive");
-  return std::unique_ptr<Tracker>(new Tracker(config, database, model, colours, camera, clock));
+  std::unique_ptr<HammingLookup> hamming;
+  const bool wantHamming = config.lookup == LookupMethod::Hamming ||
+                           (config.lookup == LookupMethod::Auto && database.hasCodes());
+  if (wantHamming) {
+    // Never fall back silently: brute force is ~100x slower on a large database (§4.2).
+    Result<std::unique_ptr<HammingLookup>> h =
+        HammingLookup::create(database, static_cast<std::size_t>(config.rerank));
+    if (!h) return Status::error("tracker.lookup = hamming: " + h.message());
+    hamming = std::move(h.value());
+  }
+  return std::unique_ptr<Tracker>(
+      new Tracker(config, database, model, colours, camera, clock, std::move(hamming)));
 }
 
 Tracker::Tracker(const TrackerConfig& config, const DatabaseView& database,
                  const HandModel& model, const ColourModel& colours,
-                 const CameraIntrinsics& camera, const Clock* clock)
+                 const CameraIntrinsics& camera, const Clock* clock,
+                 std::unique_ptr<HammingLookup> hamming)
     : config_(config),
       database_(database),
       model_(model),
       camera_(camera),
       clock_(clock),
       classifier_(colours),
-      lookup_(database),
+      bruteForce_(hamming ? nullptr : std::make_unique<BruteForceLookup>(database)),
+      hamming_(std::move(hamming)),
       raw_(camera.width, camera.height),
       ids_(camera.width, camera.height) {
   classifier_.setThreshold(config.colourThreshold);
+}
+
+std::size_t Tracker::search(const TinyImage& query, std::span<Neighbour> out) {
+  return hamming_ ? hamming_->search(query, out) : bruteForce_->search(query, out);
 }
 
 std::uint64_t Tracker::now() const { return clock_ ? clock_->nowNs() : 0; }
@@ -122,7 +142,7 @@ TrackedPose Tracker::track(const Frame& frame) {
   const std::uint64_t t3 = now();
   times.normalise = t3 - t2;
 
-  const std::size_t k = lookup_.search(
+  const std::size_t k = search(
       diagnostics_.query,
       std::span<Neighbour>(diagnostics_.neighbours.data(), static_cast<std::size_t>(config_.neighbours)));
   diagnostics_.neighbourCount = static_cast<int>(k);

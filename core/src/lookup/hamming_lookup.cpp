@@ -1,0 +1,101 @@
+// §4.2 code scan + exact re-rank; contract in hamming_lookup.h, the re-rank's representation
+// in codes/colour_masks.h.
+#include "chromocap/hamming_lookup.h"
+
+#include "chromocap/code_features.h"
+#include "chromocap/tiny_distance.h"
+#include "codes/colour_masks.h"
+
+#include <algorithm>
+#include <string>
+
+namespace chromocap {
+
+struct CandidateReranker::Scratch {
+  TinyImage entry;
+  codes::ColourPixels queryPixels;
+  codes::ColourMasks entryMasks;
+};
+
+CandidateReranker::CandidateReranker(const DatabaseView& database, std::size_t maxCandidates)
+    : database_(database), scratch_(std::make_unique<Scratch>()), bounds_(maxCandidates) {}
+
+CandidateReranker::~CandidateReranker() = default;
+
+std::size_t CandidateReranker::rerank(const TinyImage& query, const TinyDistanceField& queryField,
+                                      std::span<const std::uint32_t> candidates,
+                                      std::span<Neighbour> out) {
+  Scratch& s = *scratch_;
+  const std::size_t n = std::min(candidates.size(), bounds_.size());
+  exactComputed_ = 0;
+  selector_.reset(std::min(out.size(), n));
+  if (out.empty() || n == 0) return 0;
+  // Lower bounds first: d(candidate -> query) from the query's field, one lookup per pixel.
+  for (std::size_t c = 0; c < n; ++c) {
+    database_.tinyImage(candidates[c], s.entry);
+    bounds_[c] = Neighbour{candidates[c], tinyDivergence(s.entry, queryField)};
+  }
+  const auto begin = bounds_.begin();
+  std::sort(begin, begin + static_cast<std::ptrdiff_t>(n), [](const Neighbour& a, const Neighbour& b) {
+    return a.distance != b.distance ? a.distance < b.distance : a.index < b.index;
+  });
+  codes::groupPixels(query, s.queryPixels);
+  for (std::size_t c = 0; c < n; ++c) {
+    const Neighbour& b = bounds_[c];
+    // Bounds ascend, so once one exceeds the k-th best no later candidate can enter.
+    if (selector_.full() && b.distance > selector_.worst().distance) break;
+    if (!selector_.accepts(b.index, b.distance)) continue;
+    database_.tinyImage(b.index, s.entry);
+    codes::buildColourMasks(s.entry, s.entryMasks);
+    ++exactComputed_;
+    selector_.offer(b.index, b.distance + codes::divergenceToMasks(s.queryPixels, s.entryMasks));
+  }
+  return selector_.sorted(out);
+}
+
+Result<std::unique_ptr<HammingLookup>> HammingLookup::create(const DatabaseView& database,
+                                                             std::size_t rerank) {
+  if (!database.hasCodes())
+    return Status::error(database.sourceName() +
+                         ": the database has no §4.2 codes, so the Hamming lookup cannot use it "
+                         "(rebuild it with `chromocap db build --code-bits 192`, or select the "
+                         "brute-force lookup)");
+  if (database.codeBits() == 0 || database.codeBits() > kMaxCodeBits ||
+      database.codeStride() != codeWords(database.codeBits()) * 8)
+    return Status::error(database.sourceName() + ": unsupported code layout (" +
+                         std::to_string(database.codeBits()) + " bits, stride " +
+                         std::to_string(database.codeStride()) + " bytes)");
+  if (rerank < 1 || rerank > kHammingMaxK)
+    return Status::error("rerank: " + std::to_string(rerank) + " is outside 1.." +
+                         std::to_string(kHammingMaxK));
+  return std::unique_ptr<HammingLookup>(new HammingLookup(database, rerank));
+}
+
+HammingLookup::HammingLookup(const DatabaseView& database, std::size_t rerank)
+    : database_(database),
+      stumps_(databaseStumps(database)),
+      rerank_(rerank),
+      words_(codeWords(stumps_.size())),
+      queryField_(std::make_unique<TinyDistanceField>()),
+      candidates_(rerank),
+      candidateIndices_(rerank),
+      reranker_(database, rerank) {}
+
+HammingLookup::~HammingLookup() = default;
+
+std::size_t HammingLookup::search(const TinyImage& query, std::span<Neighbour> out) {
+  candidateCount_ = 0;
+  if (out.empty() || database_.size() == 0) return 0;
+  computeDistanceField(query, *queryField_);
+  computeCode(*queryField_, stumps_, queryCode_.data());
+  // The code rows are 8-byte aligned (DatabaseView::open) with stride = words * 8 (create()).
+  const auto* rows = static_cast<const std::uint64_t*>(
+      static_cast<const void*>(database_.codeRows().data()));
+  candidateCount_ = hammingTopK(rows, database_.size(), words_, queryCode_.data(), rerank_,
+                                candidates_.data());
+  for (std::size_t c = 0; c < candidateCount_; ++c) candidateIndices_[c] = candidates_[c].index;
+  return reranker_.rerank(query, *queryField_,
+                          std::span<const std::uint32_t>(candidateIndices_.data(), candidateCount_), out);
+}
+
+}  // namespace chromocap

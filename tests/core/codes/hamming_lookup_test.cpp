@@ -1,0 +1,146 @@
+// §4.2 Hamming lookup on a synthetic database with fixed codes: the re-rank is exact on its
+// candidates, equals brute force when it re-ranks everything, refuses a database without codes,
+// and allocates nothing per query.
+#include "codes_test_support.h"
+
+#include "chromocap/hamming_lookup.h"
+#include "chromocap/lookup.h"
+#include "chromocap/tiny_distance.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+namespace {
+std::atomic<long> gAllocations{0};
+}
+
+// Counting replacement of the global operator new (malloc-backed); GCC's inliner cannot see
+// that the matching delete is this file's too.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
+void* operator new(std::size_t size) {
+  ++gAllocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace chromocap {
+namespace {
+
+constexpr std::uint32_t kEntries = 150;
+
+// Queries near, but not equal to, database entries: an entry with a few pixels moved.
+TinyImage query(std::uint32_t q) {
+  TinyImage t = testing::syntheticEntry(q % kEntries).tiny;
+  std::uint64_t state = q;
+  for (int k = 0; k < 40; ++k) {
+    const auto p = static_cast<std::size_t>(testing::splitMix(state) % kTinyPixels);
+    t.ids[p] = static_cast<std::uint8_t>(testing::splitMix(state) % (kColourCount + 1));
+  }
+  return t;
+}
+
+class HammingLookupTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    db_ = testing::openBytes(testing::syntheticDatabase(kEntries, 128));
+    ASSERT_TRUE(db_.view.isOk()) << db_.view.message();
+  }
+  std::vector<Neighbour> exact(const TinyImage& q, std::span<const HammingCandidate> candidates) const {
+    auto qf = std::make_unique<TinyDistanceField>(), ef = std::make_unique<TinyDistanceField>();
+    computeDistanceField(q, *qf);
+    std::vector<Neighbour> all;
+    TinyImage e;
+    for (const HammingCandidate& c : candidates) {
+      db_.view->tinyImage(c.index, e);
+      computeDistanceField(e, *ef);
+      all.push_back({c.index, tinyDistance(q, *qf, e, *ef)});
+    }
+    std::sort(all.begin(), all.end(), [](const Neighbour& a, const Neighbour& b) {
+      return a.distance != b.distance ? a.distance < b.distance : a.index < b.index;
+    });
+    return all;
+  }
+  testing::OpenedDatabase db_;
+};
+
+TEST_F(HammingLookupTest, RerankIsExactOnTheCandidates) {
+  auto lookup = HammingLookup::create(*db_.view, 40);
+  ASSERT_TRUE(lookup.isOk()) << lookup.message();
+  for (std::uint32_t q = 0; q < 30; ++q) {
+    const TinyImage t = query(q * 7);
+    std::array<Neighbour, kBlendNeighbours> out{};
+    const std::size_t k = (*lookup)->search(t, out);
+    ASSERT_EQ((*lookup)->candidates().size(), 40u);
+    const auto expected = exact(t, (*lookup)->candidates());
+    ASSERT_EQ(k, kBlendNeighbours);
+    for (std::size_t i = 0; i < k; ++i) EXPECT_EQ(out[i], expected[i]) << "query " << q << " rank " << i;
+  }
+}
+
+TEST_F(HammingLookupTest, RerankingEveryEntryEqualsBruteForce) {
+  auto lookup = HammingLookup::create(*db_.view, kEntries);
+  ASSERT_TRUE(lookup.isOk()) << lookup.message();
+  BruteForceLookup brute(*db_.view);
+  for (std::size_t k : {std::size_t{1}, std::size_t{10}, kMaxNeighbours}) {
+    for (std::uint32_t q = 0; q < 10; ++q) {
+      const TinyImage t = query(q * 13 + k);
+      std::array<Neighbour, kMaxNeighbours> a{}, b{};
+      const std::size_t na = (*lookup)->search(t, std::span<Neighbour>(a.data(), k));
+      const std::size_t nb = brute.search(t, std::span<Neighbour>(b.data(), k));
+      ASSERT_EQ(na, nb);
+      for (std::size_t i = 0; i < na; ++i) EXPECT_EQ(a[i], b[i]) << "k " << k << " query " << q;
+    }
+  }
+}
+
+TEST_F(HammingLookupTest, ExactEntryIsFoundAtDistanceZero) {
+  auto lookup = HammingLookup::create(*db_.view);
+  ASSERT_TRUE(lookup.isOk());
+  EXPECT_EQ((*lookup)->rerank(), kDefaultRerank);
+  for (std::uint32_t i : {3u, 77u, 149u}) {
+    std::array<Neighbour, 1> out{};
+    ASSERT_EQ((*lookup)->search(testing::syntheticEntry(i).tiny, out), 1u);
+    EXPECT_EQ(out[0].distance, 0u);
+  }
+}
+
+TEST(HammingLookupRefusal, DatabaseWithoutCodes) {
+  const auto db = testing::openBytes(testing::syntheticDatabase(10, 0));
+  ASSERT_TRUE(db.view.isOk());
+  auto lookup = HammingLookup::create(*db.view);
+  ASSERT_FALSE(lookup.isOk());
+  EXPECT_NE(lookup.message().find("db.chromodb"), std::string::npos) << lookup.message();
+  EXPECT_NE(lookup.message().find("no §4.2 codes"), std::string::npos) << lookup.message();
+  EXPECT_NE(lookup.message().find("--code-bits"), std::string::npos) << lookup.message();
+}
+
+TEST_F(HammingLookupTest, RefusesRerankOutOfRange) {
+  EXPECT_FALSE(HammingLookup::create(*db_.view, 0).isOk());
+  EXPECT_FALSE(HammingLookup::create(*db_.view, kHammingMaxK + 1).isOk());
+}
+
+TEST_F(HammingLookupTest, SearchAllocatesNothing) {
+  auto lookup = HammingLookup::create(*db_.view, 100);
+  ASSERT_TRUE(lookup.isOk());
+  const TinyImage t = query(5);
+  std::array<Neighbour, kBlendNeighbours> out{};
+  (*lookup)->search(t, out);
+  const long before = gAllocations.load();
+  for (int i = 0; i < 5; ++i) (*lookup)->search(t, out);
+  EXPECT_EQ(gAllocations.load(), before);
+}
+
+}  // namespace
+}  // namespace chromocap
