@@ -1,0 +1,45 @@
+#include "appliance_config.h"
+
+#include <gtest/gtest.h>
+
+namespace chromocap::firmware {
+namespace {
+
+TEST(ApplianceConfig, ParsesEveryKeyAndKeepsWhatTheTextDoesNotSet) {
+  ApplianceConfig c;
+  c.garment = "kept.garment";
+  const Status s = parseApplianceConfig(
+      "# chromocapd.conf\n"
+      "database = /var/lib/chromocap/hand.chromodb\n"
+      "source = v4l2:/dev/video0?width=640&height=480\n"
+      "sink = hid:\n"
+      "sink = can:can0?base=0x300   # a second output\n"
+      "frames = 0\nneighbours = 12\nsequence = alphabet\n",
+      "test.conf", c);
+  ASSERT_TRUE(s) << s.message();
+  EXPECT_EQ(c.database, "/var/lib/chromocap/hand.chromodb");
+  EXPECT_EQ(c.source, "v4l2:/dev/video0?width=640&height=480");
+  ASSERT_EQ(c.sinks.size(), 2u);
+  EXPECT_EQ(c.sinks[1], "can:can0?base=0x300");
+  EXPECT_EQ(c.neighbours, 12);
+  EXPECT_EQ(c.sequence, "alphabet");
+  EXPECT_EQ(c.garment, "kept.garment");
+}
+
+TEST(ApplianceConfig, ErrorsNameTheFileTheLineAndTheKey) {
+  struct Case { const char* text; const char* expected; };
+  for (const Case& c : {Case{"database = a\nbogus = 1\n", "test.conf:2: unknown key 'bogus'"},
+                        Case{"frames = -3\n", "test.conf:1: frames: '-3' is not a count"},
+                        Case{"neighbours = 40\n", "test.conf:1: neighbours: '40' is not within 1..32"},
+                        Case{"neighbours = 4x\n", "test.conf:1: neighbours"},
+                        Case{"\n\nsource\n", "test.conf:3: expected 'key = value'"},
+                        Case{"sink =   \n", "test.conf:1: sink: empty value"}}) {
+    ApplianceConfig config;
+    const Status s = parseApplianceConfig(c.text, "test.conf", config);
+    ASSERT_FALSE(s) << c.text;
+    EXPECT_NE(s.message().find(c.expected), std::string::npos) << s.message();
+  }
+}
+
+}  // namespace
+}  // namespace chromocap::firmware
