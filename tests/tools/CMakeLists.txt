@@ -2,3 +2,4 @@
 add_subdirectory(sim)
 add_subdirectory(poses)
 add_subdirectory(tracking)
+add_subdirectory(codes)
