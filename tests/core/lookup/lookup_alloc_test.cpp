@@ -10,6 +10,12 @@
 #include <cstdlib>
 #include <new>
 
+// GCC 12 at -O2 inlines these replacements into the test registration and then flags the
+// malloc/free pair as a new/delete mismatch: a known false positive for replaced operators.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
 namespace {
 std::atomic<long> gAllocations{0};
 }
@@ -19,8 +25,7 @@ void* operator new(std::size_t size) {
   if (void* p = std::malloc(size ? size : 1)) return p;
   throw std::bad_alloc();
 }
-// The array forms default to these (and replacing them too trips GCC 12's
-// -Wmismatched-new-delete false positive at -O2).
+// The array forms default to these.
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
