@@ -11,16 +11,18 @@ namespace chromocap::codes {
 
 void buildColourMasks(const TinyImage& image, ColourMasks& out) {
   for (auto& colour : out.rows) colour.fill(0);
-  std::uint32_t present = 0;
+  std::uint32_t present = 0, pixels = 0;
   for (int y = 0; y < kTinySize; ++y) {
     for (int x = 0; x < kTinySize; ++x) {
       const std::uint8_t id = image.at(x, y);
       if (id == kBackground || id > kColourCount) continue;
       out.rows[id - 1u][static_cast<std::size_t>(y)] |= std::uint64_t{1} << x;
       present |= 1u << (id - 1u);
+      ++pixels;
     }
   }
   out.present = present;
+  out.pixels = pixels;
 }
 
 void groupPixels(const TinyImage& image, ColourPixels& out) {
@@ -87,6 +89,81 @@ std::uint32_t divergenceToMasks(const ColourPixels& a, const ColourMasks& b) {
       const int p = a.pixel[i];
       sum += sqrtQ8(static_cast<std::uint16_t>(cappedSquaredDistance(rows, p % kTinySize, p / kTinySize)));
     }
+  }
+  return count == 0 ? 0u : (sum + count / 2) / count;
+}
+
+std::uint32_t divergenceBetweenMasks(const ColourMasks& a, const ColourMasks& b, std::uint32_t limit) {
+  const std::uint32_t count = a.pixels;
+  if (count == 0) return 0;
+  const std::uint32_t one = sqrtQ8(1), diagonal = sqrtQ8(2), cap = sqrtQ8(kDistanceCapSquared);
+  // Any pixel not within squared distance 2 is at least 4 away (3 is not a sum of two squares).
+  const std::uint32_t farMin = sqrtQ8(4);
+  auto exceeds = [&](std::uint32_t lowerSum) { return (lowerSum + count / 2) / count > limit; };
+  // Pass 1, a row at a time: squared distances 0, 1 and 2 by popcounts, absent colours at the
+  // cap; the rest is left in `far` for pass 2.
+  std::array<std::array<std::uint64_t, kTinySize>, kColourCount> far;
+  std::uint32_t sum = 0, farCount = 0;
+  for (int z = 0; z < kColourCount; ++z) {
+    const auto& ra = a.rows[static_cast<std::size_t>(z)];
+    const auto& rb = b.rows[static_cast<std::size_t>(z)];
+    auto& rf = far[static_cast<std::size_t>(z)];
+    const bool present = (a.present & (1u << z)) != 0, inB = (b.present & (1u << z)) != 0;
+    for (int y = 0; y < kTinySize; ++y) {
+      const std::uint64_t q = present ? ra[static_cast<std::size_t>(y)] : 0;
+      if (!inB) {
+        sum += static_cast<std::uint32_t>(std::popcount(q)) * cap;
+        rf[static_cast<std::size_t>(y)] = 0;
+        continue;
+      }
+      const std::uint64_t e = rb[static_cast<std::size_t>(y)];
+      std::uint64_t rest = q & ~e;  // squared distance 0 is free
+      const std::uint64_t up = y > 0 ? rb[static_cast<std::size_t>(y - 1)] : 0;
+      const std::uint64_t down = y + 1 < kTinySize ? rb[static_cast<std::size_t>(y + 1)] : 0;
+      // Bits shifted past column 39 never meet a pixel of a, so they need no masking.
+      const std::uint64_t at1 = rest & ((e << 1) | (e >> 1) | up | down);
+      rest &= ~at1;
+      const std::uint64_t at2 = rest & ((up << 1) | (up >> 1) | (down << 1) | (down >> 1));
+      rest &= ~at2;
+      sum += static_cast<std::uint32_t>(std::popcount(at1)) * one +
+             static_cast<std::uint32_t>(std::popcount(at2)) * diagonal;
+      rf[static_cast<std::size_t>(y)] = rest;
+      farCount += static_cast<std::uint32_t>(std::popcount(rest));
+    }
+  }
+  if (exceeds(sum + farCount * farMin)) return limit + 1;
+  // Pass 2: each far pixel's exact distance, giving up once the result must exceed limit.
+  for (int z = 0; z < kColourCount && farCount > 0; ++z) {
+    const auto& rb = b.rows[static_cast<std::size_t>(z)];
+    for (int y = 0; y < kTinySize; ++y) {
+      std::uint64_t rest = far[static_cast<std::size_t>(z)][static_cast<std::size_t>(y)];
+      if (!rest) continue;
+      for (; rest; rest &= rest - 1, --farCount)
+        sum += sqrtQ8(static_cast<std::uint16_t>(cappedSquaredDistance(rb, std::countr_zero(rest), y)));
+      if (exceeds(sum + farCount * farMin)) return limit + 1;
+    }
+  }
+  return (sum + count / 2) / count;
+}
+
+void buildDivergenceTable(const TinyDistanceField& queryField, DivergenceTable& out) {
+  out.cost.fill(0);
+  for (int z = 1; z <= kColourCount; ++z)
+    for (int i = 0; i < kTinyPixels; ++i)
+      out.cost[static_cast<std::size_t>(z * kTinyPixels + i)] = static_cast<std::uint16_t>(
+          sqrtQ8(queryField.squared[static_cast<std::size_t>((z - 1) * kTinyPixels + i)]));
+}
+
+std::uint32_t divergenceFromPacked(const std::byte* record, const DivergenceTable& table) {
+  static_assert(kColourCount < 16);
+  std::uint32_t sum = 0, count = 0;
+  const std::uint16_t* cost = table.cost.data();
+  for (int k = 0; k < kTinyPixels / 2; ++k) {
+    const auto byte = std::to_integer<unsigned>(record[k]);
+    const unsigned lo = byte & 0xFu, hi = byte >> 4;
+    sum += cost[lo * kTinyPixels + 2u * static_cast<unsigned>(k)] +
+           cost[hi * kTinyPixels + 2u * static_cast<unsigned>(k) + 1u];
+    count += static_cast<unsigned>(lo - 1u < kColourCount) + static_cast<unsigned>(hi - 1u < kColourCount);
   }
   return count == 0 ? 0u : (sum + count / 2) / count;
 }

@@ -8,20 +8,25 @@
 //    (tinyDivergence): one table lookup per candidate pixel. It is also a lower bound of the
 //    full distance, so candidates are re-ranked in increasing order of it and the loop stops
 //    as soon as the bound cannot beat the k-th best found (exact pruning).
-//  - d(query -> candidate) uses the candidate as bit-parallel row masks (one 64-bit word per
-//    row and colour, built in one pass over its pixels). For each query pixel the nearest
-//    same-coloured candidate pixel is found by scanning rows outwards from the pixel's row,
-//    the nearest set bit of a row found with a count of leading/trailing zeros, and stopping
-//    once the row offset squared reaches the best squared distance found. Most query pixels
-//    of a good candidate lie on or next to a same-coloured pixel, so that is one to three
-//    rows; a colour the candidate lacks costs the cap without a scan.
+//  - d(query -> candidate) uses both images as bit-parallel row masks (one 64-bit word per
+//    row and colour, built in one pass over the pixels). Query pixels on a same-coloured
+//    candidate pixel (squared distance 0), next to one (1: the mask dilated by a cross) or
+//    diagonal to one (2: the four diagonal shifts) are counted a whole row at a time with
+//    popcounts; in a good candidate that is most of them. Each remaining pixel finds its
+//    nearest same-coloured pixel by scanning rows outwards, the nearest set bit of a row given
+//    by a count of leading/trailing zeros, stopping once the row offset squared reaches the
+//    best squared distance found. A colour the candidate lacks costs the cap without a scan.
+//    (Per-candidate distance fields or stored fields were the alternatives: the first is the
+//    cost we are avoiding, the second 32 KB per entry.)
 // Both halves give the exact capped squared distance that computeDistanceField() would, so
 // the sum equals tinyDistance() bit for bit (tested against it).
 #pragma once
 
+#include "chromocap/distance_field.h"
 #include "chromocap/tiny_image.h"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 namespace chromocap::codes {
@@ -30,6 +35,7 @@ namespace chromocap::codes {
 struct ColourMasks {
   std::array<std::array<std::uint64_t, kTinySize>, kColourCount> rows;
   std::uint32_t present = 0;  // bit z - 1: colour z occurs
+  std::uint32_t pixels = 0;   // glove pixels
 };
 
 void buildColourMasks(const TinyImage& image, ColourMasks& out);
@@ -48,7 +54,24 @@ void groupPixels(const TinyImage& image, ColourPixels& out);
 std::uint32_t cappedSquaredDistance(const std::array<std::uint64_t, kTinySize>& rows, int x, int y);
 
 // d(a -> b) of tiny_distance.h with a given by its pixels and b by its masks; equals
-// tinyDivergence(a, field of b) exactly.
+// tinyDivergence(a, field of b) exactly. The per-pixel reference of divergenceBetweenMasks.
 std::uint32_t divergenceToMasks(const ColourPixels& a, const ColourMasks& b);
+
+// The same d(a -> b) with both images as masks, exact when it is <= limit; otherwise some
+// value > limit, returned as soon as that is certain (the re-rank only needs to know that a
+// candidate cannot enter the k best).
+std::uint32_t divergenceBetweenMasks(const ColourMasks& a, const ColourMasks& b,
+                                     std::uint32_t limit = 0xFFFFFFFFu - 1);
+
+// d(candidate -> query) straight from a candidate's packed tiny record (database_format.h):
+// the query's field turned into Q8 costs once per query, indexed by nibble, so the per-
+// candidate loop is a load and an add per pixel with no branch and no decode. Invalid ids
+// (11..15) count as background, as DatabaseView::tinyImage decodes them.
+struct DivergenceTable {
+  std::array<std::uint16_t, 16 * kTinyPixels> cost;  // [id][pixel], 0 for ids 0 and 11..15
+};
+void buildDivergenceTable(const TinyDistanceField& queryField, DivergenceTable& out);
+// Equals tinyDivergence(decoded record, queryField) exactly.
+std::uint32_t divergenceFromPacked(const std::byte* record, const DivergenceTable& table);
 
 }  // namespace chromocap::codes

@@ -13,7 +13,8 @@ namespace chromocap {
 
 struct CandidateReranker::Scratch {
   TinyImage entry;
-  codes::ColourPixels queryPixels;
+  codes::ColourMasks queryMasks;
+  codes::DivergenceTable queryCosts;
   codes::ColourMasks entryMasks;
 };
 
@@ -30,16 +31,17 @@ std::size_t CandidateReranker::rerank(const TinyImage& query, const TinyDistance
   exactComputed_ = 0;
   selector_.reset(std::min(out.size(), n));
   if (out.empty() || n == 0) return 0;
-  // Lower bounds first: d(candidate -> query) from the query's field, one lookup per pixel.
-  for (std::size_t c = 0; c < n; ++c) {
-    database_.tinyImage(candidates[c], s.entry);
-    bounds_[c] = Neighbour{candidates[c], tinyDivergence(s.entry, queryField)};
-  }
+  codes::buildColourMasks(query, s.queryMasks);
+  codes::buildDivergenceTable(queryField, s.queryCosts);
+  // Lower bounds first: d(candidate -> query) from the query's field, one lookup per pixel of
+  // the packed record (cheaper than the masks for the far candidates the scan also returns).
+  for (std::size_t c = 0; c < n; ++c)
+    bounds_[c] = Neighbour{candidates[c],
+                           codes::divergenceFromPacked(database_.packedTiny(candidates[c]).data(), s.queryCosts)};
   const auto begin = bounds_.begin();
   std::sort(begin, begin + static_cast<std::ptrdiff_t>(n), [](const Neighbour& a, const Neighbour& b) {
     return a.distance != b.distance ? a.distance < b.distance : a.index < b.index;
   });
-  codes::groupPixels(query, s.queryPixels);
   for (std::size_t c = 0; c < n; ++c) {
     const Neighbour& b = bounds_[c];
     // Bounds ascend, so once one exceeds the k-th best no later candidate can enter.
@@ -48,7 +50,10 @@ std::size_t CandidateReranker::rerank(const TinyImage& query, const TinyDistance
     database_.tinyImage(b.index, s.entry);
     codes::buildColourMasks(s.entry, s.entryMasks);
     ++exactComputed_;
-    selector_.offer(b.index, b.distance + codes::divergenceToMasks(s.queryPixels, s.entryMasks));
+    // When full, only a total <= the k-th best can enter: let the divergence give up beyond.
+    const std::uint32_t limit =
+        selector_.full() ? selector_.worst().distance - b.distance : 0xFFFFFFFFu - 1;
+    selector_.offer(b.index, b.distance + codes::divergenceBetweenMasks(s.queryMasks, s.entryMasks, limit));
   }
   return selector_.sorted(out);
 }

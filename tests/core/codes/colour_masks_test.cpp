@@ -1,0 +1,90 @@
+// The re-rank's representation (core/src/codes/colour_masks.h) against the reference distance:
+// every shortcut must give tinyDivergence() bit for bit.
+#include "codes_test_support.h"
+
+#include "chromocap/tiny_distance.h"
+#include "codes/colour_masks.h"
+
+#include <gtest/gtest.h>
+
+namespace chromocap {
+namespace {
+
+// Synthetic images plus sparse noise, so that colours are present but far apart too.
+TinyImage image(std::uint32_t i) {
+  TinyImage t = testing::syntheticEntry(i).tiny;
+  std::uint64_t state = 77 + i;
+  const int noise = static_cast<int>(i % 4) * 15;
+  for (int k = 0; k < noise; ++k)
+    t.ids[testing::splitMix(state) % kTinyPixels] =
+        static_cast<std::uint8_t>(testing::splitMix(state) % (kColourCount + 1));
+  return t;
+}
+
+TEST(ColourMasks, NearestPixelEqualsTheDistanceField) {
+  auto field = std::make_unique<TinyDistanceField>();
+  codes::ColourMasks masks;
+  for (std::uint32_t i = 0; i < 6; ++i) {
+    const TinyImage t = image(i);
+    computeDistanceField(t, *field);
+    codes::buildColourMasks(t, masks);
+    for (int z = 1; z <= kColourCount; ++z) {
+      if (!(masks.present & (1u << (z - 1)))) continue;
+      for (int y = 0; y < kTinySize; ++y)
+        for (int x = 0; x < kTinySize; ++x)
+          ASSERT_EQ(codes::cappedSquaredDistance(masks.rows[static_cast<std::size_t>(z - 1)], x, y),
+                    field->at(z, x, y)) << "image " << i << " colour " << z << " (" << x << ", " << y << ")";
+    }
+  }
+}
+
+TEST(ColourMasks, DivergencesEqualTinyDivergence) {
+  auto fb = std::make_unique<TinyDistanceField>();
+  auto table = std::make_unique<codes::DivergenceTable>();
+  codes::ColourMasks ma, mb;
+  codes::ColourPixels pa;
+  int abandoned = 0;
+  for (std::uint32_t i = 0; i < 40; ++i) {
+    TinyImage a = image(i), b = image(i % 3 == 0 ? i : i + 1);
+    if (i == 5) a = TinyImage{};  // empty image: divergence 0 from it
+    computeDistanceField(b, *fb);
+    codes::buildColourMasks(a, ma);
+    codes::buildColourMasks(b, mb);
+    codes::groupPixels(a, pa);
+    const std::uint32_t expected = tinyDivergence(a, *fb);
+    EXPECT_EQ(codes::divergenceToMasks(pa, mb), expected) << i;
+    EXPECT_EQ(codes::divergenceBetweenMasks(ma, mb), expected) << i;
+    // With a limit: exact at or below it, something above it otherwise.
+    for (std::uint32_t limit : {0u, expected / 2, expected, expected + 1}) {
+      const std::uint32_t d = codes::divergenceBetweenMasks(ma, mb, limit);
+      if (expected <= limit) EXPECT_EQ(d, expected) << i << " limit " << limit;
+      else EXPECT_GT(d, limit) << i << " limit " << limit;
+      abandoned += expected > limit;
+    }
+    // From the packed record, as the database stores it.
+    std::array<std::byte, 800> packed{};
+    for (std::size_t k = 0; k < 800; ++k)
+      packed[k] = static_cast<std::byte>(a.ids[2 * k] | (a.ids[2 * k + 1] << 4));
+    codes::buildDivergenceTable(*fb, *table);
+    EXPECT_EQ(codes::divergenceFromPacked(packed.data(), *table), expected) << i;
+  }
+  EXPECT_GT(abandoned, 0);
+}
+
+TEST(ColourMasks, InvalidPackedIdsCountAsBackground) {
+  TinyImage b = image(2), a = image(3);
+  auto fb = std::make_unique<TinyDistanceField>();
+  computeDistanceField(b, *fb);
+  auto table = std::make_unique<codes::DivergenceTable>();
+  codes::buildDivergenceTable(*fb, *table);
+  std::array<std::byte, 800> packed{};
+  for (std::size_t k = 0; k < 800; ++k) {
+    const unsigned hi = (k % 7 == 0) ? 13u : a.ids[2 * k + 1];  // 13: invalid id
+    if (k % 7 == 0) a.ids[2 * k + 1] = kBackground;
+    packed[k] = static_cast<std::byte>(a.ids[2 * k] | (hi << 4));
+  }
+  EXPECT_EQ(codes::divergenceFromPacked(packed.data(), *table), tinyDivergence(a, *fb));
+}
+
+}  // namespace
+}  // namespace chromocap
