@@ -21,7 +21,6 @@ Status CodeTrainingOptions::validate() const {
   if (bits < 1 || bits > static_cast<int>(kMaxCodeBits))
     return Status::error("code_bits: " + std::to_string(bits) + " is outside 1.." +
                          std::to_string(kMaxCodeBits));
-  if (queries < 1) return Status::error("code_training.queries: must be at least 1");
   if (neighboursPerQuery < 1 || neighboursPerQuery > static_cast<int>(kMaxNeighbours) - 1)
     return Status::error("code_training.neighbours_per_query: must be within 1.." +
                          std::to_string(kMaxNeighbours - 1));
@@ -295,10 +294,14 @@ Result<TrainedCodes> trainCodes(const DatabaseView& database, const CodeTraining
   if (database.size() < 2) return Status::error(database.sourceName() + ": codes need at least 2 entries");
   const int threads = resolveThreads(options.threads);
   Rng rng(options.seed ^ 0xC0DE5EEDull);
-  const std::vector<std::uint32_t> queries = sampleDistinct(database.size(), options.queries, rng);
+  const std::size_t queryCount =
+      options.queries > 0 ? options.queries
+                          : std::max<std::size_t>(400, std::min<std::size_t>(2000, database.size() / 50));
+  const std::vector<std::uint32_t> queries = sampleDistinct(database.size(), queryCount, rng);
   const auto positives = findPositives(database, queries, options.neighboursPerQuery, threads, progress);
   std::vector<std::uint32_t> entries;
   Pairs pairs;
+  if (positives.empty()) return Status::error(database.sourceName() + ": no neighbour pairs to learn codes from");
   makePairs(positives, options.negativesPerPositive, rng, entries, pairs);
   const FeatureMatrix features = computeFeatures(database, entries, threads, progress);
   if (features.feature.empty())

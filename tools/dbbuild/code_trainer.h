@@ -34,7 +34,10 @@ namespace chromocap::dbbuild {
 
 struct CodeTrainingOptions {
   int bits = 192;
-  std::size_t queries = 400;
+  // Entries whose neighbours become positives; 0: max(400, min(2000, entries / 50)), so a
+  // large database gets more varied pairs (at 100k entries 400 queries left the later bits
+  // no better than random ones; docs/bench-codes.md).
+  std::size_t queries = 0;
   int neighboursPerQuery = 3;
   int negativesPerPositive = 2;
   int candidateFeatures = 200;

@@ -122,7 +122,8 @@ Result<DatabaseWriter> buildDatabase(const HandModel& model, const Garment& garm
   for (std::size_t e = 0; e < entries.size(); ++e)
     if (Status s = writer.add(*entries[e]); !s)
       return Status::error("entry " + std::to_string(e) + ": " + s.message());
-  if (options.codeBits > 0)
+  // A one-entry database has no neighbour pairs to learn from; it is searched exhaustively.
+  if (options.codeBits > 0 && options.entries >= 2)
     if (Status s = addCodes(writer, options, threads, progress); !s) return s;
   return writer;
 }

@@ -73,7 +73,7 @@ int run(const char* dbPath, const char* queryPath, std::size_t maxQueries) {
   std::vector<double> bruteUs;
   for (std::size_t i = 0; i < nq; ++i) {
     qv.tinyImage(i, queries[i]);
-    std::array<Neighbour, 1> nn{};
+    std::array<Neighbour, kBlendNeighbours> nn{};  // the tracker's k, as for the Hamming lookup
     const auto t0 = std::chrono::steady_clock::now();
     brute.search(queries[i], nn);
     bruteUs.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
@@ -98,7 +98,12 @@ int run(const char* dbPath, const char* queryPath, std::size_t maxQueries) {
     rankRow("learned", std::span<const CodeStump>(learned.data(), bits), rows);
   }
   const auto random = dbbuild::randomStumps(v, static_cast<int>(learned.size()), 1);
-  rankRow("random", random, dbbuild::encodeEntries(v, random, 0));
+  const auto randomRows = dbbuild::encodeEntries(v, random, 0);
+  for (std::size_t bits : {32, 64, 192}) {
+    if (bits > random.size()) break;
+    rankRow("random", std::span<const CodeStump>(random.data(), bits),
+            prefixRows(randomRows, v.size(), codeWords(random.size()) * 8, bits));
+  }
 
   std::printf("\n| K | recall of the exact NN | exact d(q->e) per query | us per lookup (median) |\n|---|---|---|---|\n");
   for (std::size_t k : {50, 100, 200, 300, 500, 1000}) {
@@ -118,7 +123,7 @@ int run(const char* dbPath, const char* queryPath, std::size_t maxQueries) {
     std::printf("| %zu | %.1f%% | %.1f | %.0f |\n", k, 100.0 * found / static_cast<double>(nq),
                 static_cast<double>(exact) / static_cast<double>(nq), stats(us).median);
   }
-  std::printf("\nbrute force (k = 1): median %.0f us per lookup\n", stats(bruteUs).median);
+  std::printf("\nbrute force (k = 10): median %.0f us per lookup\n", stats(bruteUs).median);
   return 0;
 }
 
