@@ -4,10 +4,11 @@
 // brute-force path computes each candidate's full distance field (ten separable distance
 // transforms, ~40-120 us): at 300 candidates that would dwarf the Hamming scan. We split the
 // distance instead:
-//  - d(candidate -> query) needs only the *query's* field, computed once per query
-//    (tinyDivergence): one table lookup per candidate pixel. It is also a lower bound of the
-//    full distance, so candidates are re-ranked in increasing order of it and the loop stops
-//    as soon as the bound cannot beat the k-th best found (exact pruning).
+//  - d(candidate -> query) needs only the *query's* field, computed once per query and turned
+//    into a Q8 cost table indexed by colour id (DivergenceTable): one branch-free load and add
+//    per pixel of the candidate's packed record. It is also a lower bound of the full
+//    distance, so candidates are re-ranked in increasing order of it and the loop stops as
+//    soon as the bound cannot beat the k-th best found (exact pruning).
 //  - d(query -> candidate) uses both images as bit-parallel row masks (one 64-bit word per
 //    row and colour, built in one pass over the pixels). Query pixels on a same-coloured
 //    candidate pixel (squared distance 0), next to one (1: the mask dilated by a cross) or
@@ -16,6 +17,8 @@
 //    nearest same-coloured pixel by scanning rows outwards, the nearest set bit of a row given
 //    by a count of leading/trailing zeros, stopping once the row offset squared reaches the
 //    best squared distance found. A colour the candidate lacks costs the cap without a scan.
+//    The divergence gives up as soon as the candidate provably cannot enter the k best (each
+//    pixel not yet counted costs at least 2 px: 3 is not a sum of two squares).
 //    (Per-candidate distance fields or stored fields were the alternatives: the first is the
 //    cost we are avoiding, the second 32 KB per entry.)
 // Both halves give the exact capped squared distance that computeDistanceField() would, so
