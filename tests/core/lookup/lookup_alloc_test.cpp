@@ -10,12 +10,6 @@
 #include <cstdlib>
 #include <new>
 
-// GCC 12 at -O2 inlines these replacements into the test registration and then flags the
-// malloc/free pair as a new/delete mismatch: a known false positive for replaced operators.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-
 namespace {
 std::atomic<long> gAllocations{0};
 }
