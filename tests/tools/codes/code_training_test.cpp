@@ -29,13 +29,14 @@ struct BuiltDatabase {
   }
 };
 
-BuiltDatabase build(std::size_t entries, std::uint64_t seed, int codeBits) {
+BuiltDatabase build(std::size_t entries, std::uint64_t seed, int codeBits, int threads = 0) {
   Result<Garment> garment = eval::loadGarment(eval::defaultGarmentPath());
   EXPECT_TRUE(garment.isOk()) << garment.message();
   dbbuild::BuildOptions options;
   options.entries = entries;
   options.seed = seed;
   options.codeBits = codeBits;
+  options.threads = threads;
   Result<DatabaseWriter> w = dbbuild::buildDatabase(HandModel::create(190.0f), *garment, options);
   EXPECT_TRUE(w.isOk()) << w.message();
   Result<std::vector<std::byte>> bytes = w->serialise();
@@ -83,6 +84,12 @@ TEST_F(CodeTraining, SameSeedSameCodesWhateverTheThreads) {
   EXPECT_EQ(a->stride, 8u);
   EXPECT_EQ(a->rows.size(), view.size() * 8);
   EXPECT_FALSE(sameAsOtherSeed) << "the seed should matter";
+}
+
+TEST_F(CodeTraining, SameSeedSameFileBytes) {
+  const BuiltDatabase a = build(120, 21, 48, 1), b = build(120, 21, 48, 2);
+  EXPECT_TRUE(a.view().hasCodes());
+  EXPECT_EQ(a.bytes, b.bytes);
 }
 
 TEST_F(CodeTraining, BuilderStoresTheCodesItLearned) {
