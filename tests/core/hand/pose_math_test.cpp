@@ -9,6 +9,9 @@ namespace chromocap {
 namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
+// Tolerances are relative to about 1e-5: on armv7 NEON, Eigen divides and normalises with a
+// reciprocal estimate plus Newton steps, a few ulp coarser than x86's IEEE division (seen here
+// as 4e-6 relative under qemu-arm).
 
 float angleBetween(const Eigen::Quaternionf& a, const Eigen::Quaternionf& b) {
   return a.angularDistance(b);
@@ -27,7 +30,7 @@ TEST(PoseMath, RotationRoundTrips) {
     HandPose q = HandPose::Zero();
     q.segment<3>(3) = r;
     const Eigen::Quaternionf rot = poseRotation(q);
-    EXPECT_NEAR(rot.norm(), 1.0f, 1e-6f);
+    EXPECT_NEAR(rot.norm(), 1.0f, 1e-5f);
     // The quaternion rotates by |r| about r.
     if (r.norm() > 1e-3f) {
       EXPECT_NEAR((rot * Vec3f::UnitX() - Eigen::AngleAxisf(r.norm(), r.normalized()) *
@@ -69,7 +72,7 @@ TEST(PoseMath, BlendWithOneHotWeightsReturnsThatPose) {
   for (std::size_t i = 0; i < poses.size(); ++i) {
     std::array<float, 3> w{};
     w[i] = 2.5f;  // weights need not be normalised
-    EXPECT_NEAR((blendPoses(poses, w) - poses[i]).norm(), 0.0f, 1e-5f) << i;
+    EXPECT_NEAR((blendPoses(poses, w) - poses[i]).norm(), 0.0f, 1e-4f) << i;
   }
 }
 
@@ -83,15 +86,15 @@ TEST(PoseMath, BlendAveragesAndAlignsQuaternionSigns) {
   const HandPose m = blendPoses(poses, w);
   EXPECT_NEAR(poseRotation(m).angularDistance(
                   Eigen::Quaternionf(Eigen::AngleAxisf(kPi, Vec3f::UnitZ()))), 0.0f, 1e-4f);
-  EXPECT_NEAR(m[0], 5.0f, 1e-5f);
-  EXPECT_NEAR(m[2], 600.0f, 1e-4f);
-  EXPECT_NEAR(m[dof::finger(4, 0)], 0.4f, 1e-6f);
+  EXPECT_NEAR(m[0], 5.0f, 1e-4f);
+  EXPECT_NEAR(m[2], 600.0f, 1e-2f);
+  EXPECT_NEAR(m[dof::finger(4, 0)], 0.4f, 1e-5f);
   // Unequal weights pull toward the heavier pose, as interpolation does.
   const std::array<float, 2> w2 = {3.0f, 1.0f};
   const HandPose b = blendPoses(poses, w2);
   const HandPose s = interpolatePoses(poses[0], poses[1], 0.25f);
-  EXPECT_NEAR((b.head<3>() - s.head<3>()).norm(), 0.0f, 1e-3f);
-  EXPECT_NEAR((b.tail<kDofCount - 6>() - s.tail<kDofCount - 6>()).norm(), 0.0f, 1e-5f);
+  EXPECT_NEAR((b.head<3>() - s.head<3>()).norm(), 0.0f, 1e-2f);
+  EXPECT_NEAR((b.tail<kDofCount - 6>() - s.tail<kDofCount - 6>()).norm(), 0.0f, 1e-4f);
   EXPECT_NEAR(poseRotation(b).angularDistance(poseRotation(s)), 0.0f, 1e-3f);
 }
 
