@@ -35,7 +35,7 @@ struct TrackerConfig {
   int neighbours = 10;                            // k of §4.1.4
   float colourThreshold = kDefaultColourThreshold;  // T of §5.3.1 (Mahalanobis units)
   int minGlovePixels = 150;   // fewer classified pixels than this: 'no glove'
-  bool denoise = true;        // 3x3 majority filter on the id map (stands in for §4.1.2's bilateral)
+  bool denoise = true;        // 3x3 two-thirds filter on the id map (stands in for §4.1.2's bilateral; see denoiseIds)
   MeanShiftParams crop;
   // Best-match distance (pixels of the tiny image) at which confidence falls to 1/e.
   float confidenceScalePx = 2.0f;
@@ -102,7 +102,6 @@ class Tracker {
   std::unique_ptr<HammingLookup> hamming_;
   Image<std::uint8_t> raw_;  // classified ids before denoising
   Image<std::uint8_t> ids_;
-  Vec3f handCentreOffset_ = Vec3f::Zero();
   TrackerDiagnostics diagnostics_;
 };
 
