@@ -9,6 +9,7 @@
 // eight distances. About 7 instructions per 192-bit code instead of 15 for a per-code reduction.
 // aarch64 has a q-register pairwise add (ADDP .8h); armv7 builds it from two d-register VPADDs.
 #include "simd/hamming_kernels.h"
+#include "simd/kernel_support.h"
 
 #if CHROMOCAP_SIMD_ARM && defined(__ARM_NEON)
 
@@ -92,17 +93,7 @@ void scan(const std::uint64_t* codes, std::size_t n, const std::uint64_t* query,
 
 void hammingDistancesNeon(const std::uint64_t* codes, std::size_t n, std::size_t words,
                           const std::uint64_t* query, std::uint16_t* out) {
-  switch (words) {
-    case 1: return scan<1>(codes, n, query, out);
-    case 2: return scan<2>(codes, n, query, out);
-    case 3: return scan<3>(codes, n, query, out);
-    case 4: return scan<4>(codes, n, query, out);
-    case 5: return scan<5>(codes, n, query, out);
-    case 6: return scan<6>(codes, n, query, out);
-    case 7: return scan<7>(codes, n, query, out);
-    case 8: return scan<8>(codes, n, query, out);
-    default: return;
-  }
+  withWordCount(words, [&](auto w) { scan<decltype(w)::value>(codes, n, query, out); });
 }
 
 // Sixteen lanes per step: two compares merged, narrowed to bytes and tested as one 64-bit lane;

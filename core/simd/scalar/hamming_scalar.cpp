@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "simd/hamming_kernels.h"
+#include "simd/kernel_support.h"
 
 namespace chromocap::simd {
 namespace {
@@ -25,17 +26,7 @@ void scan(const std::uint64_t* codes, std::size_t n, const std::uint64_t* query,
 
 void hammingDistancesScalar(const std::uint64_t* codes, std::size_t n, std::size_t words,
                             const std::uint64_t* query, std::uint16_t* out) {
-  switch (words) {
-    case 1: return scan<1>(codes, n, query, out);
-    case 2: return scan<2>(codes, n, query, out);
-    case 3: return scan<3>(codes, n, query, out);
-    case 4: return scan<4>(codes, n, query, out);
-    case 5: return scan<5>(codes, n, query, out);
-    case 6: return scan<6>(codes, n, query, out);
-    case 7: return scan<7>(codes, n, query, out);
-    case 8: return scan<8>(codes, n, query, out);
-    default: return;
-  }
+  withWordCount(words, [&](auto w) { scan<decltype(w)::value>(codes, n, query, out); });
 }
 
 // Four lanes per 64-bit word (SWAR): lane x < bound iff the high bit of (x | 0x8000) - bound is

@@ -4,6 +4,7 @@
 #include <nmmintrin.h>
 
 #include "simd/hamming_kernels.h"
+#include "simd/kernel_support.h"
 
 namespace chromocap::simd {
 namespace {
@@ -22,31 +23,12 @@ void scan(const std::uint64_t* codes, std::size_t n, const std::uint64_t* query,
 }
 
 
-// Appends base + the index of every set bit of mask, lowest first.
-inline std::size_t emitBits(std::uint32_t mask, std::size_t base, std::uint16_t* positions,
-                            std::size_t count) {
-  while (mask != 0) {
-    positions[count++] = static_cast<std::uint16_t>(base + static_cast<std::size_t>(__builtin_ctz(mask)));
-    mask &= mask - 1;
-  }
-  return count;
-}
 
 }  // namespace
 
 void hammingDistancesSse42(const std::uint64_t* codes, std::size_t n, std::size_t words,
                            const std::uint64_t* query, std::uint16_t* out) {
-  switch (words) {
-    case 1: return scan<1>(codes, n, query, out);
-    case 2: return scan<2>(codes, n, query, out);
-    case 3: return scan<3>(codes, n, query, out);
-    case 4: return scan<4>(codes, n, query, out);
-    case 5: return scan<5>(codes, n, query, out);
-    case 6: return scan<6>(codes, n, query, out);
-    case 7: return scan<7>(codes, n, query, out);
-    case 8: return scan<8>(codes, n, query, out);
-    default: return;
-  }
+  withWordCount(words, [&](auto w) { scan<decltype(w)::value>(codes, n, query, out); });
 }
 
 // Sixteen lanes per step: two signed 16-bit compares packed to bytes, one movemask.
