@@ -32,9 +32,13 @@ void onSignal(int) { stopRequested = true; }
 using Sinks = std::vector<std::unique_ptr<PoseSink>>;
 
 void publish(Sinks& sinks, const TrackedPose& pose) {
-  for (auto& sink : sinks)
-    if (sink->publish(pose) < 0)
+  for (auto& sink : sinks) {
+    const int rc = sink->publish(pose);
+    // kErrAgain: the sink dropped this pose by design (e.g. a USB host not polling one of the
+    // HID interfaces) and counted it; only real errors are worth a line per frame.
+    if (rc < 0 && rc != kErrAgain)
       std::fprintf(stderr, "chromocapd: %s: %s\n", sink->name().c_str(), sink->lastError().c_str());
+  }
 }
 
 int runSynthetic(const ApplianceConfig& config, eval::Session& session, Sinks& sinks) {

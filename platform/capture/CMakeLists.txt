@@ -8,6 +8,7 @@ target_sources(chromocap_platform PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/v4l2_util.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/v4l2_enumerate.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/v4l2_source.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/v4l2_output.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/reconnecting_source.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/recording_writer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/recording_source.cpp
