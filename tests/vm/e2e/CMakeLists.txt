@@ -4,6 +4,10 @@
 # must all agree. The database, colour model and frames are made on the host first (fixture).
 include(${PROJECT_SOURCE_DIR}/tests/vm/vm_test.cmake)
 
+# The writer's device-free checks, on the host (the device path is the VM test below).
+chromocap_add_test(NAME capture_v4l2_output_test SOURCES v4l2_output_test.cpp
+  LIBS chromocap::platform LABELS platform)
+
 add_executable(e2e_vm_tool e2e_vm_tool.cpp vivid_loop.cpp evdev_record.cpp output_checks.cpp)
 target_link_libraries(e2e_vm_tool PRIVATE chromocap::platform chromocap::core
   nlohmann_json::nlohmann_json chromocap::warnings)

@@ -1,8 +1,11 @@
 // e2e_vm_tool: see e2e_vm_tool.h. Usage:
-//   play <capture-node> <output-node> <frames-dir> <hold-ms> <ready-file>
-//        set up vivid's HDMI loop and write the PNG frames to the output, cycling, until killed
-//   grab <capture-node> <frames-dir> <count>
-//        capture <count> frames; each must equal one of the written frames pixel for pixel
+//   loop <capture-node> <0|1>
+//        select vivid's HDMI input, turn the OSD text off and the Loop Video control off/on
+//   play <output-node> <frames-dir> <hold-ms> <ready-file>
+//        write the PNG frames to vivid's HDMI output, each held hold-ms, cycling, until killed
+//   grab <capture-node> <frames-dir> <count> <looped|unlooped>
+//        capture <count> frames; looped: each must equal one of the written frames pixel for
+//        pixel; unlooped: none may (the comparison can fail)
 //   record-gamepad <device-name> <out-file>
 //        check the evdev gamepad's axes and buttons, then log its state after every report
 //        until the device disappears
@@ -83,13 +86,14 @@ int main(int argc, char** argv) {
   using namespace chromocap::e2e;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   const std::string cmd = argc > 1 ? argv[1] : "";
-  if (cmd == "play" && argc == 7) return play(argv[2], argv[3], argv[4], std::atoi(argv[5]), argv[6]);
-  if (cmd == "grab" && argc == 5) return grab(argv[2], argv[3], std::atoi(argv[4]));
+  if (cmd == "loop" && argc == 4) return setLoop(argv[2], std::string(argv[3]) == "1");
+  if (cmd == "play" && argc == 6) return play(argv[2], argv[3], std::atoi(argv[4]), argv[5]);
+  if (cmd == "grab" && argc == 6) return grab(argv[2], argv[3], std::atoi(argv[4]), std::string(argv[5]) == "looped");
   if (cmd == "record-gamepad" && argc == 4) return recordGamepad(argv[2], argv[3]);
   if (cmd == "check-host" && argc == 5) return checkHostReads(argv[2], argv[3], std::atoi(argv[4]));
   if (cmd == "check-evdev" && argc == 5) return checkEvdev(argv[2], argv[3], std::atoi(argv[4]));
   if (cmd == "check-track" && argc == 6)
     return checkTracking(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]));
-  std::fprintf(stderr, "usage: e2e_vm_tool play|grab|record-gamepad|check-host|check-evdev|check-track ...\n");
+  std::fprintf(stderr, "usage: e2e_vm_tool loop|play|grab|record-gamepad|check-host|check-evdev|check-track ...\n");
   return 2;
 }

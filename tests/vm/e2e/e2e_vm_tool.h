@@ -19,9 +19,9 @@ std::vector<TrackedPose> readPoseLines(const std::string& path);
 std::vector<std::string> readLines(const std::string& path);
 
 // vivid_loop.cpp
-int play(const std::string& captureNode, const std::string& outputNode, const std::string& framesDir,
-         int holdMs, const std::string& readyFile);
-int grab(const std::string& captureNode, const std::string& framesDir, int count);
+int setLoop(const std::string& captureNode, bool on);
+int play(const std::string& outputNode, const std::string& framesDir, int holdMs, const std::string& readyFile);
+int grab(const std::string& captureNode, const std::string& framesDir, int count, bool expectLooped);
 
 // evdev_record.cpp
 int recordGamepad(const std::string& name, const std::string& outPath);

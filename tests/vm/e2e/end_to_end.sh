@@ -44,12 +44,16 @@ done
 [ -n "$cap" ] && [ -n "$out" ] || vm_fail "vivid created no capture/output node pair"
 vm_log "vivid: capture $cap, output $out"
 
-"$tool" play "$cap" "$out" "$assets/frames" 100 play.ready > play.log 2>&1 &
+"$tool" loop "$cap" 0 || vm_fail "vivid loop controls"
+"$tool" play "$out" "$assets/frames" 100 play.ready > play.log 2>&1 &
 play=$!
 for i in $(seq 1 300); do [ -e play.ready ] && break; kill -0 $play 2> /dev/null || break; sleep 0.1; done
 [ -e play.ready ] || { cat play.log; vm_fail "the frame writer did not start"; }
 cat play.log
-"$tool" grab "$cap" "$assets/frames" 3 || vm_fail "the looped capture is not the written frames"
+# Loop off, the capture shows vivid's test pattern: proves the pixel comparison can fail.
+"$tool" grab "$cap" "$assets/frames" 2 unlooped || vm_fail "written frames seen without the loop"
+"$tool" loop "$cap" 1 || vm_fail "vivid loop controls"
+"$tool" grab "$cap" "$assets/frames" 3 looped || vm_fail "the looped capture is not the written frames"
 
 vm_modprobe vcan
 vm_modprobe can-raw

@@ -89,15 +89,19 @@ bool samePixels(const RgbImageView& a, const RgbImage& b) {
 
 }  // namespace
 
-int play(const std::string& captureNode, const std::string& outputNode, const std::string& framesDir,
-         int holdMs, const std::string& readyFile) {
-  const std::vector<RgbImage> frames = loadFrames(framesDir);
+int setLoop(const std::string& captureNode, bool on) {
   const int cap = ::open(captureNode.c_str(), O_RDWR);
   if (cap < 0) fail("open " + captureNode);
   selectHdmi(cap, true);
-  setControl(cap, "Loop Video", 1);
   setControl(cap, "OSD Text Mode", 2);  // 2 = None: no counters drawn over the looped picture
+  setControl(cap, "Loop Video", on ? 1 : 0);
   ::close(cap);
+  return 0;
+}
+
+int play(const std::string& outputNode, const std::string& framesDir, int holdMs,
+         const std::string& readyFile) {
+  const std::vector<RgbImage> frames = loadFrames(framesDir);
   const int outFd = ::open(outputNode.c_str(), O_RDWR);
   if (outFd < 0) fail("open " + outputNode);
   selectHdmi(outFd, false);
@@ -120,7 +124,7 @@ int play(const std::string& captureNode, const std::string& outputNode, const st
   }
 }
 
-int grab(const std::string& captureNode, const std::string& framesDir, int count) {
+int grab(const std::string& captureNode, const std::string& framesDir, int count, bool expectLooped) {
   const std::vector<RgbImage> frames = loadFrames(framesDir);
   platform::CaptureSettings settings;
   settings.width = frames[0].width();
@@ -138,12 +142,17 @@ int grab(const std::string& captureNode, const std::string& framesDir, int count
         break;
       }
     }
-    if (matched <= i) {
+    if (!expectLooped && matched > 0) fail("with the loop off, a captured frame equals a written frame");
+    if (expectLooped && matched <= i) {
       platform::writePng("unmatched-capture.png", f.image);
       fail("captured frame " + std::to_string(f.sequence) +
            " is none of the written frames (vivid draws its Noise pattern when the loop "
            "conditions fail; saved as unmatched-capture.png)");
     }
+  }
+  if (!expectLooped) {
+    check(true, "loop off: " + std::to_string(count) + " captured frames are vivid's own pattern, none a written frame");
+    return 0;
   }
   check(true, std::to_string(matched) + " captured frames equal written frames pixel for pixel");
   return 0;
