@@ -1,9 +1,12 @@
 // chromocap figure db-coverage: Figure 4-5 (nearest-neighbour distance versus database size).
+// chromocap figure chapter4: the §4.1.3-§4.2 lookup claims (ch4_measure.h, ch4_report.h).
 #include "commands.h"
 
 #include "assets.h"
 #include "coverage.h"
-#include "overlay.h"
+#include "ch4_measure.h"
+#include "ch4_report.h"
+#include "plot.h"
 
 #include "chromocap/platform/mapped_file.h"
 #include "chromocap/platform/png_file.h"
@@ -30,43 +33,20 @@ struct CoverageArgs {
 
 // A log-x line plot of both curves, in the manner of the thesis' figure.
 RgbImage plotCoverage(const std::vector<eval::CoveragePoint>& points) {
-  const int width = 900, height = 560, left = 90, right = 30, top = 60, bottom = 70;
-  RgbImage image(width, height);
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) {
-      std::uint8_t* p = image.pixel(x, y);
-      p[0] = p[1] = p[2] = 255;
-    }
-  double yMax = 1.0;
-  for (const auto& p : points) yMax = std::max({yMax, p.poseNnMm, p.imageNnMm});
-  yMax = std::ceil(yMax / 10.0) * 10.0;
-  const double xMin = std::log10(static_cast<double>(points.front().size));
-  const double xMax = std::log10(static_cast<double>(points.back().size));
-  auto at = [&](double size, double mm) {
-    const double fx = xMax > xMin ? (std::log10(size) - xMin) / (xMax - xMin) : 0.5;
-    return Vec2f(static_cast<float>(left + fx * (width - left - right)),
-                 static_cast<float>(height - bottom - mm / yMax * (height - top - bottom)));
-  };
-  const eval::Rgb black{0, 0, 0}, grey{200, 200, 200}, blue{30, 80, 220}, red{220, 40, 40};
-  for (int i = 0; i <= 5; ++i) {
-    const double mm = yMax * i / 5.0;
-    eval::drawLine(image, at(points.front().size, mm), at(points.back().size, mm), grey, 1.0f);
-    eval::drawLabel(image, 10, static_cast<int>(at(points.front().size, mm).y()) - 7,
-                    std::to_string(static_cast<int>(mm)).c_str(), black, 2);
+  eval::PlotSeries pose{"POSE NN", {30, 80, 220}, {}, {}}, image{"IMAGE NN", {220, 40, 40}, {}, {}};
+  for (const auto& p : points) {
+    pose.x.push_back(static_cast<double>(p.size));
+    pose.y.push_back(p.poseNnMm);
+    image.x.push_back(static_cast<double>(p.size));
+    image.y.push_back(p.imageNnMm);
   }
-  for (const auto& p : points)
-    eval::drawLabel(image, static_cast<int>(at(static_cast<double>(p.size), 0).x()) - 20, height - bottom + 12,
-                    std::to_string(p.size).c_str(), black, 2);
-  eval::drawLine(image, at(points.front().size, 0), at(points.back().size, 0), black, 2.0f);
-  eval::drawLine(image, at(points.front().size, 0), at(points.front().size, yMax), black, 2.0f);
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    eval::drawLine(image, at(points[i].size, points[i].poseNnMm), at(points[i + 1].size, points[i + 1].poseNnMm), blue, 3.0f);
-    eval::drawLine(image, at(points[i].size, points[i].imageNnMm), at(points[i + 1].size, points[i + 1].imageNnMm), red, 3.0f);
-  }
-  eval::drawLabel(image, left, 12, "DISTANCE TO NEAREST NEIGHBOUR (MM) VS DATABASE SIZE", black, 2);
-  eval::drawLabel(image, left, 34, "BLUE: POSE NN   RED: IMAGE NN", black, 2);
-  eval::drawLabel(image, width / 2 - 120, height - 28, "DATABASE SIZE (LOG)", black, 2);
-  return image;
+  eval::PlotSpec spec;
+  spec.title = "DISTANCE TO NEAREST NEIGHBOUR VS DATABASE SIZE";
+  spec.xLabel = "DATABASE SIZE - LOG";
+  spec.yLabel = "MEAN DISTANCE - MM";
+  spec.logX = true;
+  const eval::PlotSeries series[] = {pose, image};
+  return eval::plotLines(spec, series);
 }
 
 int runCoverage(const CoverageArgs& a) {
@@ -120,6 +100,69 @@ int runCoverage(const CoverageArgs& a) {
   return 0;
 }
 
+struct Chapter4Args {
+  std::string database;
+  std::string queries;
+  std::string out;
+  eval::ch4::Options options;
+};
+
+int runChapter4(const Chapter4Args& a) {
+  Result<platform::DatabaseFile> db = platform::openDatabase(a.database, Verify::Full);
+  Result<platform::DatabaseFile> queries = platform::openDatabase(a.queries, Verify::Full);
+  if (!db || !queries) {
+    std::cerr << "chromocap figure chapter4: " << (!db ? db.message() : queries.message()) << "\n";
+    return 2;
+  }
+  const HandModel model = HandModel::create(db->view().metadata().handLengthMm);
+  std::string lastStage;
+  int lastPercent = -1;
+  auto progress = [&](const char* stage, std::size_t done, std::size_t total) {
+    const int percent = total ? static_cast<int>(100 * done / total) : 100;
+    if (stage == lastStage && percent == lastPercent) return;
+    if (stage != lastStage && !lastStage.empty()) std::fputc('\n', stderr);
+    lastStage = stage;
+    lastPercent = percent;
+    std::fprintf(stderr, "\r%-28s %8zu / %zu (%3d%%)", stage, done, total, percent);
+  };
+  std::fprintf(stderr, "chapter 4: %zu entries, %zu held-out queries\n", db->view().size(),
+               std::min(a.options.maxQueries, queries->view().size()));
+  Result<eval::ch4::Results> results =
+      eval::ch4::measureChapter4(model, db->view(), queries->view(), a.options, progress);
+  std::fputc('\n', stderr);
+  if (!results) {
+    std::cerr << "chromocap figure chapter4: " << results.message() << "\n";
+    return 2;
+  }
+  const eval::ch4::ReportSource source{a.database, a.queries, queries->view().metadata().builderSeed};
+  if (Status s = eval::ch4::writeChapter4Report(*results, source, a.out); !s) {
+    std::cerr << "chromocap figure chapter4: " << s.message() << "\n";
+    return 1;
+  }
+  std::printf("wrote %s/chapter4.md, CSVs and plots\n", a.out.c_str());
+  return 0;
+}
+
+void addChapter4Command(CLI::App& figure, int& exitCode) {
+  auto args = std::make_shared<Chapter4Args>();
+  eval::ch4::Options& o = args->options;
+  CLI::App* c = figure.add_subcommand(
+      "chapter4", "§4.1.3-§4.2: rank vs code bits, recall and speed-up vs K, Hausdorff-like vs L2, blending");
+  c->add_option("--db", args->database, "Database with learned codes")->required();
+  c->add_option("--queries", args->queries,
+                "Held-out database (another seed, --code-bits 0): its entries are the queries")->required();
+  c->add_option("--out", args->out, "Directory for the CSVs, PNGs and chapter4.md")->required();
+  c->add_option("--max-queries", o.maxQueries, "Use the first this many held-out entries")->capture_default_str();
+  c->add_option("--timed-queries", o.timedQueries, "Brute-force searches timed")->capture_default_str();
+  c->add_option("--bits", o.codeBits, "Code lengths for the rank study")->delimiter(',')->capture_default_str();
+  c->add_option("--rerank", o.rerankK, "Re-rank K values")->delimiter(',')->capture_default_str();
+  c->add_option("--blend", o.blendK, "Neighbours blended (Eq. 4.1)")->delimiter(',')->capture_default_str();
+  c->add_option("--blend-rerank", o.blendRerank, "K of the Hamming lookup whose neighbours are blended")
+      ->capture_default_str();
+  c->add_option("--threads", o.threads, "Worker threads for the untimed passes (0: all cores)")->capture_default_str();
+  c->callback([args, &exitCode] { exitCode = runChapter4(*args); });
+}
+
 }  // namespace
 
 void addFigureCommand(CLI::App& app, int& exitCode) {
@@ -135,6 +178,7 @@ void addFigureCommand(CLI::App& app, int& exitCode) {
   coverage->add_option("--png", args->png, "Write the plot");
   coverage->add_option("--csv", args->csv, "Write the numbers");
   coverage->callback([args, &exitCode] { exitCode = runCoverage(*args); });
+  addChapter4Command(*figure, exitCode);
 }
 
 }  // namespace chromocap::cli

@@ -2,10 +2,14 @@
 # the simulated frame source, evaluation measures and pictures.
 add_library(chromocap_session STATIC
   assets.cpp
+  ch4_markdown.cpp
+  ch4_measure.cpp
+  ch4_report.cpp
   colour_calibration.cpp
   coverage.cpp
   metrics.cpp
   overlay.cpp
+  plot.cpp
   session.cpp
   sequence_run.cpp
   sim_source.cpp)

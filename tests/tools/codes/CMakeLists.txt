@@ -1,8 +1,5 @@
-# tests/tools/codes: §4.2 code training through the real builder, and the code benchmark.
+# tests/tools/codes: §4.2 code training through the real builder. (The code benchmark that
+# was here is now `chromocap figure chapter4`: tools/common/ch4_measure.h.)
 chromocap_add_test(NAME code_training_test SOURCES code_training_test.cpp
   LIBS chromocap::dbbuild chromocap::session LABELS tools)
 
-# Not a test: regenerates the numbers of docs/bench-codes.md (see that file for the command).
-add_executable(codes_bench codes_bench.cpp)
-target_link_libraries(codes_bench PRIVATE chromocap::dbbuild chromocap::session chromocap::platform
-  chromocap::warnings)
