@@ -9,7 +9,8 @@
 //   record-gamepad <device-name> <out-file>
 //        check the evdev gamepad's axes and buttons, then log its state after every report
 //        until the device disappears
-//   check-host <tracker.jsonl> <host.jsonl> <min>     host-read vendor reports == tracker
+//   check-host <tracker.jsonl> <host.jsonl> <client-stderr> <n>
+//        the n host-read vendor reports == tracker; the client's sequence-gap count agrees
 //   check-evdev <tracker.jsonl> <evdev.log> <min>     evdev states == the tracker's mapping
 //   check-track <tracker.jsonl> <truth.jsonl> <min-found-fraction> <max-wrist-error-px>
 #include "e2e_vm_tool.h"
@@ -90,7 +91,7 @@ int main(int argc, char** argv) {
   if (cmd == "play" && argc == 6) return play(argv[2], argv[3], std::atoi(argv[4]), argv[5]);
   if (cmd == "grab" && argc == 6) return grab(argv[2], argv[3], std::atoi(argv[4]), std::string(argv[5]) == "looped");
   if (cmd == "record-gamepad" && argc == 4) return recordGamepad(argv[2], argv[3]);
-  if (cmd == "check-host" && argc == 5) return checkHostReads(argv[2], argv[3], std::atoi(argv[4]));
+  if (cmd == "check-host" && argc == 6) return checkHostReads(argv[2], argv[3], argv[4], std::atoi(argv[5]));
   if (cmd == "check-evdev" && argc == 5) return checkEvdev(argv[2], argv[3], std::atoi(argv[4]));
   if (cmd == "check-track" && argc == 6)
     return checkTracking(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]));

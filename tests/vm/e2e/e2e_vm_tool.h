@@ -27,7 +27,8 @@ int grab(const std::string& captureNode, const std::string& framesDir, int count
 int recordGamepad(const std::string& name, const std::string& outPath);
 
 // output_checks.cpp
-int checkHostReads(const std::string& trackerPath, const std::string& hostPath, int minReads);
+int checkHostReads(const std::string& trackerPath, const std::string& hostPath, const std::string& clientLog,
+                   int expectedReads);
 int checkEvdev(const std::string& trackerPath, const std::string& evdevPath, int minTracked);
 int checkTracking(const std::string& trackerPath, const std::string& truthPath, double minFoundFraction,
                   double maxWristErrorPx);

@@ -15,7 +15,8 @@
 # Args: <e2e_vm_tool> <chromocapd> <chromocap-host> <assets dir from prepare_assets.sh>
 source "$CHROMOCAP_VM_LIB/guest.sh"
 tool=$1 daemon=$2 host=$3 assets=$4
-frames=${CHROMOCAP_E2E_FRAMES:-60}
+frames=${CHROMOCAP_E2E_FRAMES:-70}
+reads=$((frames * 3 / 7))  # vendor reports the host client reads, then exits (it starts late)
 dbc=$CHROMOCAP_SOURCE_DIR/firmware/chromocap.dbc
 decode=$CHROMOCAP_SOURCE_DIR/tests/vm/output/decode_can.py
 for f in "$tool" "$daemon" "$host"; do [ -x "$f" ] || vm_fail "missing binary $f"; done
@@ -82,7 +83,7 @@ hidraws=$(ls /dev/hidraw* 2> /dev/null | wc -l)
 [ "$bound" -ge 3 ] && [ "$hidraws" -ge 3 ] ||
   { cat daemon.log; vm_fail "HID parser: hid-generic bound $bound interfaces, $hidraws hidraw nodes"; }
 vm_log "hid-generic bound the gadget's $bound interfaces: $(echo /dev/hidraw*)"
-"$host" --idle-ms 30000 -o host.jsonl 2> host.err &
+"$host" --count $reads --idle-ms 30000 -o host.jsonl 2> host.err &
 client=$!
 # The client probes each HID interface by claiming it, which unbinds and rebinds usbhid there
 # (the gamepad's evdev node is re-created); start the evdev recorder once it holds its own.
@@ -105,12 +106,11 @@ kill -TERM $dump; wait $dump 2> /dev/null || true  # candump flushes its log on 
 cat daemon.log evdev.out host.err
 [ $drc -eq 0 ] || vm_fail "chromocapd exited with $drc"
 [ $rrc -eq 0 ] || vm_fail "the evdev recorder failed ($rrc)"
-# The client ends when chromocapd removes the gadget: 'disconnected' (4) is the expected end.
-[ $hrc -eq 4 ] || [ $hrc -eq 0 ] || vm_fail "chromocap-host exited with $hrc"
+[ $hrc -eq 0 ] || vm_fail "chromocap-host exited with $hrc before reading $reads reports"
 [ "$(wc -l < tracker.jsonl)" -eq "$frames" ] || vm_fail "tracker.jsonl has $(wc -l < tracker.jsonl) poses, expected $frames"
 
 "$tool" check-track tracker.jsonl "$assets/frames/truth.jsonl" 0.8 20 || vm_fail "not a real tracking result"
 /usr/bin/python3 "$decode" "$dbc" can.log tracker.jsonl 0 || vm_fail "CAN frames do not decode to the tracked poses"
 "$tool" check-evdev tracker.jsonl evdev.log $((frames / 4)) || vm_fail "evdev gamepad differs from the tracker"
-"$tool" check-host tracker.jsonl host.jsonl $((frames / 2)) || vm_fail "host-read vendor reports differ from the tracker"
+"$tool" check-host tracker.jsonl host.jsonl host.err $reads || vm_fail "host-read vendor reports differ from the tracker"
 vm_log "end to end: PASS"

@@ -20,28 +20,51 @@
 
 namespace chromocap::e2e {
 
+namespace {
+
+// chromocap-host's closing line: "chromocap-host: N reports, M missed (sequence gaps), ...".
+bool readClientSummary(const std::string& path, long& reports, long& missed) {
+  for (const std::string& line : readLines(path))
+    if (std::sscanf(line.c_str(), "chromocap-host: %ld reports, %ld missed", &reports, &missed) == 2) return true;
+  return false;
+}
+
+}  // namespace
+
 // Every vendor report the libusb host client read must be, byte for byte in its JSON form,
 // the tracker's pose of the same frame after the report's fixed-point quantisation; frames
-// arrive in order, and enough of them arrive.
-int checkHostReads(const std::string& trackerPath, const std::string& hostPath, int minReads) {
-  std::map<std::uint64_t, TrackedPose> byFrame;
-  for (const TrackedPose& p : readPoseLines(trackerPath)) byFrame[p.frame] = p;
-  const std::vector<std::string> host = readLines(hostPath);
-  std::uint64_t last = 0;
+// arrive in order, and `expectedReads` of them arrive. The gadget numbers its reports by
+// publish (one per tracked frame), so the sequence gaps the client counted must be exactly
+// the tracker's frames it did not read between its first and last report.
+int checkHostReads(const std::string& trackerPath, const std::string& hostPath, const std::string& clientLog,
+                   int expectedReads) {
+  std::map<std::uint64_t, std::size_t> indexOf;
+  const std::vector<TrackedPose> poses = readPoseLines(trackerPath);
+  for (std::size_t i = 0; i < poses.size(); ++i) indexOf[poses[i].frame] = i;
+  if (indexOf.size() != poses.size()) fail("the tracker output a frame number twice");
+  std::size_t first = 0, last = 0;
   int n = 0, found = 0;
-  for (const std::string& line : host) {
+  for (const std::string& line : readLines(hostPath)) {
     const std::uint64_t frame = nlohmann::json::parse(line).at("frame").get<std::uint64_t>();
-    const auto it = byFrame.find(frame);
-    if (it == byFrame.end()) fail("host read frame " + std::to_string(frame) + ", which the tracker never output");
-    if (n > 0 && frame <= last) fail("host read frame " + std::to_string(frame) + " after " + std::to_string(last));
-    const std::string want = platform::formatPoseJson(platform::hid::quantisePose(it->second));
+    const auto it = indexOf.find(frame);
+    if (it == indexOf.end()) fail("host read frame " + std::to_string(frame) + ", which the tracker never output");
+    if (n > 0 && it->second <= last) fail("host read frame " + std::to_string(frame) + " out of order");
+    const TrackedPose& pose = poses[it->second];
+    const std::string want = platform::formatPoseJson(platform::hid::quantisePose(pose));
     if (line != want) fail("frame " + std::to_string(frame) + " differs:\n  tracker " + want + "\n  host    " + line);
-    last = frame;
-    found += it->second.found;
+    if (n == 0) first = it->second;
+    last = it->second;
+    found += pose.found;
     ++n;
   }
-  check(n >= minReads, std::to_string(n) + " vendor reports read by chromocap-host equal the tracker's poses (" +
-                           std::to_string(found) + " with the glove found)");
+  check(n == expectedReads, std::to_string(n) + " vendor reports read by chromocap-host equal the tracker's poses (" +
+                                std::to_string(found) + " with the glove found)");
+  long reports = -1, missed = -1;
+  if (!readClientSummary(clientLog, reports, missed)) fail("no summary line from chromocap-host in " + clientLog);
+  const long unread = static_cast<long>(last - first + 1) - n;
+  check(reports == n && missed == unread, "report sequence numbers: the client counted " + std::to_string(missed) +
+                                              " gaps, the tracker published " + std::to_string(unread) +
+                                              " poses between them that the client did not read");
   return 0;
 }
 
