@@ -101,7 +101,8 @@ wait $daemon_pid; drc=$?
 wait $client; hrc=$?
 wait $recorder; rrc=$?
 set -e
-kill $play 2> /dev/null || true
+kill -0 $play 2> /dev/null || { cat play.log; vm_fail "the frame writer died while chromocapd ran"; }
+kill $play
 kill -TERM $dump; wait $dump 2> /dev/null || true  # candump flushes its log on SIGTERM
 cat daemon.log evdev.out host.err
 [ $drc -eq 0 ] || vm_fail "chromocapd exited with $drc"
