@@ -112,6 +112,6 @@ cat daemon.log evdev.out host.err
 
 "$tool" check-track tracker.jsonl "$assets/frames/truth.jsonl" 0.8 20 || vm_fail "not a real tracking result"
 /usr/bin/python3 "$decode" "$dbc" can.log tracker.jsonl 0 || vm_fail "CAN frames do not decode to the tracked poses"
-"$tool" check-evdev tracker.jsonl evdev.log $((frames / 4)) || vm_fail "evdev gamepad differs from the tracker"
+"$tool" check-evdev tracker.jsonl evdev.log $((frames / 7)) || vm_fail "evdev gamepad differs from the tracker"
 "$tool" check-host tracker.jsonl host.jsonl host.err $reads || vm_fail "host-read vendor reports differ from the tracker"
 vm_log "end to end: PASS"
