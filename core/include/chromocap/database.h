@@ -50,13 +50,13 @@ struct DatabaseEntry {
 };
 
 // What open() checks. Both check the header, the directory against the file size, the
-// element sizes against the entry count, and the checksums of the small sections (metadata,
-// stumps). Full also checksums the per-entry sections and checks every tiny pixel id, which
-// reads the whole file (90 MB for 100k entries: 50-150 ms on the development machine, and it
-// pages the whole mapping in);
+// element sizes against the entry count, the end of the tiny index against the tiny section,
+// and the checksums of the small sections (metadata, stumps). Full also checksums the
+// per-entry sections and checks every tiny record's layout, which reads the whole file (36 MB
+// for 100k entries, and it pages the whole mapping in);
 // HeaderOnly opens in microseconds and lets the lookup page in only what it touches, at the
 // price of not noticing a flipped bit inside an entry. Accessors stay memory-safe either way:
-// an invalid tiny id decodes as background.
+// a malformed tiny record decodes as its valid prefix and background.
 enum class Verify { Full, HeaderOnly };
 
 // A validated, non-owning view of a database in memory. Cheap to copy; the bytes must outlive
@@ -71,7 +71,7 @@ class DatabaseView {
   const DatabaseMetadata& metadata() const { return metadata_; }
   const std::string& sourceName() const { return sourceName_; }
 
-  void tinyImage(std::size_t i, TinyImage& out) const;  // unpacks 4-bit ids
+  void tinyImage(std::size_t i, TinyImage& out) const;  // decodes the row runs
   HandPose pose(std::size_t i) const;                   // translation zero
   EntryGeometry geometry(std::size_t i) const;
   PatchCentroids centroids(std::size_t i) const;
@@ -88,10 +88,11 @@ class DatabaseView {
   // within the file; open() requires the buffer to be 8-byte aligned (an mmap is 4096), so
   // a section is at least 8-byte aligned in memory.
   std::span<const std::byte> poseRecords() const { return poses_; }
-  std::span<const std::byte> packedTinyImages() const { return tiny_; }
   std::span<const std::byte> centroidRecords() const { return centroids_; }
   std::span<const std::byte> codeRows() const { return codes_; }
-  std::span<const std::byte> packedTiny(std::size_t i) const;
+  // Entry i's run-length tiny record (database_format.h), clamped to the section so that a
+  // corrupt index read without Verify::Full still yields bytes inside the file.
+  std::span<const std::byte> tinyRecord(std::size_t i) const;
 
  private:
   friend class DatabaseParser;
@@ -100,7 +101,7 @@ class DatabaseView {
   std::string sourceName_;
   DatabaseMetadata metadata_;
   std::size_t entryCount_ = 0;
-  std::span<const std::byte> poses_, tiny_, centroids_, codes_, stumps_;
+  std::span<const std::byte> poses_, tinyIndex_, tiny_, centroids_, codes_, stumps_;
   std::uint32_t codeBits_ = 0;
   std::size_t codeStride_ = 0;
 };

@@ -4,6 +4,7 @@
 // Everything is little-endian and encoded byte by byte, so a big-endian reader would decode the
 // same values; the entry sections are arrays of fixed-size records starting on 64-byte
 // boundaries, so on our (little-endian) targets a kernel may read them in place from the mmap.
+// The one exception is 'tiny', variable-length run-length records found through 'tiny_index'.
 //
 //   File      = Header, Directory, zero padding to 64, Section, padding to 64, Section, ...
 //   Header    (64 bytes)
@@ -34,7 +35,9 @@
 namespace chromocap::dbformat {
 
 inline constexpr char kMagic[8] = {'C', 'H', 'R', 'O', 'M', 'O', 'D', 'B'};
-inline constexpr std::uint32_t kFormatVersion = 1;
+inline constexpr std::uint32_t kFormatVersion = 2;
+// Version 1 stored the tiny maps at 4 bits per pixel; this build refuses it (rebuild).
+inline constexpr std::uint32_t kOldestReadableVersion = 2;
 inline constexpr std::size_t kHeaderFixedSize = 64;
 inline constexpr std::size_t kDirectoryEntrySize = 32;
 inline constexpr std::size_t kSectionAlignment = 64;
@@ -53,10 +56,11 @@ inline constexpr std::size_t kId = 0, kElementSize = 4, kOffset = 8, kSize = 16,
 enum class SectionId : std::uint32_t {
   kMetadata = 1,   // byte blob, see `meta` below
   kPoses = 2,      // PoseRecord per entry
-  kTiny = 3,       // packed tiny image per entry
+  kTiny = 3,       // byte blob: every entry's run-length tiny image, in entry order
   kCentroids = 4,  // CentroidRecord per entry
   kCodes = 5,      // §4.2, optional: one bit-packed code row per entry
   kStumps = 6,     // §4.2, optional: one StumpRecord per code bit
+  kTinyIndex = 7,  // u32 per entry: where its tiny record ends in 'tiny'
 };
 
 std::string_view sectionName(SectionId id);  // "metadata", "poses", ...; "unknown" otherwise
@@ -102,11 +106,20 @@ inline constexpr float kCropScale = 16.f;         // units per pixel
 inline constexpr float kDepthScale = 16.f;        // units per mm
 }  // namespace pose
 
-// Tiny image (800 bytes): 1600 colour ids, row-major, two per byte, pixel 2k in the low
-// nibble of byte k and pixel 2k+1 in the high nibble. Ids above kColourCount are invalid.
+// Tiny images (section 'tiny', a blob of element size 1): each entry's 40x40 colour-id map as
+// row runs, one record after the other in entry order. Record layout (core/src/database/
+// tiny_runs.h): for each row y = 0..39 either 0xFF (no glove pixel) or x0, n (first glove
+// column, span to the last glove column), then run bytes (id << 4) | (length - 1) with id 0..10
+// and length 1..16 that cover the n columns exactly. About 210 bytes per entry on a hand
+// database (800 at 4 bits per pixel in version 1).
+// Section 'tiny_index' (element size 4, one per entry): u32 end offset of entry i's record in
+// 'tiny'; entry i starts where entry i - 1 ends (entry 0 at 0), and the last end is the size
+// of 'tiny'.
 namespace tiny {
-inline constexpr std::size_t kRecordSize = 800;
-}
+inline constexpr std::size_t kIndexRecordSize = 4;
+inline constexpr std::size_t kMinRecordSize = 40;    // 40 empty rows
+inline constexpr std::size_t kMaxRecordSize = 1680;  // 40 rows of x0, n and 40 one-pixel runs
+}  // namespace tiny
 
 // CentroidRecord (60 bytes), per patch p = 0..19 (patch id p + 1):
 //     0  u8[20][2] centroid x, y in tiny pixels, units of 1/4 px (0..160); 0xFF 0xFF = patch

@@ -1,5 +1,5 @@
 // Builds a pose database file (database_format.h) in memory and serialises it. Entries are
-// encoded to fixed point as they are added, so the writer holds about 900 bytes per entry.
+// encoded to fixed point as they are added, so the writer holds about 350 bytes per entry.
 // Output is deterministic: the same metadata and entries give the same bytes.
 #pragma once
 
@@ -51,7 +51,7 @@ class DatabaseWriter {
   std::vector<Section> sections() const;
   std::vector<std::byte> header(const std::vector<Section>& sections) const;
 
-  std::vector<std::byte> metadata_, poses_, tiny_, centroids_, codes_, stumps_;
+  std::vector<std::byte> metadata_, poses_, tinyIndex_, tiny_, centroids_, codes_, stumps_;
   std::size_t entryCount_ = 0;
   std::size_t codeStride_ = 0;
   Status metadataStatus_ = Status::ok();

@@ -3,6 +3,7 @@
 
 #include "chromocap/distance_field.h"
 #include "chromocap/tiny_distance.h"
+#include "database/tiny_runs.h"
 
 #include <algorithm>
 #include <bit>
@@ -21,6 +22,18 @@ void buildColourMasks(const TinyImage& image, ColourMasks& out) {
       ++pixels;
     }
   }
+  out.present = present;
+  out.pixels = pixels;
+}
+
+void buildColourMasks(std::span<const std::byte> tinyRecord, ColourMasks& out) {
+  for (auto& colour : out.rows) colour.fill(0);
+  std::uint32_t present = 0, pixels = 0;
+  detail::forEachTinyRun(tinyRecord, [&](int y, int x, int length, std::uint8_t id) {
+    out.rows[id - 1u][static_cast<std::size_t>(y)] |= ((std::uint64_t{1} << length) - 1) << x;
+    present |= 1u << (id - 1u);
+    pixels += static_cast<std::uint32_t>(length);
+  });
   out.present = present;
   out.pixels = pixels;
 }
@@ -147,24 +160,23 @@ std::uint32_t divergenceBetweenMasks(const ColourMasks& a, const ColourMasks& b,
 }
 
 void buildDivergenceTable(const TinyDistanceField& queryField, DivergenceTable& out) {
-  out.cost.fill(0);
-  for (int z = 1; z <= kColourCount; ++z)
-    for (int i = 0; i < kTinyPixels; ++i)
-      out.cost[static_cast<std::size_t>(z * kTinyPixels + i)] = static_cast<std::uint16_t>(
-          sqrtQ8(queryField.squared[static_cast<std::size_t>((z - 1) * kTinyPixels + i)]));
+  for (int z = 0; z < kColourCount; ++z)
+    for (int y = 0; y < kTinySize; ++y) {
+      std::uint32_t* row = out.prefix.data() + static_cast<std::size_t>(z * kTinySize + y) * DivergenceTable::kRow;
+      const std::uint16_t* squared = queryField.squared.data() + z * kTinyPixels + y * kTinySize;
+      row[0] = 0;
+      for (int x = 0; x < kTinySize; ++x) row[x + 1] = row[x] + sqrtQ8(squared[x]);
+    }
 }
 
-std::uint32_t divergenceFromPacked(const std::byte* record, const DivergenceTable& table) {
-  static_assert(kColourCount < 16);
+std::uint32_t divergenceFromRuns(std::span<const std::byte> tinyRecord, const DivergenceTable& table) {
   std::uint32_t sum = 0, count = 0;
-  const std::uint16_t* cost = table.cost.data();
-  for (int k = 0; k < kTinyPixels / 2; ++k) {
-    const auto byte = std::to_integer<unsigned>(record[k]);
-    const unsigned lo = byte & 0xFu, hi = byte >> 4;
-    sum += cost[lo * kTinyPixels + 2u * static_cast<unsigned>(k)] +
-           cost[hi * kTinyPixels + 2u * static_cast<unsigned>(k) + 1u];
-    count += static_cast<unsigned>(lo - 1u < kColourCount) + static_cast<unsigned>(hi - 1u < kColourCount);
-  }
+  detail::forEachTinyRun(tinyRecord, [&](int y, int x, int length, std::uint8_t id) {
+    const std::uint32_t* row =
+        table.prefix.data() + static_cast<std::size_t>((id - 1) * kTinySize + y) * DivergenceTable::kRow;
+    sum += row[x + length] - row[x];
+    count += static_cast<std::uint32_t>(length);
+  });
   return count == 0 ? 0u : (sum + count / 2) / count;
 }
 

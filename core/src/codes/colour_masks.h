@@ -5,12 +5,13 @@
 // transforms, ~40-120 us): at 300 candidates that would dwarf the Hamming scan. We split the
 // distance instead:
 //  - d(candidate -> query) needs only the *query's* field, computed once per query and turned
-//    into a Q8 cost table indexed by colour id (DivergenceTable): one branch-free load and add
-//    per pixel of the candidate's packed record. It is also a lower bound of the full
-//    distance, so candidates are re-ranked in increasing order of it and the loop stops as
-//    soon as the bound cannot beat the k-th best found (exact pruning).
+//    into per-row prefix sums of Q8 costs for each colour (DivergenceTable): one subtraction
+//    per run of the candidate's run-length record (database/tiny_runs.h), about 140 per
+//    entry instead of 1600 pixel lookups. It is also a lower bound of the full distance, so
+//    candidates are re-ranked in increasing order of it and the loop stops as soon as the
+//    bound cannot beat the k-th best found (exact pruning).
 //  - d(query -> candidate) uses both images as bit-parallel row masks (one 64-bit word per
-//    row and colour, built in one pass over the pixels). Query pixels on a same-coloured
+//    row and colour, one OR per run of the record). Query pixels on a same-coloured
 //    candidate pixel (squared distance 0), next to one (1: the mask dilated by a cross) or
 //    diagonal to one (2: the four diagonal shifts) are counted a whole row at a time with
 //    popcounts; in a good candidate that is most of them. Each remaining pixel finds its
@@ -31,6 +32,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 
 namespace chromocap::codes {
 
@@ -42,6 +44,8 @@ struct ColourMasks {
 };
 
 void buildColourMasks(const TinyImage& image, ColourMasks& out);
+// The same masks straight from a run-length tiny record (database_format.h).
+void buildColourMasks(std::span<const std::byte> tinyRecord, ColourMasks& out);
 
 // An image's glove pixels (y * 40 + x) grouped by colour: colour z owns
 // pixel[start[z - 1] .. start[z] - 1].
@@ -66,15 +70,17 @@ std::uint32_t divergenceToMasks(const ColourPixels& a, const ColourMasks& b);
 std::uint32_t divergenceBetweenMasks(const ColourMasks& a, const ColourMasks& b,
                                      std::uint32_t limit = 0xFFFFFFFFu - 1);
 
-// d(candidate -> query) straight from a candidate's packed tiny record (database_format.h):
-// the query's field turned into Q8 costs once per query, indexed by nibble, so the per-
-// candidate loop is a load and an add per pixel with no branch and no decode. Invalid ids
-// (11..15) count as background, as DatabaseView::tinyImage decodes them.
+// d(candidate -> query) straight from a candidate's run-length tiny record: the query's field
+// turned once per query into prefix sums of Q8 costs, so a run of `length` pixels from column
+// x costs prefix[x + length] - prefix[x] and the per-candidate loop never touches a pixel.
 struct DivergenceTable {
-  std::array<std::uint16_t, 16 * kTinyPixels> cost;  // [id][pixel], 0 for ids 0 and 11..15
+  static constexpr std::size_t kRow = kTinySize + 1;
+  // [(colour - 1) * 40 + y][x]: sum of sqrtQ8(squared distance) over columns 0..x-1.
+  std::array<std::uint32_t, kColourCount * kTinySize * kRow> prefix;
 };
 void buildDivergenceTable(const TinyDistanceField& queryField, DivergenceTable& out);
-// Equals tinyDivergence(decoded record, queryField) exactly.
-std::uint32_t divergenceFromPacked(const std::byte* record, const DivergenceTable& table);
+// Equals tinyDivergence(DatabaseView::tinyImage of the record, queryField) exactly, also for a
+// malformed record (the same valid prefix is read).
+std::uint32_t divergenceFromRuns(std::span<const std::byte> tinyRecord, const DivergenceTable& table);
 
 }  // namespace chromocap::codes

@@ -2,6 +2,7 @@
 target_sources(chromocap_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/checksum.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/entry_codec.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/tiny_runs.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/metadata_codec.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/database_writer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/database_view.cpp

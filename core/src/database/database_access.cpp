@@ -2,7 +2,9 @@
 #include "chromocap/database.h"
 #include "database/byte_io.h"
 #include "database/entry_codec.h"
+#include "database/tiny_runs.h"
 
+#include <algorithm>
 #include <cassert>
 
 namespace chromocap {
@@ -10,13 +12,17 @@ namespace chromocap {
 namespace fmt = dbformat;
 
 void DatabaseView::tinyImage(std::size_t i, TinyImage& out) const {
-  assert(i < entryCount_);
-  detail::decodeTiny(tiny_.data() + i * fmt::tiny::kRecordSize, out);
+  detail::decodeTinyRuns(tinyRecord(i), out);
 }
 
-std::span<const std::byte> DatabaseView::packedTiny(std::size_t i) const {
+std::span<const std::byte> DatabaseView::tinyRecord(std::size_t i) const {
   assert(i < entryCount_);
-  return tiny_.subspan(i * fmt::tiny::kRecordSize, fmt::tiny::kRecordSize);
+  const std::byte* index = tinyIndex_.data();
+  const std::size_t size = tiny_.size();
+  const std::size_t end = std::min<std::size_t>(detail::getU32(index + i * fmt::tiny::kIndexRecordSize), size);
+  const std::size_t begin =
+      i == 0 ? 0 : std::min<std::size_t>(detail::getU32(index + (i - 1) * fmt::tiny::kIndexRecordSize), end);
+  return tiny_.subspan(begin, end - begin);
 }
 
 HandPose DatabaseView::pose(std::size_t i) const {

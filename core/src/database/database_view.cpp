@@ -6,6 +6,7 @@
 #include "database/byte_io.h"
 #include "database/entry_codec.h"
 #include "database/metadata_codec.h"
+#include "database/tiny_runs.h"
 
 #include <array>
 #include <cstring>
@@ -38,7 +39,8 @@ std::uint32_t expectedElementSize(fmt::SectionId id) {
   switch (id) {
     case fmt::SectionId::kMetadata: return 1;
     case fmt::SectionId::kPoses: return fmt::pose::kRecordSize;
-    case fmt::SectionId::kTiny: return fmt::tiny::kRecordSize;
+    case fmt::SectionId::kTiny: return 1;  // a blob of variable-length records
+    case fmt::SectionId::kTinyIndex: return fmt::tiny::kIndexRecordSize;
     case fmt::SectionId::kCentroids: return fmt::centroid::kRecordSize;
     case fmt::SectionId::kStumps: return fmt::codes::kStumpRecordSize;
     case fmt::SectionId::kCodes: return 0;  // any multiple of 8
@@ -47,7 +49,7 @@ std::uint32_t expectedElementSize(fmt::SectionId id) {
 }
 
 bool isPerEntry(fmt::SectionId id) {
-  return id == fmt::SectionId::kPoses || id == fmt::SectionId::kTiny ||
+  return id == fmt::SectionId::kPoses || id == fmt::SectionId::kTinyIndex ||
          id == fmt::SectionId::kCentroids || id == fmt::SectionId::kCodes;
 }
 
@@ -87,6 +89,9 @@ class DatabaseParser {
     if (version > fmt::kFormatVersion)
       return fail("version " + std::to_string(version) + " is newer than this build (" +
                   std::to_string(fmt::kFormatVersion) + ")");
+    if (version < fmt::kOldestReadableVersion)
+      return fail("version " + std::to_string(version) + " is no longer read by this build (" +
+                  std::to_string(fmt::kFormatVersion) + "): rebuild the database with `chromocap db build`");
     sectionCount_ = getU32(h + fmt::header::kSectionCount);
     if (sectionCount_ == 0 || sectionCount_ > fmt::kMaxSections)
       return fail("section count " + std::to_string(sectionCount_) + " is outside 1.." +
@@ -152,8 +157,8 @@ class DatabaseParser {
   }
 
   Status checkSections() const {
-    for (fmt::SectionId id : {fmt::SectionId::kMetadata, fmt::SectionId::kPoses, fmt::SectionId::kTiny,
-                              fmt::SectionId::kCentroids})
+    for (fmt::SectionId id : {fmt::SectionId::kMetadata, fmt::SectionId::kPoses, fmt::SectionId::kTinyIndex,
+                              fmt::SectionId::kTiny, fmt::SectionId::kCentroids})
       if (!find(id)) return fail("missing section '" + std::string(fmt::sectionName(id)) + "'");
     if ((find(fmt::SectionId::kCodes) == nullptr) != (find(fmt::SectionId::kStumps) == nullptr))
       return fail(find(fmt::SectionId::kCodes) ? "section 'codes' without 'stumps'" : "section 'stumps' without 'codes'");
@@ -199,13 +204,37 @@ class DatabaseParser {
     if (Status s = decodeMetadata(bytesOf(*find(fmt::SectionId::kMetadata)), view_.metadata_); !s)
       return fail(s.message());
     view_.poses_ = bytesOf(*find(fmt::SectionId::kPoses));
-    view_.tiny_ = bytesOf(*find(fmt::SectionId::kTiny));
     view_.centroids_ = bytesOf(*find(fmt::SectionId::kCentroids));
-    if (Status s = bindCodes(); !s) return s;
-    if (verify_ == Verify::Full)
-      for (std::size_t i = 0; i < view_.entryCount_; ++i)
-        if (const int px = firstInvalidTinyPixel(view_.tiny_.data() + i * fmt::tiny::kRecordSize); px >= 0)
-          return fail("entry " + std::to_string(i) + " has an invalid colour id at tiny pixel " + std::to_string(px));
+    if (Status s = bindTiny(); !s) return s;
+    return bindCodes();
+  }
+
+  // The index's last end must be the blob's size (one read, so HeaderOnly stays O(1)); Full
+  // also checks that the records follow each other and that every record is well formed.
+  Status bindTiny() {
+    view_.tinyIndex_ = bytesOf(*find(fmt::SectionId::kTinyIndex));
+    view_.tiny_ = bytesOf(*find(fmt::SectionId::kTiny));
+    const std::size_t n = view_.entryCount_;
+    auto endOf = [this](std::size_t i) {
+      return std::uint64_t{getU32(view_.tinyIndex_.data() + i * fmt::tiny::kIndexRecordSize)};
+    };
+    const std::uint64_t last = n == 0 ? 0 : endOf(n - 1);
+    if (last != view_.tiny_.size())
+      return fail("section 'tiny_index' ends at " + std::to_string(last) + " but section 'tiny' holds " +
+                  std::to_string(view_.tiny_.size()) + " bytes");
+    if (verify_ != Verify::Full) return Status::ok();
+    std::uint64_t begin = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint64_t end = endOf(i);
+      if (end < begin + fmt::tiny::kMinRecordSize || end - begin > fmt::tiny::kMaxRecordSize)
+        return fail("entry " + std::to_string(i) + ": its tiny record spans bytes " + std::to_string(begin) +
+                    ".." + std::to_string(end) + " of section 'tiny', not " +
+                    std::to_string(fmt::tiny::kMinRecordSize) + ".." + std::to_string(fmt::tiny::kMaxRecordSize) +
+                    " bytes (section 'tiny_index')");
+      if (const std::string problem = tinyRunsProblem(view_.tinyRecord(i)); !problem.empty())
+        return fail("entry " + std::to_string(i) + ": malformed tiny record, " + problem);
+      begin = end;
+    }
     return Status::ok();
   }
 

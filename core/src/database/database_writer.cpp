@@ -4,6 +4,7 @@
 #include "database/byte_io.h"
 #include "database/entry_codec.h"
 #include "database/metadata_codec.h"
+#include "database/tiny_runs.h"
 
 #include <array>
 #include <cassert>
@@ -21,7 +22,8 @@ DatabaseWriter::DatabaseWriter(DatabaseMetadata metadata) {
 
 void DatabaseWriter::reserve(std::size_t entries) {
   poses_.reserve(entries * fmt::pose::kRecordSize);
-  tiny_.reserve(entries * fmt::tiny::kRecordSize);
+  tiny_.reserve(entries * 256);  // a hand's record is ~210 bytes
+  tinyIndex_.reserve(entries * fmt::tiny::kIndexRecordSize);
   centroids_.reserve(entries * fmt::centroid::kRecordSize);
 }
 
@@ -30,14 +32,20 @@ Status DatabaseWriter::add(const DatabaseEntry& entry) {
   if (entryCount_ >= fmt::kMaxEntries) return Status::error(which + "the database is full");
   if (!codes_.empty()) return Status::error(which + "entries cannot be added after setCodes()");
   std::array<std::byte, fmt::pose::kRecordSize> pose{};
-  std::array<std::byte, fmt::tiny::kRecordSize> tiny{};
   std::array<std::byte, fmt::centroid::kRecordSize> centroids{};
   if (Status s = encodePose(entry.pose, entry.geometry, pose.data()); !s) return Status::error(which + s.message());
-  if (Status s = encodeTiny(entry.tiny, tiny.data()); !s) return Status::error(which + s.message());
+  for (int i = 0; i < kTinyPixels; ++i)
+    if (const std::uint8_t id = entry.tiny.ids[static_cast<std::size_t>(i)]; id > kColourCount)
+      return Status::error(which + "tiny image pixel " + std::to_string(i) + " has colour id " +
+                           std::to_string(id) + " (max " + std::to_string(kColourCount) + ")");
+  // The index holds u32 offsets; refuse the entry that would overflow them.
+  if (tiny_.size() + fmt::tiny::kMaxRecordSize > 0xFFFFFFFFull)
+    return Status::error(which + "the tiny section would exceed 4 GiB");
   if (Status s = encodeCentroids(entry.centroids, centroids.data()); !s)
     return Status::error(which + s.message());
   poses_.insert(poses_.end(), pose.begin(), pose.end());
-  tiny_.insert(tiny_.end(), tiny.begin(), tiny.end());
+  appendTinyRuns(entry.tiny, tiny_);
+  putU32(grow(tinyIndex_, fmt::tiny::kIndexRecordSize), static_cast<std::uint32_t>(tiny_.size()));
   centroids_.insert(centroids_.end(), centroids.begin(), centroids.end());
   ++entryCount_;
   return Status::ok();
@@ -75,7 +83,8 @@ Status DatabaseWriter::setCodes(std::span<const CodeStump> stumps, std::size_t s
 std::vector<DatabaseWriter::Section> DatabaseWriter::sections() const {
   std::vector<Section> s = {{fmt::SectionId::kMetadata, 1, &metadata_},
                             {fmt::SectionId::kPoses, fmt::pose::kRecordSize, &poses_},
-                            {fmt::SectionId::kTiny, fmt::tiny::kRecordSize, &tiny_},
+                            {fmt::SectionId::kTinyIndex, fmt::tiny::kIndexRecordSize, &tinyIndex_},
+                            {fmt::SectionId::kTiny, 1, &tiny_},
                             {fmt::SectionId::kCentroids, fmt::centroid::kRecordSize, &centroids_}};
   if (!codes_.empty()) {
     s.push_back({fmt::SectionId::kCodes, static_cast<std::uint32_t>(codeStride_), &codes_});
@@ -154,6 +163,7 @@ std::string_view dbformat::sectionName(SectionId id) {
     case SectionId::kCentroids: return "centroids";
     case SectionId::kCodes: return "codes";
     case SectionId::kStumps: return "stumps";
+    case SectionId::kTinyIndex: return "tiny_index";
   }
   return "unknown";
 }

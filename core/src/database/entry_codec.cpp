@@ -6,7 +6,6 @@
 
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <string>
 
 namespace chromocap::detail {
@@ -35,22 +34,6 @@ Eigen::Quaternionf rotationOf(const HandPose& pose) {
   if (!(angle > 0.f)) return Eigen::Quaternionf::Identity();
   return Eigen::Quaternionf(Eigen::AngleAxisf(angle, r / angle));
 }
-
-// A byte's two pixels; ids above kColourCount become background so a corrupt file can never
-// produce an id that indexes past a per-colour table.
-struct NibblePair {
-  std::uint8_t lo, hi;
-};
-constexpr std::array<NibblePair, 256> makeUnpackTable() {
-  std::array<NibblePair, 256> t{};
-  for (unsigned b = 0; b < 256; ++b) {
-    const unsigned lo = b & 0xFu, hi = b >> 4;
-    t[b] = {static_cast<std::uint8_t>(lo <= kColourCount ? lo : 0),
-            static_cast<std::uint8_t>(hi <= kColourCount ? hi : 0)};
-  }
-  return t;
-}
-constexpr std::array<NibblePair, 256> kUnpack = makeUnpackTable();
 
 }  // namespace
 
@@ -113,46 +96,6 @@ EntryGeometry decodeGeometry(const std::byte* record) {
   g.wristDepthOffsetMm =
       static_cast<float>(getS16(record + fmt::pose::kWristDepthOffset)) / fmt::pose::kDepthScale;
   return g;
-}
-
-Status encodeTiny(const TinyImage& tiny, std::byte* out) {
-  for (int i = 0; i < kTinyPixels; ++i)
-    if (tiny.ids[static_cast<std::size_t>(i)] > kColourCount)
-      return Status::error("tiny image pixel " + std::to_string(i) + " has colour id " +
-                           std::to_string(tiny.ids[static_cast<std::size_t>(i)]) + " (max " +
-                           std::to_string(kColourCount) + ")");
-  for (std::size_t k = 0; k < fmt::tiny::kRecordSize; ++k)
-    out[k] = static_cast<std::byte>(tiny.ids[2 * k] | (tiny.ids[2 * k + 1] << 4));
-  return Status::ok();
-}
-
-void decodeTiny(const std::byte* record, TinyImage& out) {
-  for (std::size_t k = 0; k < fmt::tiny::kRecordSize; ++k) {
-    const NibblePair pair = kUnpack[std::to_integer<std::size_t>(record[k])];
-    out.ids[2 * k] = pair.lo;
-    out.ids[2 * k + 1] = pair.hi;
-  }
-}
-
-int firstInvalidTinyPixel(const std::byte* record) {
-  // Eight bytes at a time: a nibble n is invalid iff n > 10, i.e. n + 5 carries into bit 4.
-  // Each nibble gets its own byte lane, so the additions cannot carry across lanes.
-  static_assert(kColourCount == 10 && fmt::tiny::kRecordSize % 8 == 0);
-  constexpr std::uint64_t kLow = 0x0F0F0F0F0F0F0F0Full, kFive = 0x0505050505050505ull,
-                          kCarry = 0x1010101010101010ull;
-  bool any = false;
-  for (std::size_t k = 0; k < fmt::tiny::kRecordSize && !any; k += 8) {
-    std::uint64_t w;
-    std::memcpy(&w, record + k, 8);  // byte order is irrelevant to "any lane invalid"
-    any = ((((w & kLow) + kFive) | (((w >> 4) & kLow) + kFive)) & kCarry) != 0;
-  }
-  if (!any) return -1;
-  for (std::size_t k = 0; k < fmt::tiny::kRecordSize; ++k) {
-    const unsigned b = std::to_integer<unsigned>(record[k]);
-    if ((b & 0xFu) > kColourCount) return static_cast<int>(2 * k);
-    if ((b >> 4) > kColourCount) return static_cast<int>(2 * k + 1);
-  }
-  return -1;
 }
 
 Status encodeCentroids(const PatchCentroids& c, std::byte* out) {

@@ -8,17 +8,12 @@
 namespace chromocap::detail {
 
 // Encoders check ranges first and leave `out` untouched on failure; the message names the
-// field. `out` points at one record of the section's record size.
+// field. `out` points at one record of the section's record size. Tiny images: tiny_runs.h.
 Status encodePose(const HandPose& pose, const EntryGeometry& geometry, std::byte* out);
-Status encodeTiny(const TinyImage& tiny, std::byte* out);
 Status encodeCentroids(const PatchCentroids& centroids, std::byte* out);
 
 HandPose decodePose(const std::byte* record);
 EntryGeometry decodeGeometry(const std::byte* record);
-void decodeTiny(const std::byte* record, TinyImage& out);  // invalid ids decode as background
 PatchCentroids decodeCentroids(const std::byte* record);
-
-// Index of the first pixel whose id exceeds kColourCount, or -1.
-int firstInvalidTinyPixel(const std::byte* record);
 
 }  // namespace chromocap::detail

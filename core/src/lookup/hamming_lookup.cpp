@@ -12,7 +12,6 @@
 namespace chromocap {
 
 struct CandidateReranker::Scratch {
-  TinyImage entry;
   codes::ColourMasks queryMasks;
   codes::DivergenceTable queryCosts;
   codes::ColourMasks entryMasks;
@@ -33,11 +32,10 @@ std::size_t CandidateReranker::rerank(const TinyImage& query, const TinyDistance
   if (out.empty() || n == 0) return 0;
   codes::buildColourMasks(query, s.queryMasks);
   codes::buildDivergenceTable(queryField, s.queryCosts);
-  // Lower bounds first: d(candidate -> query) from the query's field, one lookup per pixel of
-  // the packed record (cheaper than the masks for the far candidates the scan also returns).
+  // Lower bounds first: d(candidate -> query) from the query's field, one prefix-sum
+  // difference per run of the record (cheaper than the masks for the far candidates).
   for (std::size_t c = 0; c < n; ++c)
-    bounds_[c] = Neighbour{candidates[c],
-                           codes::divergenceFromPacked(database_.packedTiny(candidates[c]).data(), s.queryCosts)};
+    bounds_[c] = Neighbour{candidates[c], codes::divergenceFromRuns(database_.tinyRecord(candidates[c]), s.queryCosts)};
   const auto begin = bounds_.begin();
   std::sort(begin, begin + static_cast<std::ptrdiff_t>(n), [](const Neighbour& a, const Neighbour& b) {
     return a.distance != b.distance ? a.distance < b.distance : a.index < b.index;
@@ -47,8 +45,7 @@ std::size_t CandidateReranker::rerank(const TinyImage& query, const TinyDistance
     // Bounds ascend, so once one exceeds the k-th best no later candidate can enter.
     if (selector_.full() && b.distance > selector_.worst().distance) break;
     if (!selector_.accepts(b.index, b.distance)) continue;
-    database_.tinyImage(b.index, s.entry);
-    codes::buildColourMasks(s.entry, s.entryMasks);
+    codes::buildColourMasks(database_.tinyRecord(b.index), s.entryMasks);
     ++exactComputed_;
     // When full, only a total <= the k-th best can enter: let the divergence give up beyond.
     const std::uint32_t limit =

@@ -4,6 +4,7 @@
 
 #include "chromocap/tiny_distance.h"
 #include "codes/colour_masks.h"
+#include "database/tiny_runs.h"
 
 #include <gtest/gtest.h>
 
@@ -61,29 +62,46 @@ TEST(ColourMasks, DivergencesEqualTinyDivergence) {
       else EXPECT_GT(d, limit) << i << " limit " << limit;
       abandoned += expected > limit;
     }
-    // From the packed record, as the database stores it.
-    std::array<std::byte, 800> packed{};
-    for (std::size_t k = 0; k < 800; ++k)
-      packed[k] = static_cast<std::byte>(a.ids[2 * k] | (a.ids[2 * k + 1] << 4));
+    // From the run-length record, as the database stores it.
+    std::vector<std::byte> record;
+    detail::appendTinyRuns(a, record);
     codes::buildDivergenceTable(*fb, *table);
-    EXPECT_EQ(codes::divergenceFromPacked(packed.data(), *table), expected) << i;
+    EXPECT_EQ(codes::divergenceFromRuns(record, *table), expected) << i;
+    codes::ColourMasks fromRecord;
+    codes::buildColourMasks(record, fromRecord);
+    EXPECT_EQ(fromRecord.rows, ma.rows) << i;
+    EXPECT_EQ(fromRecord.present, ma.present) << i;
+    EXPECT_EQ(fromRecord.pixels, ma.pixels) << i;
   }
   EXPECT_GT(abandoned, 0);
 }
 
-TEST(ColourMasks, InvalidPackedIdsCountAsBackground) {
-  TinyImage b = image(2), a = image(3);
+// A record read without full verification may be corrupt: the re-rank must see exactly what
+// DatabaseView::tinyImage decodes (the valid prefix), never read past the record.
+TEST(ColourMasks, MalformedRecordsAgreeWithTheirDecodedImage) {
+  const TinyImage b = image(2);
   auto fb = std::make_unique<TinyDistanceField>();
   computeDistanceField(b, *fb);
   auto table = std::make_unique<codes::DivergenceTable>();
   codes::buildDivergenceTable(*fb, *table);
-  std::array<std::byte, 800> packed{};
-  for (std::size_t k = 0; k < 800; ++k) {
-    const unsigned hi = (k % 7 == 0) ? 13u : a.ids[2 * k + 1];  // 13: invalid id
-    if (k % 7 == 0) a.ids[2 * k + 1] = kBackground;
-    packed[k] = static_cast<std::byte>(a.ids[2 * k] | (hi << 4));
-  }
-  EXPECT_EQ(codes::divergenceFromPacked(packed.data(), *table), tinyDivergence(a, *fb));
+  std::vector<std::byte> good;
+  detail::appendTinyRuns(image(3), good);
+  for (std::size_t at = 0; at < good.size(); at += 3)
+    for (std::byte damage : {std::byte{0xFF}, std::byte{0xB3}, std::byte{0x27}, std::byte{0x00}}) {
+      std::vector<std::byte> bad = good;
+      bad[at] = damage;
+      const std::span<const std::byte> truncated(bad.data(), at + 1);
+      for (std::span<const std::byte> record : {std::span<const std::byte>(bad), truncated}) {
+        TinyImage decoded;
+        detail::decodeTinyRuns(record, decoded);
+        codes::ColourMasks masks, expectedMasks;
+        codes::buildColourMasks(record, masks);
+        codes::buildColourMasks(decoded, expectedMasks);
+        ASSERT_EQ(codes::divergenceFromRuns(record, *table), tinyDivergence(decoded, *fb)) << at;
+        ASSERT_EQ(masks.rows, expectedMasks.rows) << at;
+        ASSERT_EQ(masks.pixels, expectedMasks.pixels) << at;
+      }
+    }
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <tuple>
+#include <utility>
 
 namespace chromocap {
 namespace {
@@ -50,9 +52,9 @@ TEST(DatabaseRefusal, ForeignFile) {
 
 TEST(DatabaseRefusal, TruncatedAtEveryKindOfCutPoint) {
   const auto good = goodFile(true);
-  std::vector<std::size_t> cuts = {1, 7, 8, 31, 63, 64, 65, 100, 64 + 32 * 6 - 1};
-  for (SectionId id : {SectionId::kMetadata, SectionId::kPoses, SectionId::kTiny, SectionId::kCentroids,
-                       SectionId::kCodes, SectionId::kStumps}) {
+  std::vector<std::size_t> cuts = {1, 7, 8, 31, 63, 64, 65, 100, 64 + 32 * 7 - 1};
+  for (SectionId id : {SectionId::kMetadata, SectionId::kPoses, SectionId::kTinyIndex, SectionId::kTiny,
+                       SectionId::kCentroids, SectionId::kCodes, SectionId::kStumps}) {
     const std::uint64_t start = sectionOffset(good, id), end = start + sectionSize(good, id);
     cuts.insert(cuts.end(), {static_cast<std::size_t>(start + 1), static_cast<std::size_t>((start + end) / 2),
                              static_cast<std::size_t>(end - 1)});
@@ -77,15 +79,22 @@ TEST(DatabaseRefusal, TruncationMessageSaysWhereTheSectionEnds) {
 TEST(DatabaseRefusal, NewerVersion) {
   auto bytes = goodFile();
   testing::writeU32(bytes, 8, 7);  // no reseal: a newer layout need not share our checksum
-  expectRefused(bytes, "version 7 is newer than this build (1)");
+  expectRefused(bytes, "version 7 is newer than this build (2)");
   testing::writeU32(bytes, 8, 0);
   expectRefused(bytes, "version 0 is not a valid");
 }
 
+TEST(DatabaseRefusal, VersionOneAsksForARebuild) {
+  auto bytes = goodFile();
+  testing::writeU32(bytes, 8, 1);
+  resealHeader(bytes);
+  expectRefused(bytes, "version 1 is no longer read by this build (2): rebuild the database");
+}
+
 TEST(DatabaseRefusal, FlippedByteInEverySection) {
   const auto good = goodFile(true);
-  for (SectionId id : {SectionId::kMetadata, SectionId::kPoses, SectionId::kTiny, SectionId::kCentroids,
-                       SectionId::kCodes, SectionId::kStumps}) {
+  for (SectionId id : {SectionId::kMetadata, SectionId::kPoses, SectionId::kTinyIndex, SectionId::kTiny,
+                       SectionId::kCentroids, SectionId::kCodes, SectionId::kStumps}) {
     const std::string name(dbformat::sectionName(id));
     SCOPED_TRACE(name);
     auto bytes = good;
@@ -104,47 +113,95 @@ TEST(DatabaseRefusal, FlippedByteInTheHeader) {
   expectRefused(bytes, "header checksum mismatch");
 }
 
+// Where entry i's tiny record starts, from the index.
+std::size_t tinyRecordStart(const std::vector<std::byte>& bytes, std::size_t i) {
+  if (i == 0) return static_cast<std::size_t>(sectionOffset(bytes, SectionId::kTiny));
+  return static_cast<std::size_t>(sectionOffset(bytes, SectionId::kTiny) +
+                                  testing::readU32(bytes, sectionOffset(bytes, SectionId::kTinyIndex) + 4 * (i - 1)));
+}
+
+// The first run byte of entry i's first non-empty row, and that row.
+std::pair<std::size_t, int> firstRunByte(const std::vector<std::byte>& bytes, std::size_t i) {
+  std::size_t at = tinyRecordStart(bytes, i);
+  int row = 0;
+  while (bytes[at] == std::byte{0xFF}) ++at, ++row;
+  return {at + 2, row};
+}
+
 TEST(DatabaseRefusal, HeaderOnlySkipsEntrySectionsButStaysMemorySafe) {
   auto bytes = goodFile();
-  const std::uint64_t tiny = sectionOffset(bytes, SectionId::kTiny);
-  bytes[tiny] = std::byte{0xFF};  // two invalid colour ids
+  const auto [run, row] = firstRunByte(bytes, 0);
+  bytes[run] = std::byte{0xF0};  // colour id 15
   expectRefused(bytes, "checksum mismatch in section 'tiny'");
+  // A corrupt index too: entry 2 claims to end far beyond the section.
+  testing::writeU32(bytes, static_cast<std::size_t>(sectionOffset(bytes, SectionId::kTinyIndex)) + 8, 0xFFFFFFF0u);
   const auto db = openBytes(bytes, Verify::HeaderOnly);
   ASSERT_TRUE(db.view.isOk()) << db.view.message();
   TinyImage image;
+  const std::byte* section = db.bytes->span().data() + sectionOffset(bytes, SectionId::kTiny);
+  for (std::size_t i = 0; i < db.view->size(); ++i) {
+    const auto record = db.view->tinyRecord(i);
+    EXPECT_GE(record.data(), section) << i;
+    EXPECT_LE(record.data() + record.size(), section + sectionSize(bytes, SectionId::kTiny)) << i;
+    db.view->tinyImage(i, image);
+    for (std::uint8_t id : image.ids) ASSERT_LE(id, kColourCount) << i;
+  }
+  // Entry 0 decodes as the rows before the damage and background from there on.
   db.view->tinyImage(0, image);
-  EXPECT_EQ(image.ids[0], kBackground);
-  EXPECT_EQ(image.ids[1], kBackground);
+  for (int x = 0; x < kTinySize; ++x) EXPECT_EQ(image.at(x, row), kBackground);
   // Metadata is small: it is always verified.
   bytes[sectionOffset(bytes, SectionId::kMetadata) + 3] ^= std::byte{4};
   expectRefused(bytes, "checksum mismatch in section 'metadata'", Verify::HeaderOnly);
 }
 
-TEST(DatabaseRefusal, InvalidColourIdBehindAValidChecksum) {
-  auto bytes = goodFile();
-  bytes[sectionOffset(bytes, SectionId::kTiny) + 800 * 2 + 10] = std::byte{0xB0};
-  resealSection(bytes, SectionId::kTiny);
-  expectRefused(bytes, "entry 2 has an invalid colour id at tiny pixel 21");
-}
-
-TEST(DatabaseRefusal, EveryInvalidColourIdIsFoundAtItsPixel) {
+TEST(DatabaseRefusal, MalformedTinyRecordBehindAValidChecksum) {
   const auto good = goodFile();
-  const std::uint64_t tiny = sectionOffset(good, SectionId::kTiny);
-  for (unsigned id = 11; id <= 15; ++id)
-    for (std::size_t byte : {0u, 7u, 8u, 399u, 799u})
-      for (bool high : {false, true}) {
-        auto bytes = good;
-        std::byte& b = bytes[tiny + 800 * 5 + byte];
-        b = high ? (b & std::byte{0x0F}) | static_cast<std::byte>(id << 4)
-                 : (b & std::byte{0xF0}) | static_cast<std::byte>(id);
-        resealSection(bytes, SectionId::kTiny);
-        expectRefused(bytes, "entry 5 has an invalid colour id at tiny pixel " + std::to_string(2 * byte + high));
-      }
-  // Id 10 is the largest valid one.
   auto bytes = good;
-  bytes[tiny + 3] = std::byte{0xAA};
+  auto [run, row] = firstRunByte(bytes, 2);
+  const int x0 = std::to_integer<int>(bytes[run - 2]);
+  bytes[run] = (bytes[run] & std::byte{0x0F}) | std::byte{0xB0};
+  resealSection(bytes, SectionId::kTiny);
+  expectRefused(bytes, "entry 2: malformed tiny record, row " + std::to_string(row) +
+                           ": invalid colour id 11 at column " + std::to_string(x0));
+  for (unsigned id = 12; id <= 15; ++id) {
+    bytes = good;
+    std::tie(run, row) = firstRunByte(bytes, 5);
+    bytes[run] = (bytes[run] & std::byte{0x0F}) | static_cast<std::byte>(id << 4);
+    resealSection(bytes, SectionId::kTiny);
+    expectRefused(bytes, "entry 5: malformed tiny record, row " + std::to_string(row) + ": invalid colour id " +
+                             std::to_string(id));
+  }
+  // Id 10 is the largest valid one.
+  bytes = good;
+  std::tie(run, row) = firstRunByte(bytes, 1);
+  bytes[run] = (bytes[run] & std::byte{0x0F}) | std::byte{0xA0};
   resealSection(bytes, SectionId::kTiny);
   EXPECT_TRUE(openBytes(bytes).view.isOk());
+}
+
+TEST(DatabaseRefusal, TinyIndexThatDisagreesWithTheRecords) {
+  const auto good = goodFile();
+  const std::size_t index = static_cast<std::size_t>(sectionOffset(good, SectionId::kTinyIndex));
+  // Entry 1 would end before it starts.
+  auto bytes = good;
+  const std::uint32_t end0 = testing::readU32(bytes, index);
+  testing::writeU32(bytes, index + 4, end0 - 1);
+  resealSection(bytes, SectionId::kTinyIndex);
+  expectRefused(bytes, "entry 1: its tiny record spans bytes " + std::to_string(end0) + ".." +
+                           std::to_string(end0 - 1) + " of section 'tiny', not 40..1680 bytes (section 'tiny_index')");
+  // One byte moved from entry 1 to entry 0: entry 0 has a byte after row 39.
+  bytes = good;
+  testing::writeU32(bytes, index, testing::readU32(bytes, index) + 1);
+  resealSection(bytes, SectionId::kTinyIndex);
+  expectRefused(bytes, "entry 0: malformed tiny record, 1 bytes after row 39");
+  // The last end must be the section's size, checked even by HeaderOnly.
+  bytes = good;
+  const std::size_t last = index + 4 * 5;
+  testing::writeU32(bytes, last, testing::readU32(bytes, last) - 1);
+  resealSection(bytes, SectionId::kTinyIndex);
+  const std::string size = std::to_string(sectionSize(bytes, SectionId::kTiny));
+  expectRefused(bytes, "section 'tiny_index' ends at " + std::to_string(testing::readU32(bytes, last)) +
+                           " but section 'tiny' holds " + size + " bytes", Verify::HeaderOnly);
 }
 
 TEST(DatabaseRefusal, OffsetPastTheEnd) {

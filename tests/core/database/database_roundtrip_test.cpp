@@ -198,7 +198,7 @@ namespace {
 // The bytes of a fixed small database, pinned: the format may not change by accident, and a
 // file written on one architecture is byte-identical to one written on another (this test also
 // runs on aarch64 and armhf). Update the constant only together with kFormatVersion or with a
-// deliberate, documented change to the writer.
+// deliberate, documented change to the writer (version 2: run-length tiny records).
 TEST(DatabaseGolden, AFixedDatabaseHasFixedBytes) {
   DatabaseWriter w(testing::testMetadata());
   for (int i = 0; i < 4; ++i) {
@@ -212,8 +212,8 @@ TEST(DatabaseGolden, AFixedDatabaseHasFixedBytes) {
     ASSERT_TRUE(w.add(e).isOk());
   }
   const auto bytes = serialised(w);
-  EXPECT_EQ(bytes.size(), 4080u);
-  EXPECT_EQ(crc32c(bytes), 0xE4F5F254u) << std::hex << crc32c(bytes);
+  EXPECT_EQ(bytes.size(), 3056u);
+  EXPECT_EQ(crc32c(bytes), 0xE1100B38u) << std::hex << crc32c(bytes);
 }
 
 }  // namespace
