@@ -12,6 +12,7 @@
 #include "chromocap/platform/png_file.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -117,13 +118,21 @@ int runChapter4(const Chapter4Args& a) {
   const HandModel model = HandModel::create(db->view().metadata().handLengthMm);
   std::string lastStage;
   int lastPercent = -1;
+  auto stageStart = std::chrono::steady_clock::now();
+  // One line per stage, rewritten in place; the stage's wall time once it is complete.
   auto progress = [&](const char* stage, std::size_t done, std::size_t total) {
     const int percent = total ? static_cast<int>(100 * done / total) : 100;
     if (stage == lastStage && percent == lastPercent) return;
-    if (stage != lastStage && !lastStage.empty()) std::fputc('\n', stderr);
+    if (stage != lastStage) {
+      if (!lastStage.empty()) std::fputc('\n', stderr);
+      stageStart = std::chrono::steady_clock::now();
+    }
     lastStage = stage;
     lastPercent = percent;
     std::fprintf(stderr, "\r%-28s %8zu / %zu (%3d%%)", stage, done, total, percent);
+    if (done == total)
+      std::fprintf(stderr, " %.1f s",
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - stageStart).count());
   };
   std::fprintf(stderr, "chapter 4: %zu entries, %zu held-out queries\n", db->view().size(),
                std::min(a.options.maxQueries, queries->view().size()));

@@ -33,9 +33,10 @@ std::string summary(const Results& r) {
                   row.rerank, row.recallPct);
   const SpeedUp& sp = r.speed;
   s += format("| speed-up of codes + re-rank over brute force (§4.2) | about %.0fx | %s (smallest K with 100%% "
-              "recall); %s (smallest K whose blend is within 1%%) |\n",
+              "recall); %s (smallest K whose blend is within 1%%); over the exact scan with the re-rank's "
+              "representation: %.1fx and %.1fx |\n",
               kThesisSpeedUp, speedText(sp.recallK, sp.recallSpeedUp).c_str(),
-              speedText(sp.blendK, sp.blendSpeedUp).c_str());
+              speedText(sp.blendK, sp.blendSpeedUp).c_str(), sp.recallSpeedUpOverScan, sp.blendSpeedUpOverScan);
   s += format("| pose distance of the NN, Hausdorff-like vs L2 (§4.1.3) | about %.0f%% closer | %.1f%% closer "
               "(%.1f mm vs %.1f mm) |\n",
               kThesisL2Closer, r.metric.closerPct, r.metric.hausdorffMm.mean, r.metric.l2Mm.mean);
@@ -81,8 +82,10 @@ std::string recallSection(const Results& r) {
                 row.exactDistancesPerQuery, row.medianUs, r.speed.blend10Mm[i]);
   }
   s += format("\nBrute force (BruteForceLookup, k = 10, one thread): median %.0f µs per search over the first "
-              "%zu queries; the blend of its exact 10 nearest: %.2f mm.\n\n",
-              r.speed.bruteMedianUs, std::min(r.options.timedQueries, r.queries), r.speed.exactBlendErrorMm);
+              "%zu queries; the exact scan with the re-rank's representation: %.0f µs. The blend of the exact 10 "
+              "nearest: %.2f mm.\n\n",
+              r.speed.bruteMedianUs, std::min(r.options.timedQueries, r.queries), r.speed.exactScanMedianUs,
+              r.speed.exactBlendErrorMm);
   return s;
 }
 
@@ -94,16 +97,23 @@ std::string speedSection(const Results& r) {
       "- *recall*: the Hamming lookup returned the exact NN for 100% of the queries;\n"
       "- *blend*: the mean pose error of the Eq. 4.1 blend of the lookup's 10 neighbours is at most 1% above "
       "that of the exact 10 nearest (the tracker's output, not only its first neighbour).\n\n"
-      "| criterion | K | Hamming median µs | brute force median µs | speed-up |\n|---|---|---|---|---|\n";
-  auto row = [&](const char* name, std::size_t k, double us, double speedUp) {
-    if (k == 0) s += format("| %s | none of the K measured | | %.0f | |\n", name, sp.bruteMedianUs);
-    else s += format("| %s | %zu | %.0f | %.0f | %.0fx |\n", name, k, us, sp.bruteMedianUs, speedUp);
+      "Two baselines, both exact, one thread, k = 10: *brute force* is BruteForceLookup (§4.1.3's search: "
+      "every entry, a distance field for each entry that survives the one-sided bound); *exact scan* is the "
+      "re-rank's representation (CandidateReranker, core/src/codes/colour_masks.h) applied to every entry.\n\n"
+      "| criterion | K | Hamming median µs | brute force median µs | speed-up | exact scan median µs | speed-up |\n"
+      "|---|---|---|---|---|---|---|\n";
+  auto row = [&](const char* name, std::size_t k, double us) {
+    if (k == 0) {
+      s += format("| %s | none of the K measured | | %.0f | | %.0f | |\n", name, sp.bruteMedianUs, sp.exactScanMedianUs);
+      return;
+    }
+    s += format("| %s | %zu | %.0f | %.0f | %.0fx | %.0f | %.1fx |\n", name, k, us, sp.bruteMedianUs,
+                us > 0 ? sp.bruteMedianUs / us : 0.0, sp.exactScanMedianUs, us > 0 ? sp.exactScanMedianUs / us : 0.0);
   };
-  row("recall 100%", sp.recallK, sp.recallUs, sp.recallSpeedUp);
-  row("blend within 1%", sp.blendK, sp.blendUs, sp.blendSpeedUp);
+  row("recall 100%", sp.recallK, sp.recallUs);
+  row("blend within 1%", sp.blendK, sp.blendUs);
   for (const RecallRow& rr : r.recall)
-    if (rr.rerank == r.options.blendRerank)
-      row("the tracker's K", rr.rerank, rr.medianUs, rr.medianUs > 0 ? sp.bruteMedianUs / rr.medianUs : 0.0);
+    if (rr.rerank == r.options.blendRerank) row("the tracker's K", rr.rerank, rr.medianUs);
   return s + "\n";
 }
 

@@ -120,24 +120,33 @@ float blendError(Context& c, PoseError& error, std::size_t q, std::span<const Ne
   return error(c.truth[q], blendNeighbours(c.db, nn).pose);
 }
 
-// Brute-force neighbours of every query, and the blends of the exact k nearest.
+// The exact neighbours of every query, and the blends of the exact k nearest. Found with
+// CandidateReranker over every entry: the same distances and tie order as BruteForceLookup
+// (hamming_lookup.h; the test checks it against a plain scan) but several times faster, so the
+// exact 25 nearest of 300 queries in 100k entries take seconds, not minutes. BruteForceLookup
+// itself is what bruteForceMedianUs() times.
 void exactPass(Context& c) {
-  const std::size_t want = std::min(maxBlendK(c.options), kMaxNeighbours);
-  std::vector<std::unique_ptr<BruteForceLookup>> lookups;
+  const std::size_t want = std::min(maxBlendK(c.options), kMaxNeighbours), n = c.db.size();
+  std::vector<std::uint32_t> everyEntry(n);
+  for (std::size_t i = 0; i < n; ++i) everyEntry[i] = static_cast<std::uint32_t>(i);
+  std::vector<std::unique_ptr<CandidateReranker>> rerankers;
+  std::vector<std::unique_ptr<TinyDistanceField>> fields;
   std::vector<PoseError> errors;
   for (int t = 0; t < c.threads; ++t) {
-    lookups.push_back(std::make_unique<BruteForceLookup>(c.db));
+    rerankers.push_back(std::make_unique<CandidateReranker>(c.db, n));
+    fields.push_back(std::make_unique<TinyDistanceField>());
     errors.push_back(PoseError{c.model, {}});
   }
   parallelFor(c.nq, c.threads, [&](int w, std::size_t q) {
+    const auto worker = static_cast<std::size_t>(w);
+    computeDistanceField(c.query[q], *fields[worker]);
     std::vector<Neighbour> nn(want);
-    nn.resize(lookups[static_cast<std::size_t>(w)]->search(c.query[q], nn));
+    nn.resize(rerankers[worker]->rerank(c.query[q], *fields[worker], everyEntry, nn));
     QueryRecord& r = c.records[q];
     r.exact = nn.front();
     for (std::size_t k : c.options.blendK)
-      r.blendMm.push_back(blendError(c, errors[static_cast<std::size_t>(w)], q,
-                                     std::span<const Neighbour>(nn.data(), std::min(k, nn.size()))));
-    r.exactPoseMm = errors[static_cast<std::size_t>(w)](c.truth[q], c.db.pose(r.exact.index));
+      r.blendMm.push_back(blendError(c, errors[worker], q, std::span<const Neighbour>(nn.data(), std::min(k, nn.size()))));
+    r.exactPoseMm = errors[worker](c.truth[q], c.db.pose(r.exact.index));
     c.exactNn[q] = std::move(nn);
   }, c.reporter("exact neighbours", c.nq));
 }
@@ -268,18 +277,31 @@ Status hammingBlendPass(Context& c) {
   return Status::ok();
 }
 
-double bruteForceMedianUs(Context& c) {
+// One thread, k = 10, the first timedQueries queries: BruteForceLookup (the reference brute
+// force, a distance field per surviving entry) and the exact scan of every entry with the
+// re-rank's representation (CandidateReranker), the fastest exact search we have.
+void timeBaselines(Context& c, SpeedUp& s) {
   BruteForceLookup brute(c.db);
-  std::vector<double> us;
+  const std::size_t n = c.db.size();
+  std::vector<std::uint32_t> everyEntry(n);
+  for (std::size_t i = 0; i < n; ++i) everyEntry[i] = static_cast<std::uint32_t>(i);
+  CandidateReranker scan(c.db, n);
+  auto field = std::make_unique<TinyDistanceField>();
+  std::vector<double> bruteUs, scanUs;
   const std::size_t timed = std::min(c.options.timedQueries, c.nq);
   for (std::size_t q = 0; q < timed; ++q) {
     std::array<Neighbour, kBlendNeighbours> nn{};
-    const auto t0 = Clock::now();
+    auto t0 = Clock::now();
     brute.search(c.query[q], nn);
-    us.push_back(microsecondsSince(t0));
+    bruteUs.push_back(microsecondsSince(t0));
+    t0 = Clock::now();
+    computeDistanceField(c.query[q], *field);
+    scan.rerank(c.query[q], *field, everyEntry, nn);
+    scanUs.push_back(microsecondsSince(t0));
     if (c.progress) c.progress("brute-force timing", q + 1, timed);
   }
-  return us.empty() ? 0.0 : summarise(us).median;
+  s.bruteMedianUs = summarise(bruteUs).median;
+  s.exactScanMedianUs = summarise(scanUs).median;
 }
 
 void aggregate(const Context& c, Results& out) {
@@ -341,6 +363,8 @@ void speedUps(const Context& c, Results& out) {
   }
   if (s.recallUs > 0) s.recallSpeedUp = s.bruteMedianUs / s.recallUs;
   if (s.blendUs > 0) s.blendSpeedUp = s.bruteMedianUs / s.blendUs;
+  if (s.recallUs > 0) s.recallSpeedUpOverScan = s.exactScanMedianUs / s.recallUs;
+  if (s.blendUs > 0) s.blendSpeedUpOverScan = s.exactScanMedianUs / s.blendUs;
 }
 
 }  // namespace
@@ -404,7 +428,7 @@ Result<Results> measureChapter4(const HandModel& model, const DatabaseView& data
   rankPass(c, out.codeBits);
   if (Status s = hammingBlendPass(c); !s) return s;
   if (Status s = recallPass(c, out); !s) return s;
-  out.speed.bruteMedianUs = bruteForceMedianUs(c);
+  timeBaselines(c, out.speed);
   aggregate(c, out);
   speedUps(c, out);
   out.perQuery = std::move(c.records);

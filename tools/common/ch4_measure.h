@@ -4,8 +4,8 @@
 // the ground truth.
 //
 // Measures, per held-out query:
-// - the exact nearest neighbour (NN) under the Hausdorff-like distance (BruteForceLookup), and
-//   its 25 nearest for blending;
+// - the exact nearest neighbour (NN) under the Hausdorff-like distance (the order of
+//   BruteForceLookup: distance, then index), and its 25 nearest for blending;
 // - Figure 4-6: the 1-based rank of that NN when every entry is sorted by Hamming distance to
 //   the query's code, ties with it counting half, for learned codes of L bits (the first L bits
 //   of the stored code: GentleBoost is greedy, so they are the L-round code) and for random
@@ -13,7 +13,8 @@
 // - §4.2 recall: whether HammingLookup with re-rank K returns the exact NN as its best (it does
 //   exactly when the NN is among the K Hamming candidates), and what fraction of the exact 10
 //   nearest are among its 10; its median time per search (one thread, k = 10, the tracker's);
-// - brute-force time per search (one thread, k = 10) on the first `timedQueries` queries;
+// - brute-force time per search (one thread, k = 10) on the first `timedQueries` queries, and
+//   that of the exact scan of every entry with the re-rank's representation;
 // - §4.1.3 Hausdorff-like vs L2: the NN under L2 on id maps, L2 = the number of pixels whose
 //   colour ids differ (tinyL2Distance; the squared Euclidean distance of the one-hot colour
 //   encodings is exactly twice that, so both give the same neighbour); ties to the lower index;
@@ -101,15 +102,19 @@ struct MetricRow {  // §4.1.3: pose error of the NN each image distance retriev
 
 // "Equal accuracy", two ways. For each, the smallest K of rerankK that meets it (0 if none),
 // its median time, and brute force's median time divided by it.
+// Each is also given over the exact scan of every entry with the re-rank's representation
+// (CandidateReranker over all entries): brute force in the thesis' sense is one baseline, but
+// a much faster exact search exists, and the codes' gain over it is the smaller, honest number.
 struct SpeedUp {
-  double bruteMedianUs = 0;
+  double bruteMedianUs = 0;      // BruteForceLookup, k = 10, one thread
+  double exactScanMedianUs = 0;  // distance field + CandidateReranker over every entry, k = 10
   // Recall: the Hamming lookup returned the exact NN for every query.
   std::size_t recallK = 0;
-  double recallUs = 0, recallSpeedUp = 0;
+  double recallUs = 0, recallSpeedUp = 0, recallSpeedUpOverScan = 0;
   // Blend: the mean pose error of the k = 10 blend of the lookup's neighbours is within 1% of
   // the blend of the exact 10 nearest (the tracker's output, not just its first neighbour).
   std::size_t blendK = 0;
-  double blendUs = 0, blendSpeedUp = 0, blendErrorMm = 0, exactBlendErrorMm = 0;
+  double blendUs = 0, blendSpeedUp = 0, blendSpeedUpOverScan = 0, blendErrorMm = 0, exactBlendErrorMm = 0;
   std::vector<double> blend10Mm;  // per rerankK: the mean k = 10 blend error
 };
 

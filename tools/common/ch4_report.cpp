@@ -38,13 +38,15 @@ std::string recallCsv(const Results& r) {
 
 std::string speedCsv(const Results& r) {
   const SpeedUp& s = r.speed;
-  std::string out = "criterion,k,hamming_median_us,brute_median_us,speedup\n";
-  out += format("recall_100pct,%zu,%.1f,%.1f,%.2f\n", s.recallK, s.recallUs, s.bruteMedianUs, s.recallSpeedUp);
-  out += format("blend10_within_1pct,%zu,%.1f,%.1f,%.2f\n", s.blendK, s.blendUs, s.bruteMedianUs, s.blendSpeedUp);
-  for (const RecallRow& row : r.recall)
-    if (row.rerank == r.options.blendRerank)
-      out += format("fixed_k,%zu,%.1f,%.1f,%.2f\n", row.rerank, row.medianUs, s.bruteMedianUs,
-                    row.medianUs > 0 ? s.bruteMedianUs / row.medianUs : 0.0);
+  std::string out = "criterion,k,hamming_median_us,brute_median_us,speedup,exact_scan_median_us,speedup_over_scan\n";
+  auto row = [&](const char* name, std::size_t k, double us) {
+    out += format("%s,%zu,%.1f,%.1f,%.2f,%.1f,%.2f\n", name, k, us, s.bruteMedianUs, us > 0 ? s.bruteMedianUs / us : 0.0,
+                  s.exactScanMedianUs, us > 0 ? s.exactScanMedianUs / us : 0.0);
+  };
+  row("recall_100pct", s.recallK, s.recallUs);
+  row("blend10_within_1pct", s.blendK, s.blendUs);
+  for (const RecallRow& rr : r.recall)
+    if (rr.rerank == r.options.blendRerank) row("fixed_k", rr.rerank, rr.medianUs);
   return out;
 }
 
@@ -125,8 +127,9 @@ RgbImage recallPlot(const Results& r) {
 }
 
 RgbImage blendPlot(const Results& r) {
+  // The two curves often coincide: the Hamming one is drawn wide, underneath.
   PlotSeries exact{"EXACT NEIGHBOURS", kBlue, {}, {}},
-      hamming{"HAMMING K " + std::to_string(r.options.blendRerank), kRed, {}, {}};
+      hamming{"HAMMING K " + std::to_string(r.options.blendRerank), kRed, {}, {}, 9.0f, 8.0f};
   for (const BlendRow& b : r.blend) {
     exact.x.push_back(static_cast<double>(b.k));
     exact.y.push_back(b.exactMm.mean);
@@ -137,7 +140,7 @@ RgbImage blendPlot(const Results& r) {
   spec.title = "EQ. 4.1 BLENDING: MEAN POSE ERROR VS K";
   spec.xLabel = "NEIGHBOURS BLENDED K";
   spec.yLabel = "POSE ERROR - MM";
-  const PlotSeries all[] = {exact, hamming};
+  const PlotSeries all[] = {hamming, exact};
   return plotLines(spec, all);
 }
 

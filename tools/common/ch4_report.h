@@ -2,7 +2,7 @@
 //
 //   rank_vs_bits.csv   code,bits,mean_rank,std_rank,median_rank          (Figure 4-6)
 //   recall_vs_k.csv    k,recall_nn_pct,recall_top10_pct,exact_distances_per_query,median_us,blend10_mm
-//   speedup.csv        criterion,k,hamming_median_us,brute_median_us,speedup
+//   speedup.csv        criterion,k,hamming_median_us,brute_median_us,speedup,exact_scan_median_us,speedup_over_scan
 //   metric.csv         metric,mean_pose_mm,std_pose_mm,median_pose_mm    (Hausdorff-like vs L2)
 //   blending.csv       k,exact_mean_mm,exact_median_mm,exact_gain_pct,hamming_mean_mm,hamming_median_mm,hamming_gain_pct
 //   queries.csv        one row per query (indices and distances; see the header row)

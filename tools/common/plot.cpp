@@ -143,8 +143,8 @@ RgbImage plotLines(const PlotSpec& spec, std::span<const PlotSeries> series) {
     for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
       if (!drawable(s.x[i], spec.logX) || !drawable(s.y[i], spec.logY)) continue;
       const Vec2f p = ax.at(s.x[i], s.y[i]);
-      if (havePrevious) drawLine(image, previous, p, s.colour, 3.0f);
-      drawDisc(image, p, 4.5f, s.colour);
+      if (havePrevious) drawLine(image, previous, p, s.colour, s.lineWidth);
+      drawDisc(image, p, s.markerRadius, s.colour);
       previous = p;
       havePrevious = true;
     }

@@ -18,6 +18,8 @@ struct PlotSeries {
   Rgb colour{0, 0, 0};
   std::vector<double> x;  // same length as y; points with a non-finite value are skipped
   std::vector<double> y;
+  float lineWidth = 3.0f;  // a wider series drawn first stays visible under one that equals it
+  float markerRadius = 4.5f;
 };
 
 struct PlotSpec {
@@ -36,7 +38,7 @@ struct PlotSpec {
   int height = 560;
 };
 
-// Draws the series over white. Series with fewer than one drawable point are left out of the
+// Draws the series over white, in order (later ones on top). Series with fewer than one drawable point are left out of the
 // plot but kept in the legend.
 RgbImage plotLines(const PlotSpec& spec, std::span<const PlotSeries> series);
 

@@ -128,6 +128,7 @@ TEST_F(Chapter4, RecallIsCompleteWhenTheRerankCoversTheDatabase) {
   ASSERT_NE(s.recallK, 0u);
   EXPECT_LE(s.recallK, 1000u);
   EXPECT_GT(s.bruteMedianUs, 0.0);
+  EXPECT_GT(s.exactScanMedianUs, 0.0);
   EXPECT_GT(s.recallSpeedUp, 0.0);
 }
 
