@@ -9,31 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include "allocation_counter.h"
+
 #include <algorithm>
-#include <atomic>
 #include <cstdlib>
-#include <new>
 
-namespace {
-std::atomic<long> gAllocations{0};
-}
-
-// Counting replacement of the global operator new (malloc-backed); GCC's inliner cannot see
-// that the matching delete is this file's too.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-
-void* operator new(std::size_t size) {
-  ++gAllocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace chromocap {
 namespace {
@@ -137,9 +117,9 @@ TEST_F(HammingLookupTest, SearchAllocatesNothing) {
   const TinyImage t = query(5);
   std::array<Neighbour, kBlendNeighbours> out{};
   (*lookup)->search(t, out);
-  const long before = gAllocations.load();
+  const long before = testing::allocationCount();
   for (int i = 0; i < 5; ++i) (*lookup)->search(t, out);
-  EXPECT_EQ(gAllocations.load(), before);
+  EXPECT_EQ(testing::allocationCount(), before);
 }
 
 }  // namespace

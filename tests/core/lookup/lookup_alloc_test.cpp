@@ -6,22 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
+#include "allocation_counter.h"
+
 #include <cstdlib>
-#include <new>
 
-namespace {
-std::atomic<long> gAllocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++gAllocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-// The array forms default to these.
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace chromocap {
 namespace {
@@ -35,10 +23,10 @@ TEST(LookupAllocation, SearchAndBlendAllocateNothing) {
   const TinyImage query = testing::syntheticEntry(77).tiny;
   std::array<Neighbour, kBlendNeighbours> out{};
 
-  const long before = gAllocations.load();
+  const long before = testing::allocationCount();
   const std::size_t n = lookup.search(query, out);
   const BlendedEstimate e = blendNeighbours(*db.view, std::span<const Neighbour>(out).first(n));
-  const long after = gAllocations.load();
+  const long after = testing::allocationCount();
 
   EXPECT_EQ(n, kBlendNeighbours);
   EXPECT_TRUE(e.pose.allFinite());

@@ -2,28 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include "allocation_counter.h"
+
 #include <array>
-#include <atomic>
 #include <cstdlib>
-#include <new>
 #include <utility>
 #include <vector>
 
-// Counts heap allocations so a test can prove that render() allocates nothing.
-namespace {
-std::atomic<long> gAllocations{0};
-}  // namespace
-// GCC flags free() on memory from operator new; here both sides are ours and use malloc.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void* operator new(std::size_t size) {
-  ++gAllocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace chromocap {
 namespace {
@@ -370,9 +355,9 @@ TEST(Rasterizer, RenderDoesNotAllocate) {
   for (int i = 0; i < 50; ++i) s.rectangle(5.0f * i, 3.0f * i, 5.0f * i + 40, 3.0f * i + 30, 1);
   Rasterizer r(640, 480);
   Maps m(cam);
-  const long before = gAllocations.load();
+  const long before = testing::allocationCount();
   const RenderStatus status = r.render(s.mesh, s.posed, cam, m.targets());
-  const long after = gAllocations.load();
+  const long after = testing::allocationCount();
   ASSERT_EQ(status, RenderStatus::kOk);
   EXPECT_EQ(after, before);
 }

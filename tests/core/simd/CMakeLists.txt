@@ -5,4 +5,4 @@ chromocap_add_test(NAME simd_hamming_test
   LIBS chromocap::core LABELS core simd)
 chromocap_add_test(NAME simd_hamming_alloc_test
   SOURCES hamming_alloc_test.cpp
-  LIBS chromocap::core LABELS core simd)
+  LIBS chromocap::core chromocap_allocation_counter LABELS core simd)

@@ -2,24 +2,13 @@
 // binary replaces the global operator new to count allocations around the calls.
 #include <gtest/gtest.h>
 
-#include <atomic>
+#include "allocation_counter.h"
+
 #include <cstdlib>
-#include <new>
 
 #include "chromocap/hamming.h"
 #include "hamming_test_data.h"
 
-namespace {
-std::atomic<long> gAllocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace chromocap {
 namespace {
@@ -33,7 +22,7 @@ TEST(HammingTopKAllocation, NoHeapAllocationPerQuery) {
   std::vector<std::uint16_t> distances(n);
   (void)activeHammingKernel();  // the one-time choice is made outside the measured window
 
-  const long before = gAllocations.load();
+  const long before = testing::allocationCount();
   for (std::size_t q = 0; q < 8; ++q) {
     EXPECT_EQ(hammingTopK(codes.data(), n, 3, &queries[3 * q], 300, out.data()), 300u);
     for (HammingKernel k : kernels) {
@@ -41,7 +30,7 @@ TEST(HammingTopKAllocation, NoHeapAllocationPerQuery) {
       EXPECT_EQ(hammingDistances(k, codes.data(), n, 3, &queries[3 * q], distances.data()), n);
     }
   }
-  EXPECT_EQ(gAllocations.load() - before, 0);
+  EXPECT_EQ(testing::allocationCount() - before, 0);
 }
 
 }  // namespace

@@ -3,3 +3,4 @@ foreach(name colour_model colour_classifier mean_shift_crop tiny_normalise dista
              tiny_distance vision_golden vision_no_alloc)
   chromocap_add_test(NAME ${name}_test SOURCES ${name}_test.cpp LIBS chromocap::core LABELS core)
 endforeach()
+target_link_libraries(vision_no_alloc_test PRIVATE chromocap_allocation_counter)

@@ -10,22 +10,11 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
+#include "allocation_counter.h"
+
 #include <cstdlib>
-#include <new>
 #include <utility>
 
-namespace {
-std::atomic<long> allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace chromocap {
 namespace {
@@ -36,9 +25,9 @@ TEST(VisionFramePath, DoesNotAllocate) {
     const auto& c = testing::kTestPalette[static_cast<std::size_t>(k)];
     model.colours[static_cast<std::size_t>(k)] = {Vec3f(c[0], c[1], c[2]), Mat3f::Identity() * 30.0f};
   }
-  const long atStart = allocations.load();
+  const long atStart = testing::allocationCount();
   ColourClassifier classifier(model);  // set-up: allowed to allocate
-  EXPECT_GT(allocations.load(), atStart) << "the counting hook is not installed";
+  EXPECT_GT(testing::allocationCount(), atStart) << "the counting hook is not installed";
   RgbImage rgb(320, 240);
   Image<std::uint8_t> drawn(320, 240), ids(320, 240), clean(320, 240);
   testing::drawHand(drawn, 160.0f, 120.0f, 50.0f, 0.4f);
@@ -56,7 +45,7 @@ TEST(VisionFramePath, DoesNotAllocate) {
   computeDistanceField(other, otherField);
   Crop crop;
 
-  const long before = allocations.load();
+  const long before = testing::allocationCount();
   classifier.classify(rgb.view(), ids.view());
   denoiseIds(std::as_const(ids).view(), clean.view());
   const bool found = meanShiftCrop(std::as_const(clean).view(), MeanShiftParams{}, crop);
@@ -64,7 +53,7 @@ TEST(VisionFramePath, DoesNotAllocate) {
   computeDistanceField(tiny, field);
   const std::uint32_t d = tinyDistance(tiny, field, other, otherField) + tinyL2Distance(tiny, other);
   classifier.setWhiteBalance(Mat3f::Identity() * 1.01f);  // the per-frame W update
-  const long during = allocations.load() - before;
+  const long during = testing::allocationCount() - before;
 
   EXPECT_EQ(during, 0);
   EXPECT_TRUE(found);
