@@ -4,6 +4,7 @@ add_library(chromocap_session STATIC
   assets.cpp
   ch4_markdown.cpp
   ch4_measure.cpp
+  ch4_ranks.cpp
   ch4_report.cpp
   colour_calibration.cpp
   coverage.cpp
