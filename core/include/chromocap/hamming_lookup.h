@@ -56,7 +56,7 @@ class CandidateReranker {
   NeighbourSelector selector_;
 };
 
-// Memory: about 50 KB of scratch plus 8 bytes per re-rank slot, allocated by create(); nothing
+// Memory: about 70 KB of scratch plus 8 bytes per re-rank slot, allocated by create(); nothing
 // per query. Reads the code block and only the K candidates' tiny images. Not thread-safe: one
 // object per thread.
 class HammingLookup {

@@ -57,6 +57,20 @@ void groupPixels(const TinyImage& image, ColourPixels& out) {
 
 namespace {
 
+// std::popcount is a libgcc call on baseline x86-64 (POPCNT arrived with x86-64-v2, which the
+// core does not assume); an inline SWAR count is a third of its instructions. ARM compilers
+// emit cnt / vcnt for std::popcount.
+inline int popcount64(std::uint64_t v) {
+#if (defined(__x86_64__) || defined(__i386__)) && !defined(__POPCNT__)
+  v = v - ((v >> 1) & 0x5555555555555555ull);
+  v = (v & 0x3333333333333333ull) + ((v >> 2) & 0x3333333333333333ull);
+  v = (v + (v >> 4)) & 0x0F0F0F0F0F0F0F0Full;
+  return static_cast<int>((v * 0x0101010101010101ull) >> 56);
+#else
+  return std::popcount(v);
+#endif
+}
+
 // Distance from column x to the nearest set bit of a row, or kTinySize (farther than the cap
 // allows) when the row is empty.
 int horizontalDistance(std::uint64_t row, int x) {
@@ -106,57 +120,70 @@ std::uint32_t divergenceToMasks(const ColourPixels& a, const ColourMasks& b) {
   return count == 0 ? 0u : (sum + count / 2) / count;
 }
 
-std::uint32_t divergenceBetweenMasks(const ColourMasks& a, const ColourMasks& b, std::uint32_t limit) {
+void listRows(const ColourMasks& image, MaskRows& out) {
+  std::uint32_t n = 0;
+  for (int z = 0; z < kColourCount; ++z) {
+    if (!(image.present & (1u << z))) continue;
+    for (int y = 0; y < kTinySize; ++y)
+      if (const std::uint64_t bits = image.rows[static_cast<std::size_t>(z)][static_cast<std::size_t>(y)])
+        out.rows[n++] = {bits, static_cast<std::uint16_t>(z), static_cast<std::uint16_t>(y)};
+  }
+  out.count = n;
+  out.pixels = image.pixels;
+}
+
+std::uint32_t divergenceBetweenMasks(const MaskRows& a, const ColourMasks& b, std::uint32_t limit) {
   const std::uint32_t count = a.pixels;
   if (count == 0) return 0;
   const std::uint32_t one = sqrtQ8(1), diagonal = sqrtQ8(2), cap = sqrtQ8(kDistanceCapSquared);
   // Any pixel not within squared distance 2 is at least 4 away (3 is not a sum of two squares).
   const std::uint32_t farMin = sqrtQ8(4);
   auto exceeds = [&](std::uint32_t lowerSum) { return (lowerSum + count / 2) / count > limit; };
-  // Pass 1, a row at a time: squared distances 0, 1 and 2 by popcounts, absent colours at the
-  // cap; the rest is left in `far` for pass 2.
-  std::array<std::array<std::uint64_t, kTinySize>, kColourCount> far;
+  // Pass 1, a row at a time: squared distances 0, 1 and 2 by popcounts, colours b lacks at the
+  // cap; what is left is kept per row for pass 2.
+  std::array<std::uint64_t, kColourCount * kTinySize> far;
   std::uint32_t sum = 0, farCount = 0;
-  for (int z = 0; z < kColourCount; ++z) {
-    const auto& ra = a.rows[static_cast<std::size_t>(z)];
-    const auto& rb = b.rows[static_cast<std::size_t>(z)];
-    auto& rf = far[static_cast<std::size_t>(z)];
-    const bool present = (a.present & (1u << z)) != 0, inB = (b.present & (1u << z)) != 0;
-    for (int y = 0; y < kTinySize; ++y) {
-      const std::uint64_t q = present ? ra[static_cast<std::size_t>(y)] : 0;
-      if (!inB) {
-        sum += static_cast<std::uint32_t>(std::popcount(q)) * cap;
-        rf[static_cast<std::size_t>(y)] = 0;
-        continue;
-      }
-      const std::uint64_t e = rb[static_cast<std::size_t>(y)];
-      std::uint64_t rest = q & ~e;  // squared distance 0 is free
-      const std::uint64_t up = y > 0 ? rb[static_cast<std::size_t>(y - 1)] : 0;
-      const std::uint64_t down = y + 1 < kTinySize ? rb[static_cast<std::size_t>(y + 1)] : 0;
-      // Bits shifted past column 39 never meet a pixel of a, so they need no masking.
-      const std::uint64_t at1 = rest & ((e << 1) | (e >> 1) | up | down);
-      rest &= ~at1;
-      const std::uint64_t at2 = rest & ((up << 1) | (up >> 1) | (down << 1) | (down >> 1));
-      rest &= ~at2;
-      sum += static_cast<std::uint32_t>(std::popcount(at1)) * one +
-             static_cast<std::uint32_t>(std::popcount(at2)) * diagonal;
-      rf[static_cast<std::size_t>(y)] = rest;
-      farCount += static_cast<std::uint32_t>(std::popcount(rest));
+  for (std::uint32_t r = 0; r < a.count; ++r) {
+    const MaskRows::Row& row = a.rows[r];
+    const std::uint64_t q = row.bits;
+    if (!(b.present & (1u << row.colour))) {
+      sum += static_cast<std::uint32_t>(popcount64(q)) * cap;
+      far[r] = 0;
+      continue;
     }
+    const auto& rb = b.rows[row.colour];
+    const int y = row.y;
+    const std::uint64_t e = rb[static_cast<std::size_t>(y)];
+    std::uint64_t rest = q & ~e;  // squared distance 0 is free
+    const std::uint64_t up = y > 0 ? rb[static_cast<std::size_t>(y - 1)] : 0;
+    const std::uint64_t down = y + 1 < kTinySize ? rb[static_cast<std::size_t>(y + 1)] : 0;
+    // Bits shifted past column 39 never meet a pixel of a, so they need no masking.
+    const std::uint64_t at1 = rest & ((e << 1) | (e >> 1) | up | down);
+    rest &= ~at1;
+    const std::uint64_t at2 = rest & ((up << 1) | (up >> 1) | (down << 1) | (down >> 1));
+    rest &= ~at2;
+    sum += static_cast<std::uint32_t>(popcount64(at1)) * one + static_cast<std::uint32_t>(popcount64(at2)) * diagonal;
+    far[r] = rest;
+    farCount += static_cast<std::uint32_t>(popcount64(rest));
   }
   if (exceeds(sum + farCount * farMin)) return limit + 1;
   // Pass 2: each far pixel's exact distance, giving up once the result must exceed limit.
-  for (int z = 0; z < kColourCount && farCount > 0; ++z) {
-    const auto& rb = b.rows[static_cast<std::size_t>(z)];
-    for (int y = 0; y < kTinySize; ++y) {
-      std::uint64_t rest = far[static_cast<std::size_t>(z)][static_cast<std::size_t>(y)];
-      if (!rest) continue;
-      for (; rest; rest &= rest - 1, --farCount)
-        sum += sqrtQ8(static_cast<std::uint16_t>(cappedSquaredDistance(rb, std::countr_zero(rest), y)));
-      if (exceeds(sum + farCount * farMin)) return limit + 1;
-    }
+  for (std::uint32_t r = 0; r < a.count && farCount > 0; ++r) {
+    std::uint64_t rest = far[r];
+    if (!rest) continue;
+    const auto& rb = b.rows[a.rows[r].colour];
+    const int y = a.rows[r].y;
+    for (; rest; rest &= rest - 1, --farCount)
+      sum += sqrtQ8(static_cast<std::uint16_t>(cappedSquaredDistance(rb, std::countr_zero(rest), y)));
+    if (exceeds(sum + farCount * farMin)) return limit + 1;
   }
   return (sum + count / 2) / count;
+}
+
+std::uint32_t divergenceBetweenMasks(const ColourMasks& a, const ColourMasks& b, std::uint32_t limit) {
+  MaskRows rows;
+  listRows(a, rows);
+  return divergenceBetweenMasks(rows, b, limit);
 }
 
 void buildDivergenceTable(const TinyDistanceField& queryField, DivergenceTable& out) {

@@ -11,7 +11,8 @@
 //    candidates are re-ranked in increasing order of it and the loop stops as soon as the
 //    bound cannot beat the k-th best found (exact pruning).
 //  - d(query -> candidate) uses both images as bit-parallel row masks (one 64-bit word per
-//    row and colour, one OR per run of the record). Query pixels on a same-coloured
+//    row and colour, one OR per run of the record; the query's non-empty rows listed once per
+//    query, MaskRows, so a candidate costs ~70 row steps rather than 400). Query pixels on a same-coloured
 //    candidate pixel (squared distance 0), next to one (1: the mask dilated by a cross) or
 //    diagonal to one (2: the four diagonal shifts) are counted a whole row at a time with
 //    popcounts; in a good candidate that is most of them. Each remaining pixel finds its
@@ -64,9 +65,27 @@ std::uint32_t cappedSquaredDistance(const std::array<std::uint64_t, kTinySize>& 
 // tinyDivergence(a, field of b) exactly. The per-pixel reference of divergenceBetweenMasks.
 std::uint32_t divergenceToMasks(const ColourPixels& a, const ColourMasks& b);
 
+// The non-empty rows of one image's masks, the side whose pixels a divergence sums. The re-rank
+// builds it once per query, so the per-candidate loop visits the ~70 rows (of 400 colour x row
+// pairs) where the query has pixels, instead of all of them.
+struct MaskRows {
+  struct Row {
+    std::uint64_t bits;
+    std::uint16_t colour;  // 0-based: colour id - 1
+    std::uint16_t y;
+  };
+  std::array<Row, kColourCount * kTinySize> rows;
+  std::uint32_t count = 0;   // rows used
+  std::uint32_t pixels = 0;  // glove pixels in all of them
+};
+void listRows(const ColourMasks& image, MaskRows& out);
+
 // The same d(a -> b) with both images as masks, exact when it is <= limit; otherwise some
 // value > limit, returned as soon as that is certain (the re-rank only needs to know that a
 // candidate cannot enter the k best).
+std::uint32_t divergenceBetweenMasks(const MaskRows& a, const ColourMasks& b,
+                                     std::uint32_t limit = 0xFFFFFFFFu - 1);
+// Convenience for tests: lists a's rows first.
 std::uint32_t divergenceBetweenMasks(const ColourMasks& a, const ColourMasks& b,
                                      std::uint32_t limit = 0xFFFFFFFFu - 1);
 

@@ -13,6 +13,7 @@ namespace chromocap {
 
 struct CandidateReranker::Scratch {
   codes::ColourMasks queryMasks;
+  codes::MaskRows queryRows;
   codes::DivergenceTable queryCosts;
   codes::ColourMasks entryMasks;
 };
@@ -31,6 +32,7 @@ std::size_t CandidateReranker::rerank(const TinyImage& query, const TinyDistance
   selector_.reset(std::min(out.size(), n));
   if (out.empty() || n == 0) return 0;
   codes::buildColourMasks(query, s.queryMasks);
+  codes::listRows(s.queryMasks, s.queryRows);
   codes::buildDivergenceTable(queryField, s.queryCosts);
   // Lower bounds first: d(candidate -> query) from the query's field, one prefix-sum
   // difference per run of the record (cheaper than the masks for the far candidates).
@@ -50,7 +52,7 @@ std::size_t CandidateReranker::rerank(const TinyImage& query, const TinyDistance
     // When full, only a total <= the k-th best can enter: let the divergence give up beyond.
     const std::uint32_t limit =
         selector_.full() ? selector_.worst().distance - b.distance : 0xFFFFFFFFu - 1;
-    selector_.offer(b.index, b.distance + codes::divergenceBetweenMasks(s.queryMasks, s.entryMasks, limit));
+    selector_.offer(b.index, b.distance + codes::divergenceBetweenMasks(s.queryRows, s.entryMasks, limit));
   }
   return selector_.sorted(out);
 }
