@@ -99,7 +99,11 @@ std::string speedSection(const Results& r) {
       "that of the exact 10 nearest (the tracker's output, not only its first neighbour).\n\n"
       "Two baselines, both exact, one thread, k = 10: *brute force* is BruteForceLookup (§4.1.3's search: "
       "every entry, a distance field for each entry that survives the one-sided bound); *exact scan* is the "
-      "re-rank's representation (CandidateReranker, core/src/codes/colour_masks.h) applied to every entry.\n\n"
+      "re-rank's representation (CandidateReranker, core/src/codes/colour_masks.h) applied to every entry. "
+      "All three are timed on the first " + format("%zu", std::min(r.options.timedQueries, r.queries)) +
+      " queries, interleaved (each query: brute force, exact scan, then the Hamming lookup at every K), so "
+      "that the shared machine's changing load affects them alike; the Hamming times here are those "
+      "medians, not the recall table's.\n\n"
       "| criterion | K | Hamming median µs | brute force median µs | speed-up | exact scan median µs | speed-up |\n"
       "|---|---|---|---|---|---|---|\n";
   auto row = [&](const char* name, std::size_t k, double us) {
@@ -112,8 +116,8 @@ std::string speedSection(const Results& r) {
   };
   row("recall 100%", sp.recallK, sp.recallUs);
   row("blend within 1%", sp.blendK, sp.blendUs);
-  for (const RecallRow& rr : r.recall)
-    if (rr.rerank == r.options.blendRerank) row("the tracker's K", rr.rerank, rr.medianUs);
+  for (std::size_t i = 0; i < r.recall.size(); ++i)
+    if (r.recall[i].rerank == r.options.blendRerank) row("the tracker's K", r.recall[i].rerank, sp.interleavedUs[i]);
   return s + "\n";
 }
 

@@ -219,16 +219,25 @@ Status hammingBlendPass(Context& c) {
 }
 
 // One thread, k = 10, the first timedQueries queries: BruteForceLookup (the reference brute
-// force, a distance field per surviving entry) and the exact scan of every entry with the
-// re-rank's representation (CandidateReranker), the fastest exact search we have.
-void timeBaselines(Context& c, SpeedUp& s) {
+// force, a distance field per surviving entry), the exact scan of every entry with the
+// re-rank's representation (CandidateReranker, the fastest exact search we have) and the
+// Hamming lookup at every K, interleaved query by query, so that the load of the shared
+// machine drifting during the run affects all of them alike.
+Status timeBaselines(Context& c, SpeedUp& s) {
   BruteForceLookup brute(c.db);
-  const std::size_t n = c.db.size();
+  const std::size_t n = c.db.size(), ks = c.options.rerankK.size();
   std::vector<std::uint32_t> everyEntry(n);
   for (std::size_t i = 0; i < n; ++i) everyEntry[i] = static_cast<std::uint32_t>(i);
   CandidateReranker scan(c.db, n);
   auto field = std::make_unique<TinyDistanceField>();
+  std::vector<std::unique_ptr<HammingLookup>> lookups;
+  for (std::size_t k : c.options.rerankK) {
+    Result<std::unique_ptr<HammingLookup>> lookup = HammingLookup::create(c.db, k);
+    if (!lookup) return Status::error(lookup.message());
+    lookups.push_back(std::move(lookup).value());
+  }
   std::vector<double> bruteUs, scanUs;
+  std::vector<std::vector<double>> hammingUs(ks);
   const std::size_t timed = std::min(c.options.timedQueries, c.nq);
   for (std::size_t q = 0; q < timed; ++q) {
     std::array<Neighbour, kBlendNeighbours> nn{};
@@ -239,10 +248,17 @@ void timeBaselines(Context& c, SpeedUp& s) {
     computeDistanceField(c.query[q], *field);
     scan.rerank(c.query[q], *field, everyEntry, nn);
     scanUs.push_back(microsecondsSince(t0));
-    if (c.progress) c.progress("brute-force timing", q + 1, timed);
+    for (std::size_t i = 0; i < ks; ++i) {
+      t0 = Clock::now();
+      lookups[i]->search(c.query[q], nn);
+      hammingUs[i].push_back(microsecondsSince(t0));
+    }
+    if (c.progress) c.progress("timing against brute force", q + 1, timed);
   }
   s.bruteMedianUs = summarise(bruteUs).median;
   s.exactScanMedianUs = summarise(scanUs).median;
+  for (const auto& us : hammingUs) s.interleavedUs.push_back(summarise(us).median);
+  return Status::ok();
 }
 
 void aggregate(const Context& c, Results& out) {
@@ -294,11 +310,11 @@ void speedUps(const Context& c, Results& out) {
     const RecallRow& row = out.recall[i];
     if (s.recallK == 0 && row.recallPct >= 100.0) {
       s.recallK = row.rerank;
-      s.recallUs = row.medianUs;
+      s.recallUs = s.interleavedUs[i];
     }
     if (s.blendK == 0 && s.blend10Mm[i] <= 1.01 * s.exactBlendErrorMm) {
       s.blendK = row.rerank;
-      s.blendUs = row.medianUs;
+      s.blendUs = s.interleavedUs[i];
       s.blendErrorMm = s.blend10Mm[i];
     }
   }
@@ -369,7 +385,7 @@ Result<Results> measureChapter4(const HandModel& model, const DatabaseView& data
   rankPass(c, out.codeBits);
   if (Status s = hammingBlendPass(c); !s) return s;
   if (Status s = recallPass(c, out); !s) return s;
-  timeBaselines(c, out.speed);
+  if (Status s = timeBaselines(c, out.speed); !s) return s;
   aggregate(c, out);
   speedUps(c, out);
   out.perQuery = std::move(c.records);

@@ -14,7 +14,8 @@
 //   exactly when the NN is among the K Hamming candidates), and what fraction of the exact 10
 //   nearest are among its 10; its median time per search (one thread, k = 10, the tracker's);
 // - brute-force time per search (one thread, k = 10) on the first `timedQueries` queries, and
-//   that of the exact scan of every entry with the re-rank's representation;
+//   that of the exact scan of every entry with the re-rank's representation, interleaved with
+//   the Hamming lookup's at every K (the speed-ups divide these);
 // - §4.1.3 Hausdorff-like vs L2: the NN under L2 on id maps, L2 = the number of pixels whose
 //   colour ids differ (tinyL2Distance; the squared Euclidean distance of the one-hot colour
 //   encodings is exactly twice that, so both give the same neighbour); ties to the lower index;
@@ -106,8 +107,11 @@ struct MetricRow {  // §4.1.3: pose error of the NN each image distance retriev
 // (CandidateReranker over all entries): brute force in the thesis' sense is one baseline, but
 // a much faster exact search exists, and the codes' gain over it is the smaller, honest number.
 struct SpeedUp {
-  double bruteMedianUs = 0;      // BruteForceLookup, k = 10, one thread
-  double exactScanMedianUs = 0;  // distance field + CandidateReranker over every entry, k = 10
+  // Medians over the first timedQueries queries, one thread, k = 10, measured interleaved
+  // (each query: brute force, exact scan, then the Hamming lookup at every K).
+  double bruteMedianUs = 0;      // BruteForceLookup
+  double exactScanMedianUs = 0;  // distance field + CandidateReranker over every entry
+  std::vector<double> interleavedUs;  // per rerankK: the Hamming lookup
   // Recall: the Hamming lookup returned the exact NN for every query.
   std::size_t recallK = 0;
   double recallUs = 0, recallSpeedUp = 0, recallSpeedUpOverScan = 0;

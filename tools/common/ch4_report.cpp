@@ -45,8 +45,8 @@ std::string speedCsv(const Results& r) {
   };
   row("recall_100pct", s.recallK, s.recallUs);
   row("blend10_within_1pct", s.blendK, s.blendUs);
-  for (const RecallRow& rr : r.recall)
-    if (rr.rerank == r.options.blendRerank) row("fixed_k", rr.rerank, rr.medianUs);
+  for (std::size_t i = 0; i < r.recall.size(); ++i)
+    if (r.recall[i].rerank == r.options.blendRerank) row("fixed_k", r.recall[i].rerank, s.interleavedUs[i]);
   return out;
 }
 

@@ -2,11 +2,12 @@
 # Regenerates docs/figures/ch4/ (the thesis' chapter-4 lookup claims, §4.1.3-§4.2) from a clean
 # tree: a Release build of the chromocap CLI in build/figures, the 100k-entry database (seed 7,
 # 192-bit learned codes) and a held-out query database (300 entries, seed 99, no codes), then
-# `chromocap figure chapter4`, whose chapter4.md gets a "Machine and commands" section appended.
+# `chromocap figure chapter4`, whose chapter4.md gets tools/figures/chapter4-notes.md (the
+# hand-written reading of the numbers) and a "Machine and commands" section appended.
 #
 # The databases are kept in build/figures/ch4-data and reused when this build can read them (a
 # file of an older format version is rebuilt). Building 100k entries takes ~8-9 minutes of the
-# 2-core development machine; the measurement a few more.
+# 2-core development machine; the measurement about 1-2 minutes.
 #
 # Environment: ENTRIES (100000), QUERIES (300), TIMED (30: brute-force searches timed),
 # BUILD (build/figures), OUT (docs/figures/ch4), JOBS (2).
@@ -65,6 +66,8 @@ CPU=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 FLAGS=$(grep -o -w -E 'avx512_vpopcntdq|avx2|popcnt|sse4_2' /proc/cpuinfo | sort -u | tr '\n' ' ')
 COMMIT=$(git -C "$ROOT" rev-parse --short HEAD)
 DIRTY=$(git -C "$ROOT" status --porcelain --untracked-files=no | wc -l)
+# Hand-written reading of the numbers, kept beside this script.
+if [ -f "$ROOT/tools/figures/chapter4-notes.md" ]; then cat "$ROOT/tools/figures/chapter4-notes.md" >>"$OUT/chapter4.md"; fi
 {
   echo "## Machine and commands"
   echo

@@ -129,6 +129,7 @@ TEST_F(Chapter4, RecallIsCompleteWhenTheRerankCoversTheDatabase) {
   EXPECT_LE(s.recallK, 1000u);
   EXPECT_GT(s.bruteMedianUs, 0.0);
   EXPECT_GT(s.exactScanMedianUs, 0.0);
+  EXPECT_EQ(s.interleavedUs.size(), 3u);
   EXPECT_GT(s.recallSpeedUp, 0.0);
 }
 
