@@ -1,6 +1,8 @@
 // §4.2 GentleBoost code learning; the method and its contract are in code_trainer.h.
 #include "code_trainer.h"
 
+#include "prng.h"
+
 #include "chromocap/code_features.h"
 #include "chromocap/distance_field.h"
 #include "chromocap/hamming_lookup.h"
@@ -32,21 +34,9 @@ Status CodeTrainingOptions::validate() const {
 
 namespace {
 
-// SplitMix64: a fixed generator, because the standard distributions differ between libraries.
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
-
- private:
-  std::uint64_t state_;
-};
+// SplitMix64 (prng.h): a fixed generator, because the standard distributions differ between
+// libraries.
+using Rng = prng::SplitMix64;
 
 // The squared distances a field can hold (sums of two squares up to the cap), in order: a
 // feature's value is stored as its rank, so a threshold is one of 145 ranks.

@@ -1,13 +1,13 @@
 #include "natural_poses.h"
 
 #include "pose_library.h"
+#include "prng.h"
 #include "chromocap/pose_math.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <random>
 #include <thread>
 
 namespace chromocap::dbbuild {
@@ -42,22 +42,6 @@ float squaredDistance(const std::vector<float>& a, const std::vector<float>& b) 
   return sum;
 }
 
-// A small deterministic generator (the standard distributions differ between libraries).
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  float uniform() { return static_cast<float>(next() >> 40) / static_cast<float>(1ull << 24); }
-  float gaussian() {  // Box-Muller
-    const float u1 = std::max(uniform(), 1e-7f), u2 = uniform();
-    return std::sqrt(-2.0f * std::log(u1)) * std::cos(6.2831853f * u2);
-  }
-};
-
 }  // namespace
 
 std::vector<HandPose> naturalPoseCollection(const HandModel& model, std::size_t count,
@@ -66,17 +50,19 @@ std::vector<HandPose> naturalPoseCollection(const HandModel& model, std::size_t 
   std::vector<HandPose> out;
   out.reserve(std::max(count, library.size()));
   for (const auto& named : library) out.push_back(model.clampToLimits(named.pose));
-  SplitMix64 rng{seed};
+  // SplitMix64 with 24-bit float draws (prng.h): the standard distributions differ between
+  // libraries, and the database promises the same file from the same seed.
+  prng::SplitMix64 rng(seed);
   while (out.size() < count) {
-    const auto& a = library[rng.next() % library.size()].pose;
+    const auto& a = library[rng.below(library.size())].pose;
     HandPose q;
-    if (rng.uniform() < 0.5f) {  // a transition between two gestures
-      const auto& b = library[rng.next() % library.size()].pose;
-      q = interpolatePoses(a, b, rng.uniform());
+    if (rng.uniform24() < 0.5f) {  // a transition between two gestures
+      const auto& b = library[rng.below(library.size())].pose;
+      q = interpolatePoses(a, b, rng.uniform24());
     } else {  // jiggling around a gesture
       q = a;
-      const float sigma = 0.05f + 0.2f * rng.uniform();
-      for (int i = dof::kFirstFinger; i < kDofCount; ++i) q[i] += sigma * rng.gaussian();
+      const float sigma = 0.05f + 0.2f * rng.uniform24();
+      for (int i = dof::kFirstFinger; i < kDofCount; ++i) q[i] += sigma * rng.gaussian24();
     }
     q.head<6>().setZero();
     out.push_back(model.clampToLimits(q));

@@ -13,15 +13,6 @@ namespace {
 
 constexpr float kDeg = std::numbers::pi_v<float> / 180.0f;
 
-std::uint64_t splitmix(std::uint64_t& x) {
-  std::uint64_t z = (x += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-
 // Radius around handCentre() that holds every joint of a hand of kMaxHandLengthMm in any
 // pose of the library (the middle fingertip is the farthest, L - 95 mm), plus the glove's
 // finger radius.
@@ -63,28 +54,6 @@ float stepWithin(Random& random, float value, float step, float lo, float hi) {
 }  // namespace
 
 Vec3f handCentre() { return Vec3f(0.0f, 95.0f, 0.0f); }
-
-Random::Random(std::uint64_t seed) {
-  for (std::uint64_t& s : state_) s = splitmix(seed);
-}
-
-std::uint64_t Random::next() {
-  const std::uint64_t result = rotl(state_[1] * 5, 7) * 9;
-  const std::uint64_t t = state_[1] << 17;
-  state_[2] ^= state_[0];
-  state_[3] ^= state_[1];
-  state_[1] ^= state_[2];
-  state_[0] ^= state_[3];
-  state_[2] ^= t;
-  state_[3] = rotl(state_[3], 45);
-  return result;
-}
-
-double Random::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-float Random::uniform(float lo, float hi) {
-  return lo + static_cast<float>(uniform()) * (hi - lo);
-}
-int Random::below(int n) { return std::min(n - 1, static_cast<int>(uniform() * n)); }
 
 void makeControls(const std::vector<HandPose>& shapes, const SequenceStyle& style,
                   const Workspace& workspace, Random& random, std::vector<HandPose>& controls) {

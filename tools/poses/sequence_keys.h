@@ -1,6 +1,7 @@
 // Control-point generation for the test sequences (sequence.h). Private to tools/poses.
 #pragma once
 
+#include "prng.h"
 #include "sequence.h"
 
 #include <cstdint>
@@ -11,18 +12,12 @@ namespace chromocap::poses::detail {
 // The hand-frame point whose camera-frame position the spline carries (mm).
 Vec3f handCentre();
 
-// A small deterministic generator (xoshiro256** seeded by splitmix64), so the sequences do
-// not depend on the standard library's distributions.
-class Random {
+// The sequences' generator (prng.h): xoshiro256** seeded by a SplitMix64 stream, with
+// below(n) by scaling, so the sequences do not depend on the standard library's distributions.
+class Random : public prng::Xoshiro256StarStar {
  public:
-  explicit Random(std::uint64_t seed);
-  double uniform();                         // [0, 1)
-  float uniform(float lo, float hi);
-  int below(int n);                         // 0 .. n-1
-
- private:
-  std::uint64_t state_[4];
-  std::uint64_t next();
+  explicit Random(std::uint64_t seed) : Xoshiro256StarStar(seed, prng::Seeding::kSplitMixStream) {}
+  int below(int n) { return belowScaled(n); }  // 0 .. n-1
 };
 
 struct SequenceStyle {
