@@ -222,7 +222,7 @@ Status hammingBlendPass(Context& c) {
 // force, a distance field per surviving entry), the exact scan of every entry with the
 // re-rank's representation (CandidateReranker, the fastest exact search we have) and the
 // Hamming lookup at every K, interleaved query by query, so that the load of the shared
-// machine drifting during the run affects all of them alike.
+// machine drifting during the run affects all of them alike. Each K sees each timed query once.
 Status timeBaselines(Context& c, SpeedUp& s) {
   BruteForceLookup brute(c.db);
   const std::size_t n = c.db.size(), ks = c.options.rerankK.size();
@@ -248,9 +248,15 @@ Status timeBaselines(Context& c, SpeedUp& s) {
     computeDistanceField(c.query[q], *field);
     scan.rerank(c.query[q], *field, everyEntry, nn);
     scanUs.push_back(microsecondsSince(t0));
+    // The baselines streamed the whole database through the caches; the tracker does nothing but
+    // lookups, so its code block stays warm. One untimed search restores that, on a query not
+    // timed in this round; then K number i runs query q + i, so that every K sees each timed
+    // query once and none finds its own candidates cached by a smaller K.
+    lookups.back()->search(c.query[(q + ks) % timed], nn);
     for (std::size_t i = 0; i < ks; ++i) {
+      const TinyImage& query = c.query[(q + i) % timed];
       t0 = Clock::now();
-      lookups[i]->search(c.query[q], nn);
+      lookups[i]->search(query, nn);
       hammingUs[i].push_back(microsecondsSince(t0));
     }
     if (c.progress) c.progress("timing against brute force", q + 1, timed);
