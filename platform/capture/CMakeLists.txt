@@ -6,6 +6,7 @@ target_sources(chromocap_platform PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/capture_settings.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/capture_uri.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/v4l2_util.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/v4l2_buffers.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/v4l2_enumerate.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/v4l2_source.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/v4l2_output.cpp

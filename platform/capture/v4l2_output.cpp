@@ -1,12 +1,11 @@
 #include "chromocap/platform/capture/v4l2_output.h"
 
 #include "chromocap/io.h"
+#include "v4l2_buffers.h"
 #include "v4l2_util.h"
 
 #include <fcntl.h>
 #include <poll.h>
-#include <sys/mman.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -16,10 +15,7 @@ namespace chromocap::platform {
 using v4l2::errnoText;
 using v4l2::xioctl;
 
-struct V4l2Output::Buffer {
-  void* data = MAP_FAILED;
-  std::size_t length = 0;
-};
+struct V4l2Output::Buffer : v4l2::MappedBuffer {};
 
 Result<std::unique_ptr<V4l2Output>> V4l2Output::open(const std::string& device,
                                                      const V4l2OutputSettings& settings) {
@@ -38,22 +34,14 @@ Result<std::unique_ptr<V4l2Output>> V4l2Output::open(const std::string& device,
 }
 
 Status V4l2Output::configure(const V4l2OutputSettings& settings) {
-  v4l2_capability cap{};
-  if (int r = xioctl(fd_, VIDIOC_QUERYCAP, &cap); r != 0)
-    return Status::error(path_ + ": not a V4L2 device (VIDIOC_QUERYCAP: " + errnoText(r) + ")");
-  const std::uint32_t caps = (cap.capabilities & V4L2_CAP_DEVICE_CAPS) ? cap.device_caps : cap.capabilities;
-  if (!(caps & V4L2_CAP_VIDEO_OUTPUT))
-    return Status::error(path_ + ": not a single-planar video output device");
-  if (!(caps & V4L2_CAP_STREAMING)) return Status::error(path_ + ": does not support streaming I/O");
+  if (Status s = v4l2::checkStreamingDevice(fd_, path_, V4L2_CAP_VIDEO_OUTPUT, "video output"); !s)
+    return s;
 
   v4l2_format fmt{};
-  fmt.type = V4L2_BUF_TYPE_VIDEO_OUTPUT;
-  fmt.fmt.pix.width = static_cast<std::uint32_t>(settings.width);
-  fmt.fmt.pix.height = static_cast<std::uint32_t>(settings.height);
-  fmt.fmt.pix.pixelformat = v4l2::toFourcc(settings.format);
-  fmt.fmt.pix.field = V4L2_FIELD_NONE;
-  if (int r = xioctl(fd_, VIDIOC_S_FMT, &fmt); r != 0)
-    return Status::error(path_ + ": VIDIOC_S_FMT: " + errnoText(r));
+  if (Status s = v4l2::setFormat(fd_, path_, V4L2_BUF_TYPE_VIDEO_OUTPUT, settings.width,
+                                 settings.height, settings.format, fmt);
+      !s)
+    return s;
   // A silently different size or format would show a wrong picture, so refuse it.
   if (v4l2::fromFourcc(fmt.fmt.pix.pixelformat) != settings.format)
     return Status::error(path_ + ": driver replaced output format " +
@@ -74,38 +62,14 @@ Status V4l2Output::configure(const V4l2OutputSettings& settings) {
   return Status::ok();
 }
 
+// Buffers are only mapped here; write() queues each one the first time it is filled.
 Status V4l2Output::mapBuffers(int count) {
-  v4l2_requestbuffers req{};
-  req.count = static_cast<std::uint32_t>(count < 2 ? 2 : count);
-  req.type = V4L2_BUF_TYPE_VIDEO_OUTPUT;
-  req.memory = V4L2_MEMORY_MMAP;
-  if (int r = xioctl(fd_, VIDIOC_REQBUFS, &req); r != 0)
-    return Status::error(path_ + ": VIDIOC_REQBUFS: " + errnoText(r));
-  if (req.count < 2) return Status::error(path_ + ": driver granted fewer than 2 buffers");
-  buffers_.resize(req.count);
-  for (std::uint32_t i = 0; i < req.count; ++i) {
-    v4l2_buffer buf{};
-    buf.type = V4L2_BUF_TYPE_VIDEO_OUTPUT;
-    buf.memory = V4L2_MEMORY_MMAP;
-    buf.index = i;
-    if (int r = xioctl(fd_, VIDIOC_QUERYBUF, &buf); r != 0)
-      return Status::error(path_ + ": VIDIOC_QUERYBUF: " + errnoText(r));
-    if (buf.length < sizeImage_) return Status::error(path_ + ": driver buffer smaller than a frame");
-    buffers_[i].length = buf.length;
-    buffers_[i].data = ::mmap(nullptr, buf.length, PROT_READ | PROT_WRITE, MAP_SHARED, fd_, buf.m.offset);
-    if (buffers_[i].data == MAP_FAILED) return Status::error(path_ + ": mmap: " + errnoText(-errno));
-  }
-  return Status::ok();
+  return v4l2::mapBuffers(fd_, path_, V4L2_BUF_TYPE_VIDEO_OUTPUT, count, sizeImage_, buffers_,
+                          [](v4l2_buffer&) { return Status::ok(); });
 }
 
 V4l2Output::~V4l2Output() {
-  if (streaming_) {
-    int type = V4L2_BUF_TYPE_VIDEO_OUTPUT;
-    xioctl(fd_, VIDIOC_STREAMOFF, &type);
-  }
-  for (Buffer& b : buffers_)
-    if (b.data != MAP_FAILED) ::munmap(b.data, b.length);
-  if (fd_ >= 0) ::close(fd_);
+  v4l2::releaseStreaming(fd_, V4L2_BUF_TYPE_VIDEO_OUTPUT, streaming_, buffers_);
 }
 
 // A buffer never queued yet, else the next one the driver returns (it has been shown).

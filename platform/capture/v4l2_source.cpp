@@ -1,12 +1,11 @@
 #include "chromocap/platform/capture/v4l2_source.h"
 
 #include "chromocap/platform/capture/mjpeg_decoder.h"
+#include "v4l2_buffers.h"
 #include "v4l2_util.h"
 
 #include <fcntl.h>
 #include <poll.h>
-#include <sys/mman.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
@@ -17,10 +16,7 @@ namespace chromocap::platform {
 using v4l2::errnoText;
 using v4l2::xioctl;
 
-struct V4l2Source::Buffer {
-  void* data = MAP_FAILED;
-  std::size_t length = 0;
-};
+struct V4l2Source::Buffer : v4l2::MappedBuffer {};
 
 namespace {
 
@@ -65,13 +61,8 @@ Result<std::unique_ptr<V4l2Source>> V4l2Source::open(const std::string& device,
 }
 
 Status V4l2Source::configure(const CaptureSettings& settings) {
-  v4l2_capability cap{};
-  if (int r = xioctl(fd_, VIDIOC_QUERYCAP, &cap); r != 0)
-    return Status::error(path_ + ": not a V4L2 device (VIDIOC_QUERYCAP: " + errnoText(r) + ")");
-  const std::uint32_t caps = (cap.capabilities & V4L2_CAP_DEVICE_CAPS) ? cap.device_caps : cap.capabilities;
-  if (!(caps & V4L2_CAP_VIDEO_CAPTURE))
-    return Status::error(path_ + ": not a single-planar video capture device");
-  if (!(caps & V4L2_CAP_STREAMING)) return Status::error(path_ + ": does not support streaming I/O");
+  if (Status s = v4l2::checkStreamingDevice(fd_, path_, V4L2_CAP_VIDEO_CAPTURE, "video capture"); !s)
+    return s;
 
   std::optional<PixelFormat> format = settings.format;
   if (format && !offers(fd_, *format))
@@ -83,13 +74,10 @@ Status V4l2Source::configure(const CaptureSettings& settings) {
     return Status::error(path_ + ": MJPEG needs libjpeg-turbo, which this build lacks");
 
   v4l2_format fmt{};
-  fmt.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
-  fmt.fmt.pix.width = static_cast<std::uint32_t>(settings.width);
-  fmt.fmt.pix.height = static_cast<std::uint32_t>(settings.height);
-  fmt.fmt.pix.pixelformat = v4l2::toFourcc(*format);
-  fmt.fmt.pix.field = V4L2_FIELD_NONE;
-  if (int r = xioctl(fd_, VIDIOC_S_FMT, &fmt); r != 0)
-    return Status::error(path_ + ": VIDIOC_S_FMT: " + errnoText(r));
+  if (Status s = v4l2::setFormat(fd_, path_, V4L2_BUF_TYPE_VIDEO_CAPTURE, settings.width,
+                                 settings.height, *format, fmt);
+      !s)
+    return s;
   if (v4l2::fromFourcc(fmt.fmt.pix.pixelformat) != format)
     return Status::error(path_ + ": driver replaced format " + std::string(pixelFormatName(*format)));
   const int width = static_cast<int>(fmt.fmt.pix.width);
@@ -121,27 +109,14 @@ Status V4l2Source::configure(const CaptureSettings& settings) {
 }
 
 Status V4l2Source::startStreaming(int count) {
-  v4l2_requestbuffers req{};
-  req.count = static_cast<std::uint32_t>(count < 2 ? 2 : count);
-  req.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
-  req.memory = V4L2_MEMORY_MMAP;
-  if (int r = xioctl(fd_, VIDIOC_REQBUFS, &req); r != 0)
-    return Status::error(path_ + ": VIDIOC_REQBUFS: " + errnoText(r));
-  if (req.count < 2) return Status::error(path_ + ": driver granted fewer than 2 buffers");
-  buffers_.resize(req.count);
-  for (std::uint32_t i = 0; i < req.count; ++i) {
-    v4l2_buffer buf{};
-    buf.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
-    buf.memory = V4L2_MEMORY_MMAP;
-    buf.index = i;
-    if (int r = xioctl(fd_, VIDIOC_QUERYBUF, &buf); r != 0)
-      return Status::error(path_ + ": VIDIOC_QUERYBUF: " + errnoText(r));
-    buffers_[i].length = buf.length;
-    buffers_[i].data = ::mmap(nullptr, buf.length, PROT_READ | PROT_WRITE, MAP_SHARED, fd_, buf.m.offset);
-    if (buffers_[i].data == MAP_FAILED) return Status::error(path_ + ": mmap: " + errnoText(-errno));
+  // Each buffer goes to the driver as soon as it is mapped, so capture can start at once.
+  const auto queue = [this](v4l2_buffer& buf) {
     if (int r = xioctl(fd_, VIDIOC_QBUF, &buf); r != 0)
       return Status::error(path_ + ": VIDIOC_QBUF: " + errnoText(r));
-  }
+    return Status::ok();
+  };
+  if (Status s = v4l2::mapBuffers(fd_, path_, V4L2_BUF_TYPE_VIDEO_CAPTURE, count, 0, buffers_, queue); !s)
+    return s;
   int type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
   if (int r = xioctl(fd_, VIDIOC_STREAMON, &type); r != 0)
     return Status::error(path_ + ": VIDIOC_STREAMON: " + errnoText(r));
@@ -150,13 +125,7 @@ Status V4l2Source::startStreaming(int count) {
 }
 
 V4l2Source::~V4l2Source() {
-  if (streaming_) {
-    int type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
-    xioctl(fd_, VIDIOC_STREAMOFF, &type);
-  }
-  for (Buffer& b : buffers_)
-    if (b.data != MAP_FAILED) ::munmap(b.data, b.length);
-  if (fd_ >= 0) ::close(fd_);
+  v4l2::releaseStreaming(fd_, V4L2_BUF_TYPE_VIDEO_CAPTURE, streaming_, buffers_);
 }
 
 int V4l2Source::convert(const Buffer& buffer, std::size_t bytesUsed) {
