@@ -32,6 +32,8 @@ if(NOT CHROMOCAP_CORE_ONLY)
   if(CHROMOCAP_BUILD_BENCH)
     add_subdirectory(bench)
   endif()
+elseif(CHROMOCAP_BUILD_BENCH)
+  add_subdirectory(bench)  # core-only: just the instruction-count driver, for qemu
 endif()
 if(CHROMOCAP_BUILD_TESTS)
   enable_testing()

@@ -2,6 +2,20 @@
 # (IndexBinaryFlat) and OpenCV (BFMatcher, NORM_HAMMING); each peer is optional and the program
 # says at start-up which ones it was built with.
 
+# Full lookups for instruction counting (callgrind, qemu): core only, so cross builds have it.
+add_executable(lookup_count lookup_count.cpp)
+target_link_libraries(lookup_count PRIVATE chromocap::core chromocap::warnings)
+if(CHROMOCAP_CORE_ONLY)
+  return()
+endif()
+
+# The full §4.2 lookup on a real database against brute force, stage by stage; and its memory.
+add_executable(lookup_bench lookup_bench.cpp)
+target_link_libraries(lookup_bench PRIVATE chromocap::core chromocap::platform benchmark::benchmark
+  chromocap::warnings)
+add_executable(lookup_memory lookup_memory.cpp)
+target_link_libraries(lookup_memory PRIVATE chromocap::core chromocap::platform chromocap::warnings)
+
 # FAISS: Debian's libfaiss-dev ships a CMake package (static libfaiss.a needing OpenMP and BLAS);
 # fall back to a plain library search for other layouts.
 find_package(OpenMP QUIET COMPONENTS CXX)

@@ -8,7 +8,8 @@ time a TB runs. Executed instructions = sum over Trace lines of the instruction 
 (its latest translation). Per-query counts come from the difference of two runs (Q1 and Q2
 queries), so start-up and data generation cancel.
 
-usage: qemu_insn_count.py <qemu> [qemu args...] -- <program> <method> <Q1> <Q2>
+usage: qemu_insn_count.py <qemu> [qemu args...] -- <program> [args...] <Q1> <Q2>
+  (the program is run twice, with Q1 and with Q2 appended as its last argument)
 """
 import os
 import re
@@ -20,10 +21,10 @@ TRACE = re.compile(r"^Trace \d+: 0x[0-9a-f]+ \[[0-9a-f]+/([0-9a-f]+)/")
 INSN = re.compile(r"^0x([0-9a-f]+):")
 
 
-def count(qemu, program, method, queries):
+def count(qemu, command, queries):
     with tempfile.TemporaryDirectory() as tmp:
         log = os.path.join(tmp, "qemu.log")
-        subprocess.run(qemu + ["-d", "in_asm,exec,nochain", "-D", log, program, method, str(queries)],
+        subprocess.run(qemu + ["-d", "in_asm,exec,nochain", "-D", log] + command + [str(queries)],
                        check=True, stdout=subprocess.DEVNULL)
         sizes, total, tb_pc, tb_len = {}, 0, None, 0
         with open(log, errors="replace") as f:
@@ -46,10 +47,10 @@ def count(qemu, program, method, queries):
 
 def main():
     sep = sys.argv.index("--")
-    qemu, (program, method, q1, q2) = sys.argv[1:sep], sys.argv[sep + 1:]
-    c1, c2 = count(qemu, program, method, int(q1)), count(qemu, program, method, int(q2))
+    qemu, command, (q1, q2) = sys.argv[1:sep], sys.argv[sep + 1:-2], sys.argv[-2:]
+    c1, c2 = count(qemu, command, int(q1)), count(qemu, command, int(q2))
     per = (c2 - c1) / (int(q2) - int(q1))
-    print(f"{method}: {c1} insns with {q1} queries, {c2} with {q2}: {per:.0f} per query")
+    print(f"{' '.join(command[1:])}: {c1} insns with {q1} queries, {c2} with {q2}: {per:.0f} per query")
 
 
 if __name__ == "__main__":
