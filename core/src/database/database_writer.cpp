@@ -39,7 +39,7 @@ Status DatabaseWriter::add(const DatabaseEntry& entry) {
       return Status::error(which + "tiny image pixel " + std::to_string(i) + " has colour id " +
                            std::to_string(id) + " (max " + std::to_string(kColourCount) + ")");
   // The index holds u32 offsets; refuse the entry that would overflow them.
-  if (tiny_.size() + fmt::tiny::kMaxRecordSize > 0xFFFFFFFFull)
+  if (std::uint64_t{tiny_.size()} + fmt::tiny::kMaxRecordSize > 0xFFFFFFFFull)
     return Status::error(which + "the tiny section would exceed 4 GiB");
   if (Status s = encodeCentroids(entry.centroids, centroids.data()); !s)
     return Status::error(which + s.message());
