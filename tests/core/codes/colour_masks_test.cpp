@@ -76,6 +76,33 @@ TEST(ColourMasks, DivergencesEqualTinyDivergence) {
   EXPECT_GT(abandoned, 0);
 }
 
+// Sparse random images put pixels at every distance from 0 to beyond the cap, so each ring of
+// the divergence's pass 2 and the row scan after it are exercised, with and without limits.
+TEST(ColourMasks, RandomSparseImagesMatchAtEveryDistance) {
+  auto fb = std::make_unique<TinyDistanceField>();
+  codes::ColourMasks ma, mb;
+  std::uint64_t state = 2024;
+  for (int trial = 0; trial < 300; ++trial) {
+    TinyImage a, b;
+    const int colours = 1 + trial % 4;  // few colours: same-coloured pixels are near and far
+    const int density = 1 + trial % 60;
+    for (int k = 0; k < density * 8; ++k) {
+      a.ids[testing::splitMix(state) % kTinyPixels] = static_cast<std::uint8_t>(1 + testing::splitMix(state) % colours);
+      b.ids[testing::splitMix(state) % kTinyPixels] = static_cast<std::uint8_t>(1 + testing::splitMix(state) % colours);
+    }
+    computeDistanceField(b, *fb);
+    codes::buildColourMasks(a, ma);
+    codes::buildColourMasks(b, mb);
+    const std::uint32_t expected = tinyDivergence(a, *fb);
+    ASSERT_EQ(codes::divergenceBetweenMasks(ma, mb), expected) << trial;
+    for (std::uint32_t limit : {expected / 3, expected - expected / 10, expected}) {
+      const std::uint32_t d = codes::divergenceBetweenMasks(ma, mb, limit);
+      if (expected <= limit) ASSERT_EQ(d, expected) << trial;
+      else ASSERT_GT(d, limit) << trial;
+    }
+  }
+}
+
 // A record read without full verification may be corrupt: the re-rank must see exactly what
 // DatabaseView::tinyImage decodes (the valid prefix), never read past the record.
 TEST(ColourMasks, MalformedRecordsAgreeWithTheirDecodedImage) {
