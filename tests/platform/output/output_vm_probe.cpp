@@ -3,6 +3,8 @@
 // in-process and exits non-zero with a message on the first failure:
 //   can-send <if> <count> <fd> <expected.jsonl>  send poses; write what a decoder must see
 //   can-down <if>          link down -> drops counted and publish() returns; up -> resumes
+//   can-busoff <if>        a controller's bus-off error frame is counted and reported, a
+//                          restart frame clears it, and sending goes on throughout
 //   hid <dir>              gadget on dummy_udc: evdev gamepad axes/buttons, mouse, then serve
 //                          poses until <dir>/host_done exists; then a host that does not
 //                          read must not block us
@@ -20,7 +22,11 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <linux/can.h>
+#include <linux/can/error.h>
 #include <linux/input.h>
+#include <net/if.h>
+#include <sys/socket.h>
 #include <poll.h>
 #include <sys/ioctl.h>
 #include <unistd.h>
@@ -89,6 +95,40 @@ int canDown(const std::string& iface) {
   if (std::system(("ip link set " + iface + " up").c_str()) != 0) fail("ip link set up");
   for (int i = 15; i < 20; ++i) sink->publish(poseFor(static_cast<std::uint64_t>(i)));
   check(can->stats().posesSent == 10, "sending resumed after the link came back");
+  return 0;
+}
+
+// vcan has no controller, so nothing raises bus-off on it; a raw socket can still put the
+// error frame a controller driver would emit (can_id CAN_ERR_FLAG | class) on the interface,
+// and the kernel delivers it to every socket whose error filter asks for that class.
+void sendErrorFrame(const std::string& iface, canid_t errorClass) {
+  const int s = ::socket(PF_CAN, SOCK_RAW, CAN_RAW);
+  if (s < 0) fail("socket(PF_CAN)");
+  sockaddr_can addr{};
+  addr.can_family = AF_CAN;
+  addr.can_ifindex = static_cast<int>(::if_nametoindex(iface.c_str()));
+  if (addr.can_ifindex == 0 || ::bind(s, reinterpret_cast<sockaddr*>(&addr), sizeof addr) < 0) fail("bind " + iface);
+  can_frame f{};
+  f.can_id = CAN_ERR_FLAG | errorClass;
+  f.len = CAN_ERR_DLC;
+  if (::write(s, &f, sizeof f) != static_cast<ssize_t>(sizeof f)) fail("write error frame");
+  ::close(s);
+}
+
+int canBusOff(const std::string& iface) {
+  auto sink = openOrFail("can:" + iface);
+  auto* can = dynamic_cast<SocketCanSink*>(sink.get());
+  for (int i = 0; i < 3; ++i) sink->publish(poseFor(static_cast<std::uint64_t>(i)));
+  check(can->stats().posesSent == 3 && can->stats().busOff == 0 && !can->stats().inBusOff, "3 poses, no bus-off");
+  sendErrorFrame(iface, CAN_ERR_BUSOFF);
+  sink->publish(poseFor(3));  // the sink reads pending error frames before it sends
+  check(can->stats().busOff == 1 && can->stats().inBusOff, "bus-off error frame counted");
+  check(sink->lastError().find("bus-off") != std::string::npos, "reported: " + sink->lastError());
+  check(can->stats().posesSent == 4, "tracking was not blocked: the pose was still offered to the bus");
+  sendErrorFrame(iface, CAN_ERR_RESTARTED);
+  for (int i = 4; i < 8; ++i) sink->publish(poseFor(static_cast<std::uint64_t>(i)));
+  check(!can->stats().inBusOff && can->stats().busOff == 1, "controller restart clears the bus-off state");
+  check(can->stats().posesSent == 8, "sending goes on after the restart");
   return 0;
 }
 
@@ -272,9 +312,10 @@ int main(int argc, char** argv) {
     return canSend(argv[2], std::atoi(argv[3]), std::string(argv[4]) == "1", argv[5]);
   }
   if (cmd == "can-down" && argc == 3) return canDown(argv[2]);
+  if (cmd == "can-busoff" && argc == 3) return canBusOff(argv[2]);
   if (cmd == "hid" && argc == 3) return hidServe(argv[2]);
   if (cmd == "hid-check" && argc == 5) return hidCheck(argv[2], argv[3], std::atoi(argv[4]));
   if (cmd == "uinput" && argc == 2) return uinput();
-  std::fprintf(stderr, "usage: output_vm_probe can-send|can-down|hid|hid-check|uinput ...\n");
+  std::fprintf(stderr, "usage: output_vm_probe can-send|can-down|can-busoff|hid|hid-check|uinput ...\n");
   return 2;
 }

@@ -1,6 +1,7 @@
 #!/bin/bash
 # VM: SocketCAN sink on vcan0 (classic, then CAN FD), received by candump, decoded with the
-# DBC by python3-canmatrix; then a downed vcan0 is counted and sending resumes.
+# DBC by python3-canmatrix; then a downed vcan0 is counted and sending resumes; then a bus-off
+# error frame (injected: vcan has no controller) is counted and reported, and a restart clears it.
 # Args: <output_vm_probe>
 source "$CHROMOCAP_VM_LIB/guest.sh"
 probe=$1
@@ -32,4 +33,5 @@ done
   || vm_fail "DBC decode"
 
 "$probe" can-down vcan0 || vm_fail "can-down"
+"$probe" can-busoff vcan0 || vm_fail "can-busoff"
 vm_log "can: PASS"
