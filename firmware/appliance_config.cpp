@@ -22,6 +22,14 @@ bool parseInt(std::string_view text, int min, int max, int& out) {
 
 }  // namespace
 
+bool parseLookupMethod(std::string_view text, LookupMethod& out) {
+  if (text == "auto") out = LookupMethod::Auto;
+  else if (text == "hamming") out = LookupMethod::Hamming;
+  else if (text == "brute-force") out = LookupMethod::BruteForce;
+  else return false;
+  return true;
+}
+
 Status parseApplianceConfig(std::string_view text, std::string_view sourceName, ApplianceConfig& config) {
   int lineNumber = 0;
   while (!text.empty()) {
@@ -51,10 +59,16 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
     } else if (key == "neighbours") {
       if (!parseInt(value, 1, 32, config.neighbours))
         return Status::error(where + "neighbours: '" + value + "' is not within 1..32");
+    } else if (key == "lookup") {
+      if (!parseLookupMethod(value, config.lookup))
+        return Status::error(where + "lookup: '" + value + "' is not auto, hamming or brute-force");
+    } else if (key == "rerank") {
+      if (!parseInt(value, 1, static_cast<int>(kHammingMaxK), config.rerank))
+        return Status::error(where + "rerank: '" + value + "' is not within 1.." + std::to_string(kHammingMaxK));
     } else {
       return Status::error(where + "unknown key '" + std::string(key) +
                            "' (known: database, garment, colours, source, sink, sequence, frames, "
-                           "neighbours, strip)");
+                           "neighbours, lookup, rerank, strip)");
     }
   }
   return Status::ok();

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "chromocap/status.h"
+#include "chromocap/tracker.h"
 
 #include <string>
 #include <string_view>
@@ -19,12 +20,20 @@ struct ApplianceConfig {
   std::vector<std::string> sinks;       // pose outputs (platform::openPoseSink URIs)
   std::string sequence = "medley";      // synthetic sequence when there is no camera
   int frames = 0;                       // stop after this many frames (0: run until stopped)
-  int neighbours = 10;
+  int neighbours = 10;                  // k of the Eq. 4.1 blend (§4.1.4)
+  // auto: the §4.2 Hamming lookup when the database has codes, else brute force.
+  LookupMethod lookup = LookupMethod::Auto;
+  // K of §4.2: Hamming candidates re-ranked exactly. 100 already finds the exact NN for every
+  // held-out query at 100k entries (docs/figures/ch4/chapter4.md), at about 60% of K = 300's time.
+  int rerank = static_cast<int>(kDefaultRerank);
   std::string strip;                    // synthetic mode: PNG strip of truth vs estimate
 };
 
 // Parses `text` (from `sourceName`) over `config`, keeping values the text does not set.
 // Syntax: one `key = value` per line, '#' comments; `sink` may repeat.
 Status parseApplianceConfig(std::string_view text, std::string_view sourceName, ApplianceConfig& config);
+
+// "auto", "hamming" or "brute-force"; false for anything else.
+bool parseLookupMethod(std::string_view text, LookupMethod& out);
 
 }  // namespace chromocap::firmware

@@ -130,6 +130,12 @@ int run(int argc, char** argv) {
   app.add_option("--sequence", cli.sequence, "Synthetic sequence when there is no camera");
   app.add_option("--frames", cli.frames, "Stop after this many frames (0: until stopped)");
   app.add_option("--strip", cli.strip, "Synthetic mode: write a PNG of truth vs estimate");
+  app.add_option("--neighbours", cli.neighbours, "k of the Eq. 4.1 blend")->check(CLI::Range(1, 32));
+  std::string lookup;
+  app.add_option("--lookup", lookup, "auto | hamming | brute-force")
+      ->check(CLI::IsMember({"auto", "hamming", "brute-force"}));
+  app.add_option("--rerank", cli.rerank, "K of §4.2: Hamming candidates re-ranked exactly")
+      ->check(CLI::Range(1, static_cast<int>(kHammingMaxK)));
   CLI11_PARSE(app, argc, argv);
 
   ApplianceConfig config;
@@ -152,6 +158,9 @@ int run(int argc, char** argv) {
   if (app.count("--sequence")) config.sequence = cli.sequence;
   if (app.count("--frames")) config.frames = cli.frames;
   if (app.count("--strip")) config.strip = cli.strip;
+  if (app.count("--neighbours")) config.neighbours = cli.neighbours;
+  if (app.count("--lookup")) parseLookupMethod(lookup, config.lookup);  // checked by IsMember
+  if (app.count("--rerank")) config.rerank = cli.rerank;
   if (!sinks.empty()) config.sinks = sinks;
 
   eval::SessionOptions options;
@@ -159,6 +168,8 @@ int run(int argc, char** argv) {
   options.garment = config.garment;
   options.colours = config.colours;
   options.tracker.neighbours = config.neighbours;
+  options.tracker.lookup = config.lookup;
+  options.tracker.rerank = config.rerank;
   Result<std::unique_ptr<eval::Session>> session = eval::openSession(options);
   if (!session) {
     std::fprintf(stderr, "chromocapd: %s\n", session.message().c_str());

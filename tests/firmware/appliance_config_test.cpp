@@ -14,7 +14,7 @@ TEST(ApplianceConfig, ParsesEveryKeyAndKeepsWhatTheTextDoesNotSet) {
       "source = v4l2:/dev/video0?width=640&height=480\n"
       "sink = hid:\n"
       "sink = can:can0?base=0x300   # a second output\n"
-      "frames = 0\nneighbours = 12\nsequence = alphabet\n",
+      "frames = 0\nneighbours = 12\nsequence = alphabet\nlookup = brute-force\nrerank = 100\n",
       "test.conf", c);
   ASSERT_TRUE(s) << s.message();
   EXPECT_EQ(c.database, "/var/lib/chromocap/hand.chromodb");
@@ -24,6 +24,22 @@ TEST(ApplianceConfig, ParsesEveryKeyAndKeepsWhatTheTextDoesNotSet) {
   EXPECT_EQ(c.neighbours, 12);
   EXPECT_EQ(c.sequence, "alphabet");
   EXPECT_EQ(c.garment, "kept.garment");
+  EXPECT_EQ(c.lookup, LookupMethod::BruteForce);
+  EXPECT_EQ(c.rerank, 100);
+}
+
+TEST(ApplianceConfig, LookupDefaultsToAutoWithTheThesisK) {
+  ApplianceConfig c;
+  ASSERT_TRUE(parseApplianceConfig("database = x\n", "test.conf", c));
+  EXPECT_EQ(c.lookup, LookupMethod::Auto);
+  EXPECT_EQ(c.rerank, 300);
+  for (const char* m : {"auto", "hamming", "brute-force"}) {
+    LookupMethod method = LookupMethod::Auto;
+    EXPECT_TRUE(parseLookupMethod(m, method)) << m;
+  }
+  LookupMethod method = LookupMethod::Hamming;
+  EXPECT_FALSE(parseLookupMethod("fast", method));
+  EXPECT_EQ(method, LookupMethod::Hamming);  // untouched on failure
 }
 
 TEST(ApplianceConfig, ErrorsNameTheFileTheLineAndTheKey) {
@@ -32,6 +48,9 @@ TEST(ApplianceConfig, ErrorsNameTheFileTheLineAndTheKey) {
                         Case{"frames = -3\n", "test.conf:1: frames: '-3' is not a count"},
                         Case{"neighbours = 40\n", "test.conf:1: neighbours: '40' is not within 1..32"},
                         Case{"neighbours = 4x\n", "test.conf:1: neighbours"},
+                        Case{"lookup = fast\n", "test.conf:1: lookup: 'fast' is not auto, hamming or brute-force"},
+                        Case{"rerank = 0\n", "test.conf:1: rerank: '0' is not within 1..1024"},
+                        Case{"rerank = 2000\n", "test.conf:1: rerank: '2000' is not within 1..1024"},
                         Case{"\n\nsource\n", "test.conf:3: expected 'key = value'"},
                         Case{"sink =   \n", "test.conf:1: sink: empty value"}}) {
     ApplianceConfig config;
