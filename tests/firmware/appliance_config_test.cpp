@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
 namespace chromocap::firmware {
 namespace {
 
@@ -40,6 +45,24 @@ TEST(ApplianceConfig, LookupDefaultsToAutoWithTheThesisK) {
   LookupMethod method = LookupMethod::Hamming;
   EXPECT_FALSE(parseLookupMethod("fast", method));
   EXPECT_EQ(method, LookupMethod::Hamming);  // untouched on failure
+}
+
+// The file deploy/ installs as /etc/chromocap/chromocapd.conf must start the service.
+TEST(ApplianceConfig, TheShippedConfigParses) {
+  const char* source = std::getenv("CHROMOCAP_SOURCE_DIR");
+  ASSERT_NE(source, nullptr) << "CTest sets CHROMOCAP_SOURCE_DIR";
+  const std::string path = std::string(source) + "/deploy/chromocapd.conf";
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << path;
+  std::stringstream text;
+  text << in.rdbuf();
+  ApplianceConfig c;
+  const Status s = parseApplianceConfig(text.str(), path, c);
+  ASSERT_TRUE(s) << s.message();
+  EXPECT_FALSE(c.database.empty());
+  EXPECT_FALSE(c.sinks.empty());
+  EXPECT_EQ(c.lookup, LookupMethod::Auto);
+  EXPECT_EQ(c.rerank, 300);
 }
 
 TEST(ApplianceConfig, ErrorsNameTheFileTheLineAndTheKey) {
