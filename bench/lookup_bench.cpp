@@ -70,7 +70,7 @@ struct Stages {
   const std::uint64_t* rows() const {
     return static_cast<const std::uint64_t*>(static_cast<const void*>(fixture.db->codeRows().data()));
   }
-  explicit Stages() : stumps(databaseStumps(*fixture.db)), words(codeWords(stumps.size())) {}
+  Stages() : stumps(databaseStumps(*fixture.db)), words(codeWords(stumps.size())) {}
   std::size_t scan(const TinyImage& query) {
     computeDistanceField(query, *field);
     computeCode(*field, stumps, code.data());

@@ -56,8 +56,9 @@ class CandidateReranker {
   NeighbourSelector selector_;
 };
 
-// Memory: about 70 KB of scratch plus 8 bytes per re-rank slot, allocated by create(); nothing
-// per query. Reads the code block and only the K candidates' tiny images. Not thread-safe: one
+// Memory: about 110 KB of scratch (the query's distance field, 32 KB; the re-rank's prefix-sum
+// table and masks, 78 KB) plus 8 bytes per re-rank slot, allocated by create(); nothing per
+// query. Reads the code block and only the K candidates' tiny images. Not thread-safe: one
 // object per thread.
 class HammingLookup {
  public:
