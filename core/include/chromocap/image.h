@@ -44,6 +44,34 @@ struct RgbImageView {
   bool empty() const { return data == nullptr || width <= 0 || height <= 0; }
 };
 
+// An axis-aligned pixel rectangle [x0, x1) x [y0, y1): the part of a frame a stage works on
+// (the tracker's region of interest around the glove).
+struct ImageRegion {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+
+  static ImageRegion whole(int width, int height) { return {0, 0, width, height}; }
+  int width() const { return x1 - x0; }
+  int height() const { return y1 - y0; }
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  bool contains(int x, int y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
+  // The intersection with [0, width) x [0, height).
+  ImageRegion clippedTo(int width, int height) const {
+    return {std::max(x0, 0), std::max(y0, 0), std::min(x1, width), std::min(y1, height)};
+  }
+  friend bool operator==(const ImageRegion&, const ImageRegion&) = default;
+};
+
+// The part of `view` inside `region` (which must lie within the view); pixel (0, 0) of the
+// result is (region.x0, region.y0) of the view.
+template <typename T>
+ImageView<T> subView(const ImageView<T>& view, const ImageRegion& region) {
+  return {view.data + static_cast<std::ptrdiff_t>(region.y0) * view.stride + region.x0,
+          region.width(), region.height(), view.stride};
+}
+inline RgbImageView subView(const RgbImageView& view, const ImageRegion& region) {
+  return {view.pixel(region.x0, region.y0), region.width(), region.height(), view.stride};
+}
+
 // An owning image, allocated once (at start-up) and reused every frame.
 template <typename T>
 class Image {

@@ -8,7 +8,8 @@ set(vision_sources
   ${CMAKE_CURRENT_SOURCE_DIR}/mean_shift_crop.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tiny_normalise.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/distance_field.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/tiny_distance.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/tiny_distance.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/white_balance.cpp)
 target_sources(chromocap_core PRIVATE ${vision_sources})
 # GCC contracts a * b + c into a fused multiply-add by default in C++ (even with -std=c++20),
 # and aarch64/armhf have FMA while baseline x86-64 does not: that would change rounding
