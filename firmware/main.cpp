@@ -101,6 +101,11 @@ int runCamera(const ApplianceConfig& config, const std::string& uri, eval::Sessi
       std::fprintf(stderr, "chromocapd: %s: %s\n", (*source)->name().c_str(), (*source)->lastError().c_str());
       return 1;
     }
+    if (Status s = eval::matchCameraToSource(session, frame, (*source)->name()); !s) {
+      std::fprintf(stderr, "chromocapd: %s\n", s.message().c_str());
+      publish(sinks, TrackedPose{});
+      return 1;
+    }
     const TrackedPose pose = session.tracker->track(frame);
     lost += !pose.found;
     publish(sinks, pose);

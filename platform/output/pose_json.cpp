@@ -54,7 +54,10 @@ void appendPoseJson(const TrackedPose& p, std::string& out) {
     if (j) out += ',';
     appendArray(out, p.joints2[static_cast<std::size_t>(j)], 2);
   }
-  out += "]}";
+  out += "],\"box\":";
+  const float box[4] = {p.box.x, p.box.y, p.box.width, p.box.height};
+  appendArray(out, box, 4);
+  out += '}';
 }
 
 std::string formatPoseJson(const TrackedPose& pose) {

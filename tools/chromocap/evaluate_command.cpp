@@ -54,11 +54,12 @@ int runEvaluate(EvaluateArgs& a) {
     return 2;
   }
   eval::Session& s = **session;
+  if (!a.sim.poses.empty()) a.sequences = {a.sim.poses};
   if (a.sequences.empty()) a.sequences = poses::Sequence::names();
   eval::SequenceRunner runner(s.model, s.garment, a.session.camera);
   std::vector<eval::SequenceMetrics> all;
   for (const std::string& name : a.sequences) {
-    Result<poses::Sequence> seq = poses::Sequence::make(name, a.sim.frames, a.sim.seed);
+    Result<poses::Sequence> seq = a.sim.sequence(name);
     if (!seq) {
       std::cerr << "chromocap evaluate: " << seq.message() << "\n";
       return 2;

@@ -47,7 +47,7 @@ int runSimulate(const SimulateArgs& a) {
     std::cerr << "chromocap simulate: " << garment.message() << "\n";
     return 2;
   }
-  Result<poses::Sequence> seq = poses::Sequence::make(a.sequence, a.sim.frames, a.sim.seed);
+  Result<poses::Sequence> seq = a.sim.sequence(a.sequence);
   if (!seq) {
     std::cerr << "chromocap simulate: " << seq.message() << "\n";
     return 2;

@@ -46,7 +46,7 @@ int runTrack(TrackArgs& a) {
   std::unique_ptr<FrameSource> source;
   eval::SimulatedFrameSource* simulated = nullptr;
   if (a.input.rfind("sim:", 0) == 0) {
-    Result<poses::Sequence> seq = poses::Sequence::make(a.input.substr(4), a.sim.frames, a.sim.seed);
+    Result<poses::Sequence> seq = a.sim.sequence(a.input.substr(4));
     if (!seq) {
       std::cerr << "chromocap track: " << a.input << ": " << seq.message() << "\n";
       return 2;
@@ -74,6 +74,10 @@ int runTrack(TrackArgs& a) {
       std::cerr << "chromocap track: " << source->name() << ": " << source->lastError() << "\n";
       return 1;
     }
+    if (Status st = eval::matchCameraToSource(s, frame, source->name()); !st) {
+      std::cerr << "chromocap track: " << st.message() << "\n";
+      return 1;
+    }
     const TrackedPose pose = s.tracker->track(frame);
     lost += !pose.found;
     for (auto& sink : sinks)
@@ -87,7 +91,9 @@ int runTrack(TrackArgs& a) {
         std::cerr << "chromocap track: " << st.message() << "\n";
     }
   }
-  std::cerr << "chromocap track: " << count << " frames, glove lost in " << lost << "\n";
+  std::cerr << "chromocap track: " << count << " frames from " << source->name()
+            << (count == 0 ? " (no frames: an empty folder or video?)" : "") << ", glove lost in "
+            << lost << (count > 0 && lost == count ? " (no glove in any frame)" : "") << "\n";
   return 0;
 }
 

@@ -3,6 +3,8 @@
 #include "assets.h"
 #include "colour_calibration.h"
 
+#include <cstdio>
+
 namespace chromocap::eval {
 
 Result<std::unique_ptr<Session>> openSession(const SessionOptions& options) {
@@ -24,12 +26,33 @@ Result<std::unique_ptr<Session>> openSession(const SessionOptions& options) {
 
   auto session = std::unique_ptr<Session>(new Session{std::move(db.value()), std::move(garment.value()),
                                                       std::move(model), colours.value(), {}, nullptr});
-  Result<std::unique_ptr<Tracker>> tracker =
-      Tracker::create(options.tracker, session->database.view(), session->model, session->colours,
-                      options.camera, &session->clock);
-  if (!tracker) return tracker.status();
-  session->tracker = std::move(tracker.value());
+  if (Status s = rebuildTracker(*session, options.tracker, options.camera); !s) return s;
   return session;
+}
+
+Status matchCameraToSource(Session& session, const Frame& frame, const std::string& sourceName) {
+  const CameraIntrinsics& camera = session.tracker->camera();
+  const int w = frame.image.width, h = frame.image.height;
+  const bool first = !session.cameraMatched;
+  session.cameraMatched = true;
+  if (w == camera.width && h == camera.height) return Status::ok();
+  const std::string sizes = std::to_string(w) + "x" + std::to_string(h) + ", but the tracker's camera model is " +
+                            std::to_string(camera.width) + "x" + std::to_string(camera.height);
+  if (!first)
+    return Status::error(sourceName + ": frame " + std::to_string(frame.sequence) + " is " + sizes +
+                         " (the source changed its format mid-stream)");
+  if (w <= 0 || h <= 0) return Status::error(sourceName + ": frame of size " + sizes);
+  std::fprintf(stderr, "chromocap: %s delivers %s: scaling the camera model to the source's format\n",
+               sourceName.c_str(), sizes.c_str());
+  return rebuildTracker(session, session.tracker->config(), camera.scaled(w, h));
+}
+
+Status rebuildTracker(Session& session, const TrackerConfig& config, const CameraIntrinsics& camera) {
+  Result<std::unique_ptr<Tracker>> tracker = Tracker::create(
+      config, session.database.view(), session.model, session.colours, camera, &session.clock);
+  if (!tracker) return tracker.status();
+  session.tracker = std::move(tracker.value());
+  return Status::ok();
 }
 
 }  // namespace chromocap::eval

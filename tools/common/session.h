@@ -29,7 +29,19 @@ struct Session {
   ColourModel colours;
   platform::SteadyClock clock;
   std::unique_ptr<Tracker> tracker;
+  bool cameraMatched = false;  // matchCameraToSource has seen the source's first frame
 };
+
+// Replaces the session's tracker by a new one with `config` and `camera` (the ablations of
+// `chromocap evaluate`, or a source whose negotiated size differs from the camera model).
+Status rebuildTracker(Session& session, const TrackerConfig& config, const CameraIntrinsics& camera);
+
+// The tracker's camera follows the source's negotiated format: call with every frame before
+// tracking it. The first frame of another size than the camera model rescales the model to it
+// (CameraIntrinsics::scaled) and rebuilds the tracker, saying so on stderr; a later change of
+// size is an error naming the source, the frame and both sizes (the tracker would otherwise
+// answer 'no glove' for every frame).
+Status matchCameraToSource(Session& session, const Frame& frame, const std::string& sourceName);
 
 // Opens and cross-checks everything (the database must have been built for this garment's
 // colouring); errors name the file or field at fault.

@@ -146,8 +146,34 @@ Result<Sequence> Sequence::make(std::string_view name, int frameCount, std::uint
   return s;
 }
 
+Sequence Sequence::fromPoses(std::string name, const PoseFile& file, std::uint64_t seed,
+                             const Workspace& workspace) {
+  const int frames = static_cast<int>(file.poses.size());
+  Sequence s = file.hasGlobal ? Sequence() : make("medley", frames, seed, file.fps, workspace).value();
+  s.name_ = std::move(name);
+  s.frameCount_ = frames;
+  s.fps_ = file.fps;
+  s.frames_ = file.poses;
+  s.framesHaveGlobal_ = file.hasGlobal;
+  return s;
+}
+
 HandPose Sequence::at(double timeSeconds) const {
   const double t = std::clamp(timeSeconds, 0.0, durationSeconds());
+  if (!frames_.empty()) {
+    const double u = std::min(t * fps_, static_cast<double>(frames_.size() - 1));
+    const auto i = static_cast<std::size_t>(u);
+    const std::size_t j = std::min(i + 1, frames_.size() - 1);
+    const HandPose fingers = interpolatePoses(frames_[i], frames_[j], static_cast<float>(u - static_cast<double>(i)));
+    if (framesHaveGlobal_) return fingers;
+    HandPose q = splineAt(t);
+    q.tail<kDofCount - dof::kFirstFinger>() = fingers.tail<kDofCount - dof::kFirstFinger>();
+    return q;
+  }
+  return splineAt(t);
+}
+
+HandPose Sequence::splineAt(double t) const {
   const double u = t / keyInterval_;
   const auto last = static_cast<double>(controls_.size() - 4);
   const double segment = std::min(std::floor(u), last);

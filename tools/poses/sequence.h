@@ -13,6 +13,7 @@
 #pragma once
 
 #include "chromocap/status.h"
+#include "pose_file.h"
 #include "chromocap/types.h"
 
 #include <cstdint>
@@ -37,6 +38,11 @@ class Sequence {
   static Result<Sequence> make(std::string_view name, int frameCount, std::uint64_t seed,
                                float fps = 30.f, const Workspace& workspace = {});
   static const std::vector<std::string>& names();
+  // A user's recorded motion (pose_file.h): one frame per pose at the file's fps, linearly
+  // interpolated (slerp for the rotation) between frames. Without global columns the hand
+  // moves as the "medley" sequence of `seed` does, with the file's finger angles.
+  static Sequence fromPoses(std::string name, const PoseFile& file, std::uint64_t seed,
+                            const Workspace& workspace = {});
 
   const std::string& name() const { return name_; }
   int frameCount() const { return frameCount_; }
@@ -50,12 +56,15 @@ class Sequence {
 
  private:
   Sequence() = default;
+  HandPose splineAt(double t) const;  // the B-spline of controls_ at t (clamped by at())
 
   std::string name_;
   int frameCount_ = 0;
   float fps_ = 30.f;
   double keyInterval_ = 1.0;        // seconds between B-spline knots
   std::vector<HandPose> controls_;  // q[0..2] holds the hand centre, not the wrist
+  std::vector<HandPose> frames_;    // fromPoses: the file's poses (empty for built-in sequences)
+  bool framesHaveGlobal_ = false;
 };
 
 }  // namespace chromocap::poses

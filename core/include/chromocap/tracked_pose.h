@@ -8,14 +8,24 @@
 
 namespace chromocap {
 
+// Where the glove is in the frame: the square crop the tracker looked the glove up with, in
+// pixels (top-left corner and side), so an application can draw it. All zero when not found.
+struct GloveBox {
+  float x = 0.0f, y = 0.0f, width = 0.0f, height = 0.0f;
+  friend bool operator==(const GloveBox&, const GloveBox&) = default;
+};
+
+// A frame without the glove (found = false) is neutral in every field: zero pose, zero joints,
+// zero box, zero confidence. Sinks rely on that instead of testing `found` everywhere.
 struct TrackedPose {
   std::uint64_t frame = 0;         // frame sequence number from the source
   std::uint64_t timestampNs = 0;   // capture time of the frame (source clock)
   bool found = false;              // false: 'no glove' (pose fields are then neutral, not stale)
   float confidence = 0.0f;         // 0..1
   HandPose pose = HandPose::Zero();
-  Joints3 joints3{};               // mm, camera frame
-  Joints2 joints2{};               // px
+  Joints3 joints3 = zeroJoints<Joints3>();  // mm, camera frame
+  Joints2 joints2 = zeroJoints<Joints2>();  // px
+  GloveBox box;
 };
 
 }  // namespace chromocap

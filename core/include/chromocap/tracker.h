@@ -1,7 +1,9 @@
-// The hand tracker of §4.1 (v0): classify colours, crop the glove by mean-shift, normalise to
-// a tiny image, find the nearest database entries, blend them (Eq. 4.1) and place the blended
-// hand in the camera frame from the crop. Hamming codes (§4.2), IK (§4.3) and adaptive white
-// balance (§5.3) plug in behind the same interface.
+// The hand tracker, stage by stage as Figure 5-6: pick the search region (around the previous
+// crop while tracking, the whole frame on loss), classify its colours, crop the glove by
+// mean-shift, normalise to a tiny image, find the nearest database entries (§4.2 codes or
+// brute force), blend them (Eq. 4.1) and place the blended hand in the camera frame from the
+// crop. Each stage lives in its own file under core/src/tracker/ with its scratch sized at
+// creation; TrackerStages switches the optional ones for the ablations of `chromocap evaluate`.
 //
 // track() allocates nothing: every buffer is sized by create() for the camera's resolution.
 #pragma once
@@ -29,7 +31,15 @@ namespace chromocap {
 // database has codes, else brute force. Hamming on a database without codes fails create().
 enum class LookupMethod { Auto, BruteForce, Hamming };
 
+// The optional stages (the ablations of Figures 6-7 and 6-10). Switching one off changes what
+// track() computes, not how the other stages work.
+struct TrackerStages {
+  bool blend = true;   // §4.1.4 Eq. 4.1 over k neighbours; off: the nearest neighbour alone
+  bool region = true;  // classify and search only around the previous crop while tracking
+};
+
 struct TrackerConfig {
+  TrackerStages stages;
   LookupMethod lookup = LookupMethod::Auto;
   int rerank = static_cast<int>(kDefaultRerank);  // K of §4.2: Hamming candidates re-ranked exactly
   int neighbours = 10;                            // k of §4.1.4
@@ -37,6 +47,12 @@ struct TrackerConfig {
   int minGlovePixels = 150;   // fewer classified pixels than this: 'no glove'
   bool denoise = true;        // 3x3 two-thirds filter on the id map (stands in for §4.1.2's bilateral; see denoiseIds)
   MeanShiftParams crop;
+  // While tracking, the search region's half side is (1 + regionMargin) times the previous
+  // crop's, at least regionMinHalfSize pixels; the whole frame is searched again on loss and
+  // every fullSearchInterval frames (0: only on loss).
+  float regionMargin = 1.0f;
+  int regionMinHalfSize = 48;
+  int fullSearchInterval = 30;
   // Best-match distance (pixels of the tiny image) at which confidence falls to 1/e.
   float confidenceScalePx = 2.0f;
 
@@ -48,9 +64,18 @@ struct StageTimes {
   std::uint64_t classify = 0, crop = 0, normalise = 0, lookup = 0, blend = 0, total = 0;
 };
 
+// Why a frame gave no pose. kFrameSize is a set-up fault (the tracker was built for another
+// resolution than the source delivers) and deserves an error message; kNoGlove is a normal
+// answer.
+enum class TrackStatus { kOk, kNoGlove, kFrameSize };
+const char* toString(TrackStatus status);
+
 // What the last track() saw, for overlays, evaluation and debugging.
 struct TrackerDiagnostics {
-  int glovePixels = 0;
+  TrackStatus status = TrackStatus::kOk;
+  ImageRegion region;     // where the frame was classified and searched
+  bool fullFrame = true;  // region is the whole frame (first frame, after a loss, periodic)
+  int glovePixels = 0;    // classified glove pixels inside the region
   bool cropFound = false;
   Crop crop;
   TinyImage query;
@@ -62,46 +87,46 @@ struct TrackerDiagnostics {
 class Tracker {
  public:
   // The database must have been rendered with the same garment colouring as the colour model
-  // is for, and must outlive the tracker. `clock` (optional) times the stages.
+  // is for, and must outlive the tracker, as must the model. `clock` (optional) times the
+  // stages.
   static Result<std::unique_ptr<Tracker>> create(const TrackerConfig& config,
                                                  const DatabaseView& database,
                                                  const HandModel& model,
                                                  const ColourModel& colours,
                                                  const CameraIntrinsics& camera,
                                                  const Clock* clock = nullptr);
+  ~Tracker();
 
   // Estimates the pose in one frame. A frame of another size than the camera's, or one without
-  // the glove, yields found = false with a neutral (zero) pose and zero confidence.
+  // the glove, yields found = false with a neutral (zero) pose, joints, box and confidence;
+  // diagnostics().status says which.
   TrackedPose track(const Frame& frame);
+  // Forgets earlier frames (search region, history): the next frame is searched from scratch.
+  void reset();
 
-  void setWhiteBalance(const Mat3f& w) { classifier_.setWhiteBalance(w); }
+  void setWhiteBalance(const Mat3f& w);
   const TrackerDiagnostics& diagnostics() const { return diagnostics_; }
-  ConstIdImageView classified() const { return ids_.view(); }
+  // The classified colour ids of the last frame (background outside diagnostics().region).
+  ConstIdImageView classified() const;
   const CameraIntrinsics& camera() const { return camera_; }
   const HandModel& model() const { return model_; }
+  const TrackerConfig& config() const { return config_; }
   // The search create() chose (never Auto).
-  LookupMethod lookupMethod() const { return hamming_ ? LookupMethod::Hamming : LookupMethod::BruteForce; }
+  LookupMethod lookupMethod() const;
 
  private:
+  struct Pipeline;  // the stages and their scratch (core/src/tracker/pipeline.h)
   Tracker(const TrackerConfig& config, const DatabaseView& database, const HandModel& model,
-          const ColourModel& colours, const CameraIntrinsics& camera, const Clock* clock,
-          std::unique_ptr<HammingLookup> hamming);
+          const CameraIntrinsics& camera, const Clock* clock, std::unique_ptr<Pipeline> pipeline);
   std::uint64_t now() const;
-  HandPose placeInCamera(const BlendedEstimate& blended) const;
-  TrackedPose notFound(const Frame& frame) const;
+  TrackedPose notFound(const Frame& frame, TrackStatus why);
 
   TrackerConfig config_;
   const DatabaseView& database_;
   const HandModel& model_;
   CameraIntrinsics camera_;
   const Clock* clock_;
-  ColourClassifier classifier_;
-  std::size_t search(const TinyImage& query, std::span<Neighbour> out);
-
-  std::unique_ptr<BruteForceLookup> bruteForce_;  // exactly one of the two is set
-  std::unique_ptr<HammingLookup> hamming_;
-  Image<std::uint8_t> raw_;  // classified ids before denoising
-  Image<std::uint8_t> ids_;
+  std::unique_ptr<Pipeline> p_;
   TrackerDiagnostics diagnostics_;
 };
 

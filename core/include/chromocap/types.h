@@ -50,4 +50,12 @@ constexpr int finger(int f, int j) { return kFirstFinger + 4 * f + j; }
 using Joints3 = std::array<Vec3f, kJointCount>;  // millimetres, camera frame
 using Joints2 = std::array<Vec2f, kJointCount>;  // pixels
 
+// Eigen's fixed-size vectors are not zeroed by default construction (nor by `Joints3 j{}`).
+template <typename JointsT>
+JointsT zeroJoints() {
+  JointsT j;
+  j.fill(JointsT::value_type::Zero());
+  return j;
+}
+
 }  // namespace chromocap

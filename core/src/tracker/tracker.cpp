@@ -1,32 +1,16 @@
+// Tracker::track(): the stages of Figure 5-6 in order; each stage's code is in its own file
+// (pipeline.h lists them).
 #include "chromocap/tracker.h"
 
-#include "chromocap/pose_math.h"
 #include "chromocap/tiny_distance.h"
 #include "chromocap/tiny_normalise.h"
-
-#include <Eigen/Geometry>
+#include "tracker/pipeline.h"
+#include "tracker/place_in_camera.h"
 
 #include <cmath>
 #include <string>
 
 namespace chromocap {
-
-Status TrackerConfig::validate() const {
-  if (neighbours < 1 || neighbours > static_cast<int>(kMaxNeighbours))
-    return Status::error("tracker.neighbours: " + std::to_string(neighbours) + " is outside 1.." +
-                         std::to_string(kMaxNeighbours));
-  if (!(colourThreshold > 0.0f))
-    return Status::error("tracker.colour_threshold: must be positive");
-  if (minGlovePixels < crop.minPixels)
-    return Status::error("tracker.min_glove_pixels: must be at least crop.min_pixels (" +
-                         std::to_string(crop.minPixels) + ")");
-  if (rerank < 1 || rerank > static_cast<int>(kHammingMaxK))
-    return Status::error("tracker.rerank: " + std::to_string(rerank) + " is outside 1.." +
-                         std::to_string(kHammingMaxK));
-  if (!(confidenceScalePx > 0.0f))
-    return Status::error("tracker.confidence_scale_px: must be positive");
-  return Status::ok();
-}
 
 Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
                                                  const DatabaseView& database,
@@ -43,7 +27,13 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
                          std::to_string(model.handLengthMm()) + " mm");
   if (camera.width <= 0 || camera.height <= 0)
     return Status::error("camera: width and height must be positive");
-  std::unique_ptr<HammingLookup> hamming;
+  if (Status s = validateColourModel(colours); !s) return Status::error("colour model: " + s.message());
+  auto pipeline = std::unique_ptr<Pipeline>(new Pipeline{
+      tracking::SearchRegion(camera.width, camera.height,
+                             {config.regionMargin, config.regionMinHalfSize, config.fullSearchInterval}),
+      tracking::RegionClassifier(colours, camera.width, camera.height, config.colourThreshold,
+                                 config.denoise),
+      nullptr, nullptr});
   const bool wantHamming = config.lookup == LookupMethod::Hamming ||
                            (config.lookup == LookupMethod::Auto && database.hasCodes());
   if (wantHamming) {
@@ -51,118 +41,114 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
     Result<std::unique_ptr<HammingLookup>> h =
         HammingLookup::create(database, static_cast<std::size_t>(config.rerank));
     if (!h) return Status::error("tracker.lookup = hamming: " + h.message());
-    hamming = std::move(h.value());
+    pipeline->hamming = std::move(h.value());
+  } else {
+    pipeline->bruteForce = std::make_unique<BruteForceLookup>(database);
   }
   return std::unique_ptr<Tracker>(
-      new Tracker(config, database, model, colours, camera, clock, std::move(hamming)));
+      new Tracker(config, database, model, camera, clock, std::move(pipeline)));
 }
 
 Tracker::Tracker(const TrackerConfig& config, const DatabaseView& database,
-                 const HandModel& model, const ColourModel& colours,
-                 const CameraIntrinsics& camera, const Clock* clock,
-                 std::unique_ptr<HammingLookup> hamming)
+                 const HandModel& model, const CameraIntrinsics& camera, const Clock* clock,
+                 std::unique_ptr<Pipeline> pipeline)
     : config_(config),
       database_(database),
       model_(model),
       camera_(camera),
       clock_(clock),
-      classifier_(colours),
-      bruteForce_(hamming ? nullptr : std::make_unique<BruteForceLookup>(database)),
-      hamming_(std::move(hamming)),
-      raw_(camera.width, camera.height),
-      ids_(camera.width, camera.height) {
-  classifier_.setThreshold(config.colourThreshold);
+      p_(std::move(pipeline)) {}
+
+Tracker::~Tracker() = default;
+
+void Tracker::setWhiteBalance(const Mat3f& w) { p_->classify.classifier().setWhiteBalance(w); }
+ConstIdImageView Tracker::classified() const { return p_->classify.ids(); }
+LookupMethod Tracker::lookupMethod() const {
+  return p_->hamming ? LookupMethod::Hamming : LookupMethod::BruteForce;
 }
 
-std::size_t Tracker::search(const TinyImage& query, std::span<Neighbour> out) {
-  return hamming_ ? hamming_->search(query, out) : bruteForce_->search(query, out);
+void Tracker::reset() {
+  p_->region.lost();
+  p_->classify.clear();
 }
 
 std::uint64_t Tracker::now() const { return clock_ ? clock_->nowNs() : 0; }
 
-TrackedPose Tracker::notFound(const Frame& frame) const {
+TrackedPose Tracker::notFound(const Frame& frame, TrackStatus why) {
+  diagnostics_.status = why;
+  if (why != TrackStatus::kFrameSize) p_->region.lost();
   TrackedPose out;
   out.frame = frame.sequence;
   out.timestampNs = frame.timestampNs;
-  return out;  // found = false, zero pose: never a stale one
-}
-
-// The database renders every entry with the hand's centre on the optical axis at the reference
-// depth (tools/dbbuild). A query crop of half-size h therefore sees the hand's centre at about
-// referenceDepth * h0 / h, where h0 is the entry's crop half-size; the wrist sits
-// wristDepthOffset behind that, on the ray through its pixel. The entry's orientation is
-// relative to a hand seen along the optical axis, so it is turned by the rotation that takes
-// the optical axis onto the ray through the crop centre.
-HandPose Tracker::placeInCamera(const BlendedEstimate& blended) const {
-  const Crop& crop = diagnostics_.crop;
-  const EntryGeometry& g = blended.geometry;
-  HandPose q = blended.pose;
-  const float centreDepth =
-      database_.metadata().referenceDepthMm * g.cropHalfSize / std::max(crop.halfSize, 1.0f);
-  const float wristDepth = centreDepth + g.wristDepthOffsetMm;
-  const Vec2f wristPixel = tinyToImage(crop, g.wristTiny);
-  const Vec3d wristRay = camera_.unproject(wristPixel.cast<double>());
-  const Vec3d wrist = wristRay * (wristDepth / wristRay.z());
-  const Vec3d centreRay = camera_.unproject(Vec2d(crop.centreX, crop.centreY));
-  const Eigen::Quaternionf toRay =
-      Eigen::Quaternionf::FromTwoVectors(Vec3f::UnitZ(), centreRay.cast<float>());
-  setPoseRotation(q, (toRay * poseRotation(q)).normalized());
-  q[dof::kTx] = static_cast<float>(wrist.x());
-  q[dof::kTy] = static_cast<float>(wrist.y());
-  q[dof::kTz] = static_cast<float>(wrist.z());
-  return q;
+  return out;  // found = false, every other field zero: never a stale pose
 }
 
 TrackedPose Tracker::track(const Frame& frame) {
   const std::uint64_t t0 = now();
+  diagnostics_.status = TrackStatus::kOk;
   diagnostics_.cropFound = false;
   diagnostics_.neighbourCount = 0;
   diagnostics_.glovePixels = 0;
   StageTimes& times = diagnostics_.times;
   times = {};
   if (frame.image.width != camera_.width || frame.image.height != camera_.height)
-    return notFound(frame);
+    return notFound(frame, TrackStatus::kFrameSize);
 
-  classifier_.classify(frame.image, config_.denoise ? raw_.view() : ids_.view());
-  if (config_.denoise) denoiseIds(raw_.view(), ids_.view());
-  int glove = 0;
-  for (int y = 0; y < ids_.height(); ++y)
-    for (int x = 0; x < ids_.width(); ++x) glove += ids_.at(x, y) != kBackground;
-  diagnostics_.glovePixels = glove;
-  const std::uint64_t t1 = now();
-  times.classify = t1 - t0;
-  if (glove < config_.minGlovePixels) return notFound(frame);
+  // Region, classification and crop. A region that lost the glove is retried on the whole
+  // frame at once, so a fast hand costs no frame.
+  const ImageRegion whole = ImageRegion::whole(camera_.width, camera_.height);
+  ImageRegion region = config_.stages.region ? p_->region.next() : whole;
+  Crop crop;
+  std::uint64_t tc = t0;
+  for (;;) {
+    diagnostics_.region = region;
+    diagnostics_.fullFrame = region == whole;
+    diagnostics_.glovePixels = p_->classify.classify(frame.image, region);
+    const std::uint64_t t1 = now();
+    times.classify += t1 - tc;
+    diagnostics_.cropFound = diagnostics_.glovePixels >= config_.minGlovePixels &&
+                             meanShiftCrop(subView(p_->classify.ids(), region), config_.crop, crop);
+    tc = now();
+    times.crop += tc - t1;
+    if (diagnostics_.cropFound || diagnostics_.fullFrame) break;
+    region = whole;
+  }
+  if (!diagnostics_.cropFound) return notFound(frame, TrackStatus::kNoGlove);
+  crop.centreX += static_cast<float>(region.x0);
+  crop.centreY += static_cast<float>(region.y0);
+  diagnostics_.crop = crop;
+  const std::uint64_t t2 = tc;
 
-  diagnostics_.cropFound = meanShiftCrop(ids_.view(), config_.crop, diagnostics_.crop);
-  const std::uint64_t t2 = now();
-  times.crop = t2 - t1;
-  if (!diagnostics_.cropFound) return notFound(frame);
-
-  normaliseToTiny(ids_.view(), diagnostics_.crop, diagnostics_.query);
+  normaliseToTiny(p_->classify.ids(), crop, diagnostics_.query);
   const std::uint64_t t3 = now();
   times.normalise = t3 - t2;
 
-  const std::size_t k = search(
+  const std::size_t k = p_->search(
       diagnostics_.query,
       std::span<Neighbour>(diagnostics_.neighbours.data(), static_cast<std::size_t>(config_.neighbours)));
   diagnostics_.neighbourCount = static_cast<int>(k);
   const std::uint64_t t4 = now();
   times.lookup = t4 - t3;
-  if (k == 0) return notFound(frame);
+  if (k == 0) return notFound(frame, TrackStatus::kNoGlove);
 
-  const BlendedEstimate blended = blendNeighbours(
-      database_, std::span<const Neighbour>(diagnostics_.neighbours.data(), k));
+  const std::size_t blended = config_.stages.blend ? k : 1;
+  const BlendedEstimate estimate = blendNeighbours(
+      database_, std::span<const Neighbour>(diagnostics_.neighbours.data(), blended));
   TrackedPose out;
   out.frame = frame.sequence;
   out.timestampNs = frame.timestampNs;
   out.found = true;
-  out.pose = model_.clampToLimits(placeInCamera(blended));
+  out.pose = model_.clampToLimits(
+      tracking::placeInCamera(estimate, crop, camera_, database_.metadata().referenceDepthMm));
   model_.forwardKinematics(out.pose, out.joints3);
   for (int j = 0; j < kJointCount; ++j)
     out.joints2[static_cast<std::size_t>(j)] =
         camera_.project(out.joints3[static_cast<std::size_t>(j)].cast<double>()).cast<float>();
+  out.box = {crop.centreX - crop.halfSize, crop.centreY - crop.halfSize, 2.0f * crop.halfSize,
+             2.0f * crop.halfSize};
   const float bestPx = tinyDistanceToPixels(diagnostics_.neighbours[0].distance);
   out.confidence = std::exp(-bestPx / config_.confidenceScalePx);
+  p_->region.found(crop);
   const std::uint64_t t5 = now();
   times.blend = t5 - t4;
   times.total = t5 - t0;

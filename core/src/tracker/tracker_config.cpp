@@ -1,0 +1,38 @@
+#include "chromocap/tracker.h"
+
+#include <string>
+
+namespace chromocap {
+
+Status TrackerConfig::validate() const {
+  if (neighbours < 1 || neighbours > static_cast<int>(kMaxNeighbours))
+    return Status::error("tracker.neighbours: " + std::to_string(neighbours) + " is outside 1.." +
+                         std::to_string(kMaxNeighbours));
+  if (!(colourThreshold > 0.0f))
+    return Status::error("tracker.colour_threshold: must be positive");
+  if (minGlovePixels < crop.minPixels)
+    return Status::error("tracker.min_glove_pixels: must be at least crop.min_pixels (" +
+                         std::to_string(crop.minPixels) + ")");
+  if (rerank < 1 || rerank > static_cast<int>(kHammingMaxK))
+    return Status::error("tracker.rerank: " + std::to_string(rerank) + " is outside 1.." +
+                         std::to_string(kHammingMaxK));
+  if (!(confidenceScalePx > 0.0f))
+    return Status::error("tracker.confidence_scale_px: must be positive");
+  if (!(regionMargin >= 0.0f && regionMargin <= 10.0f))
+    return Status::error("tracker.region_margin: must be 0..10");
+  if (regionMinHalfSize < 8) return Status::error("tracker.region_min_half_size: must be at least 8");
+  if (fullSearchInterval < 0) return Status::error("tracker.full_search_interval: must be >= 0");
+  if (Status s = validateMeanShiftParams(crop); !s) return s;
+  return Status::ok();
+}
+
+const char* toString(TrackStatus status) {
+  switch (status) {
+    case TrackStatus::kOk: return "ok";
+    case TrackStatus::kNoGlove: return "no glove";
+    case TrackStatus::kFrameSize: return "frame size differs from the camera model";
+  }
+  return "?";
+}
+
+}  // namespace chromocap
