@@ -16,6 +16,10 @@ target_link_libraries(lookup_bench PRIVATE chromocap::core chromocap::platform b
 add_executable(lookup_memory lookup_memory.cpp)
 target_link_libraries(lookup_memory PRIVATE chromocap::core chromocap::platform chromocap::warnings)
 
+# §5.1 histogram localisation and the background model on a simulated frame.
+add_executable(locate_bench locate_bench.cpp)
+target_link_libraries(locate_bench PRIVATE chromocap::core chromocap::sim benchmark::benchmark chromocap::warnings)
+
 # FAISS: Debian's libfaiss-dev ships a CMake package (static libfaiss.a needing OpenMP and BLAS);
 # fall back to a plain library search for other layouts.
 find_package(OpenMP QUIET COMPONENTS CXX)

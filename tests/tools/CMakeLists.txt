@@ -2,5 +2,6 @@
 add_subdirectory(sim)
 add_subdirectory(poses)
 add_subdirectory(tracking)
+add_subdirectory(locate)
 add_subdirectory(codes)
 add_subdirectory(figures)

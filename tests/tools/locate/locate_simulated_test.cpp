@@ -1,0 +1,120 @@
+// End-to-end check of the §5.1 histogram locator on the photometric simulator: frames of every
+// built-in sequence (tools/poses), on a desk and on the colourful background with the
+// glove-coloured distractors (a Rubik's-cube-like block, a striped mousepad) and an occluder.
+// The region the tracker would classify (classificationRegion with kDefaultRegionMargin) must
+// hold every ground-truth joint of the hand (joints2) in at least 99% of frames. The raw
+// window (x', y', s') is reported too: it sits on the glove's most colourful part (the palm
+// and knuckles), so the fingers reach past it by design.
+//
+// CHROMOCAP_LOCATE_FRAMES sets the frames per sequence (default 60); CHROMOCAP_LOCATE_VERBOSE
+// prints every frame (misses are always printed).
+#include "sim/frame_simulator.h"
+
+#include "chromocap/histogram_locator.h"
+#include "sequence.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace chromocap {
+namespace {
+
+const HandModel& model() {
+  static const HandModel m = HandModel::create();
+  return m;
+}
+
+bool holdsJoints(const ImageRegion& r, const Joints2& joints) {
+  return std::all_of(joints.begin(), joints.end(), [&](const Vec2f& j) {
+    return j.x() >= static_cast<float>(r.x0) - 0.5f && j.x() <= static_cast<float>(r.x1) - 0.5f &&
+           j.y() >= static_cast<float>(r.y0) - 0.5f && j.y() <= static_cast<float>(r.y1) - 0.5f;
+  });
+}
+
+struct Rates {
+  int frames = 0, found = 0, inWindow = 0, inRegion = 0;
+  double locateSeconds = 0.0;
+};
+
+int framesPerSequence() {
+  const char* n = std::getenv("CHROMOCAP_LOCATE_FRAMES");
+  return n != nullptr && std::atoi(n) > 0 ? std::atoi(n) : 60;
+}
+
+void printFrame(const char* label, const std::string& sequence, int i, const LocatorResult& r,
+                const Joints2& joints, bool inRegion) {
+  float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
+  for (const Vec2f& j : joints) {
+    x0 = std::min(x0, j.x());
+    y0 = std::min(y0, j.y());
+    x1 = std::max(x1, j.x());
+    y1 = std::max(y1, j.y());
+  }
+  std::printf("%s %s %d: centre (%.0f, %.0f) side %.0f u_max %.3f share %.2f; joints x %.0f..%.0f y %.0f..%.0f%s\n",
+              label, sequence.c_str(), i, r.centreX, r.centreY, r.side, r.uMax, r.modeShare, x0, x1, y0, y1,
+              inRegion ? "" : "  MISSED");
+}
+
+Rates runScene(const sim::SimulationConfig& config, const char* label) {
+  sim::FrameSimulator simulator(model(), defaultGlove(), config);
+  const int width = config.camera.width, height = config.camera.height;
+  auto locator = HistogramLocator::create(HistogramLocatorConfig{}, width, height);
+  EXPECT_TRUE(locator) << locator.message();
+  Rates rates;
+  if (!locator) return rates;
+  const bool verbose = std::getenv("CHROMOCAP_LOCATE_VERBOSE") != nullptr;
+  const int frames = framesPerSequence();
+  for (const std::string& name : poses::Sequence::names()) {
+    auto seq = poses::Sequence::make(name, frames, 11);
+    EXPECT_TRUE(seq) << seq.message();
+    if (!seq) continue;
+    for (int i = 0; i < frames; ++i) {
+      const sim::SimulatedFrame frame = simulator.render(seq.value(), i);
+      LocatorResult result;
+      const auto start = std::chrono::steady_clock::now();
+      EXPECT_EQ(locator->locate(frame.image.view(), ImageRegion::whole(width, height), result), 0);
+      rates.locateSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const bool inRegion =
+          holdsJoints(classificationRegion(result, kDefaultRegionMargin, width, height), frame.truth.joints2);
+      ++rates.frames;
+      rates.found += result.found;
+      rates.inWindow += holdsJoints(classificationRegion(result, 1.0f, width, height), frame.truth.joints2);
+      rates.inRegion += inRegion;
+      if (verbose || !inRegion) printFrame(label, name, i, result, frame.truth.joints2, inRegion);
+    }
+  }
+  std::printf("%s: %d frames, found %d; all joints inside the window %d (%.1f%%), inside the %.1fx region %d "
+              "(%.1f%%); locate %.2f ms a frame (wall clock, debug-info build, shared machine)\n",
+              label, rates.frames, rates.found, rates.inWindow, 100.0 * rates.inWindow / rates.frames,
+              kDefaultRegionMargin, rates.inRegion, 100.0 * rates.inRegion / rates.frames,
+              1e3 * rates.locateSeconds / rates.frames);
+  return rates;
+}
+
+void expectRates(const Rates& r) {
+  ASSERT_GT(r.frames, 0);
+  EXPECT_EQ(r.found, r.frames);
+  EXPECT_GE(r.inRegion, 0.99 * r.frames);
+}
+
+TEST(LocateSimulated, FindsTheHandOnADesk) {
+  sim::SimulationConfig config;
+  config.background = sim::BackgroundKind::Desk;
+  expectRates(runScene(config, "desk"));
+}
+
+TEST(LocateSimulated, FindsTheHandAmongColourfulClutterAndDistractors) {
+  sim::SimulationConfig config;
+  config.background = sim::BackgroundKind::Colourful;
+  config.distractors = true;
+  config.occluders = 1;
+  expectRates(runScene(config, "colourful+distractors"));
+}
+
+}  // namespace
+}  // namespace chromocap
