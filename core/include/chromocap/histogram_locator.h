@@ -68,9 +68,13 @@ struct HistogramLocatorConfig {
   int minIntensitySum = 60;     // r + g + b below this: dark, non-colourful
   int clipLevel = 250;          // every channel >= this: clipped, non-colourful (256: never)
   // u_max below minUniformity: no glove (result.found false). Confidence rises linearly from 0
-  // at minUniformity to 1 at fullUniformity.
-  float minUniformity = 0.3f;
-  float fullUniformity = 0.55f;
+  // at minUniformity to 1 at fullUniformity. Measured on the simulator (tests/tools/locate):
+  // frames with the glove 0.69..0.87; without it 0.10 (plain), 0.29..0.40 (desk, clutter,
+  // colourful clutter), but 0.58..0.75 with the Rubik's-cube-like distractor, which is as
+  // colourful as the glove at its own scale (the thesis: "only a Rubik's cube comes close").
+  // So "found" rejects plain scenes, not a cube: the tracker's later stages must.
+  float minUniformity = 0.5f;
+  float fullUniformity = 0.75f;
 };
 
 // Checks the settings for frames of the given size; the message names the field, e.g.

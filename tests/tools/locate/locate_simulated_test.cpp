@@ -38,6 +38,7 @@ bool holdsJoints(const ImageRegion& r, const Joints2& joints) {
 
 struct Rates {
   int frames = 0, found = 0, inWindow = 0, inRegion = 0;
+  float minUniformity = 1.0f;
   double locateSeconds = 0.0;
 };
 
@@ -83,11 +84,13 @@ Rates runScene(const sim::SimulationConfig& config, const char* label) {
           holdsJoints(classificationRegion(result, kDefaultRegionMargin, width, height), frame.truth.joints2);
       ++rates.frames;
       rates.found += result.found;
+      rates.minUniformity = std::min(rates.minUniformity, result.uMax);
       rates.inWindow += holdsJoints(classificationRegion(result, 1.0f, width, height), frame.truth.joints2);
       rates.inRegion += inRegion;
       if (verbose || !inRegion) printFrame(label, name, i, result, frame.truth.joints2, inRegion);
     }
   }
+  std::printf("%s: lowest u_max %.3f\n", label, rates.minUniformity);
   std::printf("%s: %d frames, found %d; all joints inside the window %d (%.1f%%), inside the %.1fx region %d "
               "(%.1f%%); locate %.2f ms a frame (wall clock, debug-info build, shared machine)\n",
               label, rates.frames, rates.found, rates.inWindow, 100.0 * rates.inWindow / rates.frames,
@@ -114,6 +117,35 @@ TEST(LocateSimulated, FindsTheHandAmongColourfulClutterAndDistractors) {
   config.distractors = true;
   config.occluders = 1;
   expectRates(runScene(config, "colourful+distractors"));
+}
+
+// Without the hand in view the best window is much less uniform than the glove's (0.7..0.86 on
+// the sequences above): no glove on a desk or plain clutter. The colourful scene's cube of
+// glove-coloured stickers is a real colourful object; its uniformity is reported.
+TEST(LocateSimulated, ReportsNoGloveWhenTheHandIsAbsent) {
+  HandPose behind = HandModel::neutralPose();
+  behind[dof::kTz] = -500.0f;  // behind the camera: nothing of the glove is rendered
+  for (const auto kind : {sim::BackgroundKind::Plain, sim::BackgroundKind::Desk, sim::BackgroundKind::Clutter,
+                          sim::BackgroundKind::Colourful}) {
+    for (const bool distractors : {false, true}) {
+      sim::SimulationConfig config;
+      config.background = kind;
+      config.distractors = distractors;
+      sim::FrameSimulator simulator(model(), defaultGlove(), config);
+      auto locator = HistogramLocator::create(HistogramLocatorConfig{}, config.camera.width, config.camera.height);
+      ASSERT_TRUE(locator);
+      for (int f = 0; f < 3; ++f) {
+        const sim::SimulatedFrame frame = simulator.renderPose(behind, f);
+        LocatorResult r;
+        ASSERT_EQ(locator->locate(frame.image.view(), ImageRegion::whole(frame.image.width(), frame.image.height()), r), 0);
+        std::printf("no hand, background %d, distractors %d, frame %d: u_max %.3f, found %d\n", static_cast<int>(kind),
+                    distractors, f, r.uMax, r.found);
+        if (!distractors) {
+          EXPECT_FALSE(r.found);
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
