@@ -1,0 +1,9 @@
+# core/ik: §4.3 / §4.3.1 pose refinement by inverse kinematics: correspondences between the
+# predicted render and the observed patch-id map, the Gauss-Newton solver with prior and
+# temporal terms, and the covariances R, Q, P (learning, defaults, text format).
+target_sources(chromocap_core PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/ik_correspondences.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/ik_covariances.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/ik_covariances_text.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/ik_kinematics.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/ik_solver.cpp)

@@ -1,0 +1,184 @@
+// §4.3 correspondences between the predicted render and the observed patch-id map.
+#include "chromocap/ik_correspondences.h"
+
+#include "chromocap/rasterizer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace chromocap {
+namespace {
+
+template <typename T>
+bool fitsCamera(const ImageView<T>& v, const CameraIntrinsics& c) {
+  return !v.empty() && v.width == c.width && v.height == c.height;
+}
+
+struct PatchStats {
+  std::array<Vec2f, kPatchCount> centroid{};
+  std::array<std::uint32_t, kPatchCount> count{};
+};
+
+void patchStats(ConstIdImageView ids, const ImageRegion& region, PatchStats& out) {
+  computeIdCentroids(subView(ids, region), kPatchCount, out.centroid, out.count);
+  const Vec2f offset(static_cast<float>(region.x0), static_cast<float>(region.y0));
+  for (Vec2f& c : out.centroid) c += offset;
+}
+
+struct Best {
+  std::int32_t vertex = -1;
+  float distance = std::numeric_limits<float>::infinity();
+  void offer(std::int32_t v, float d) {
+    if (d < distance) vertex = v, distance = d;
+  }
+};
+
+}  // namespace
+
+Status CorrespondenceConfig::validate() const {
+  if (minPixels < 1) return Status::error("ik.min_patch_pixels: must be at least 1");
+  if (!(halfWeightPixels > 0.0f)) return Status::error("ik.half_weight_pixels: must be positive");
+  if (!(depthToleranceMm >= 0.0f))
+    return Status::error("ik.depth_tolerance_mm: must be zero or positive");
+  return Status::ok();
+}
+
+const char* toString(CorrespondenceStatus status) {
+  switch (status) {
+    case CorrespondenceStatus::kOk: return "ok";
+    case CorrespondenceStatus::kBadView: return "a map is missing or not the camera's size";
+    case CorrespondenceStatus::kMeshMismatch: return "posed mesh does not match the mesh";
+  }
+  return "unknown";
+}
+
+Result<CorrespondenceBuilder> CorrespondenceBuilder::create(const Mesh& mesh,
+                                                            const CameraIntrinsics& camera,
+                                                            const CorrespondenceConfig& config) {
+  if (Status s = config.validate(); !s) return s;
+  if (camera.width <= 0 || camera.height <= 0)
+    return Status::error("camera: width and height must be positive");
+  if (mesh.triangles.size() != mesh.trianglePatch.size() || mesh.vertices.empty())
+    return Status::error("mesh: empty, or triangle and patch counts differ");
+  return CorrespondenceBuilder(mesh, camera, config);
+}
+
+CorrespondenceBuilder::CorrespondenceBuilder(const Mesh& mesh, const CameraIntrinsics& camera,
+                                             const CorrespondenceConfig& config)
+    : mesh_(&mesh),
+      camera_(camera),
+      config_(config),
+      triangleStamp_(mesh.triangles.size(), 0),
+      visible_(mesh.triangles.size(), 0),
+      vertexStamp_(mesh.vertices.size(), 0),
+      pixel_(mesh.vertices.size(), Vec2f::Zero()),
+      depthOk_(mesh.vertices.size(), 0) {}
+
+void CorrespondenceBuilder::nextStamp() {
+  if (++stamp_ == 0) {  // wrapped after 2^32 builds: forget every old mark
+    std::fill(triangleStamp_.begin(), triangleStamp_.end(), 0u);
+    std::fill(vertexStamp_.begin(), vertexStamp_.end(), 0u);
+    stamp_ = 1;
+  }
+  visibleCount_ = 0;
+}
+
+void CorrespondenceBuilder::markVisibleTriangles(ImageView<const std::int32_t> triangles,
+                                                 const ImageRegion& region) {
+  const auto triangleCount = static_cast<std::int32_t>(triangleStamp_.size());
+  for (int y = region.y0; y < region.y1; ++y) {
+    const std::int32_t* row = triangles.row(y);
+    for (int x = region.x0; x < region.x1; ++x) {
+      const std::int32_t t = row[x];
+      if (t < 0 || t >= triangleCount) continue;
+      std::uint32_t& mark = triangleStamp_[static_cast<std::size_t>(t)];
+      if (mark == stamp_) continue;
+      mark = stamp_;
+      visible_[visibleCount_++] = t;
+    }
+  }
+}
+
+bool CorrespondenceBuilder::vertexVisible(const PredictedRender& predicted,
+                                          const ImageRegion& region, std::uint32_t v) {
+  if (vertexStamp_[v] == stamp_) return depthOk_[v] != 0;
+  vertexStamp_[v] = stamp_;
+  const Vec3f& p = predicted.posed->vertices[v];
+  bool ok = false;
+  if (p.z() >= kNearPlaneMm) {
+    const Vec2d px = camera_.project(p.cast<double>());
+    pixel_[v] = px.cast<float>();
+    const int x = static_cast<int>(std::lround(px.x())), y = static_cast<int>(std::lround(px.y()));
+    if (region.contains(x, y)) {
+      const float d = predicted.depth.at(x, y);
+      ok = d > 0.0f && p.z() <= d + config_.depthToleranceMm;
+    }
+  } else {
+    pixel_[v] = Vec2f(std::numeric_limits<float>::infinity(), 0.0f);
+  }
+  depthOk_[v] = ok ? 1 : 0;
+  return ok;
+}
+
+CorrespondenceStatus CorrespondenceBuilder::build(const PredictedRender& predicted,
+                                                  ConstIdImageView observed,
+                                                  const ImageRegion& region, IkConstraintSet& out) {
+  out.count = 0;
+  if (!fitsCamera(predicted.patchIds, camera_) || !fitsCamera(predicted.triangles, camera_) ||
+      !fitsCamera(predicted.depth, camera_) || !fitsCamera(observed, camera_) ||
+      predicted.posed == nullptr)
+    return CorrespondenceStatus::kBadView;
+  if (predicted.posed->vertices.size() != mesh_->vertices.size())
+    return CorrespondenceStatus::kMeshMismatch;
+  const ImageRegion r = region.clippedTo(camera_.width, camera_.height);
+  if (r.empty()) return CorrespondenceStatus::kOk;
+
+  PatchStats seen, rendered;
+  patchStats(observed, r, seen);
+  patchStats(predicted.patchIds, r, rendered);
+  std::array<bool, kPatchCount + 1> active{};
+  bool any = false;
+  const auto minPixels = static_cast<std::uint32_t>(config_.minPixels);
+  for (int p = 1; p <= kPatchCount; ++p) {
+    const auto i = static_cast<std::size_t>(p - 1);
+    active[static_cast<std::size_t>(p)] = seen.count[i] >= minPixels && rendered.count[i] >= minPixels;
+    any = any || active[static_cast<std::size_t>(p)];
+  }
+  if (!any) return CorrespondenceStatus::kOk;
+
+  nextStamp();
+  markVisibleTriangles(predicted.triangles, r);
+  std::array<Best, kPatchCount + 1> strict{}, loose{};
+  for (std::size_t k = 0; k < visibleCount_; ++k) {
+    const auto t = static_cast<std::size_t>(visible_[k]);
+    const std::uint8_t patch = mesh_->trianglePatch[t];
+    if (patch > kPatchCount || !active[patch]) continue;
+    const Vec2f& target = rendered.centroid[static_cast<std::size_t>(patch - 1)];
+    for (const std::uint32_t v : mesh_->triangles[t]) {
+      const bool depthOk = vertexVisible(predicted, r, v);
+      const float d = (pixel_[v] - target).squaredNorm();
+      if (!std::isfinite(d)) continue;
+      loose[patch].offer(static_cast<std::int32_t>(v), d);
+      if (depthOk) strict[patch].offer(static_cast<std::int32_t>(v), d);
+    }
+  }
+  for (int p = 1; p <= kPatchCount; ++p) {
+    const auto pi = static_cast<std::size_t>(p);
+    const std::int32_t v = strict[pi].vertex >= 0 ? strict[pi].vertex : loose[pi].vertex;
+    if (!active[pi] || v < 0) continue;
+    const auto i = static_cast<std::size_t>(p - 1);
+    const auto m = static_cast<float>(std::min(seen.count[i], rendered.count[i]));
+    IkConstraint& c = out.items[static_cast<std::size_t>(out.count++)];
+    c.vertex = v;
+    c.observed = seen.centroid[i];
+    c.predicted = rendered.centroid[i];
+    c.weight = m / (m + config_.halfWeightPixels);
+    c.patch = static_cast<std::uint8_t>(p);
+  }
+  return CorrespondenceStatus::kOk;
+}
+
+}  // namespace chromocap
