@@ -37,8 +37,9 @@ struct IkSolverConfig {
 };
 
 struct IkProblem {
-  HandPose prior = HandModel::neutralPose();    // q_p; also the starting point
+  HandPose prior = HandModel::neutralPose();    // q_p
   std::optional<HandPose> previous;             // q_h
+  std::optional<HandPose> start;                // where Gauss-Newton starts; none: at q_p
   std::span<const IkConstraint> constraints;    // any number (CorrespondenceBuilder: <= 20)
 };
 
@@ -54,9 +55,9 @@ struct IkResult {
   IkStatus status = IkStatus::kOk;
   int iterations = 0;        // steps taken (a stop on no improvement ends early)
   int constraintsUsed = 0;   // constraints in front of the camera at the final pose
-  double initialCost = 0.0;  // the energy at q_p
+  double initialCost = 0.0;  // the energy at the start
   double finalCost = 0.0;    // the energy at q*
-  double initialRmsPx = 0.0; // root mean square reprojection error of the constraints at q_p
+  double initialRmsPx = 0.0; // root mean square reprojection error of the constraints at the start
   double finalRmsPx = 0.0;   // ... at q*
 };
 

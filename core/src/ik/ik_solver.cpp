@@ -124,7 +124,7 @@ IkResult IkSolver::solve(const IkProblem& problem) {
       return out;
     }
   }
-  HandPose q = model.clampToLimits(p.prior);
+  HandPose q = model.clampToLimits(p.start ? *p.start : p.prior);
   Energy current = energy(q, p);
   out.initialCost = current.cost;
   out.initialRmsPx = current.used > 0 ? std::sqrt(current.squaredPx / current.used) : 0.0;

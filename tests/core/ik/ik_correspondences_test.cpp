@@ -1,0 +1,199 @@
+// §4.3 correspondences on rendered id maps (Figure 4-7): the constraints, their visibility and
+// region rules, and the pose they pull toward the truth.
+#include "chromocap/ik_correspondences.h"
+
+#include "chromocap/ik_solver.h"
+#include "ik_render_scene.h"
+#include "ik_test_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+#include <set>
+
+namespace chromocap {
+namespace {
+
+using iktest::RenderMaps;
+
+class IkCorrespondences : public ::testing::Test {
+ protected:
+  IkCorrespondences()
+      : model_(HandModel::create()),
+        camera_(iktest::distortedCamera()),
+        rasterizer_(camera_.width, camera_.height),
+        observed_(camera_),
+        predicted_(camera_) {}
+
+  void renderScene(std::uint32_t seed) {
+    std::mt19937 rng(seed);
+    truth_ = iktest::frontalPose(model_, rng);
+    prior_ = iktest::perturb(model_, truth_, rng);
+    observed_.render(rasterizer_, model_, camera_, truth_);
+    predicted_.render(rasterizer_, model_, camera_, prior_);
+  }
+  CorrespondenceBuilder builder(const CorrespondenceConfig& config = {}) {
+    Result<CorrespondenceBuilder> b = CorrespondenceBuilder::create(model_.mesh(), camera_, config);
+    EXPECT_TRUE(b.isOk()) << b.message();
+    return std::move(b.value());
+  }
+  ImageRegion whole() const { return ImageRegion::whole(camera_.width, camera_.height); }
+
+  HandModel model_;
+  CameraIntrinsics camera_;
+  Rasterizer rasterizer_;
+  RenderMaps observed_, predicted_;
+  HandPose truth_, prior_;
+};
+
+TEST_F(IkCorrespondences, OneConstraintPerSharedPatchOnAVisibleVertexOfThatPatch) {
+  renderScene(41);
+  CorrespondenceBuilder b = builder();
+  IkConstraintSet set;
+  ASSERT_EQ(b.build(predicted_.predicted(), observed_.ids.view(), whole(), set),
+            CorrespondenceStatus::kOk);
+  EXPECT_GE(set.count, 10);  // the palm side shows the ten finger patches and five palm patches
+  std::array<Vec2f, kPatchCount> seen{}, rendered{};
+  std::array<std::uint32_t, kPatchCount> seenCount{}, renderedCount{};
+  computeIdCentroids(observed_.ids.view(), kPatchCount, seen, seenCount);
+  computeIdCentroids(predicted_.ids.view(), kPatchCount, rendered, renderedCount);
+  std::set<int> patches;
+  const Mesh& mesh = model_.mesh();
+  for (const IkConstraint& c : set.view()) {
+    const auto i = static_cast<std::size_t>(c.patch - 1);
+    EXPECT_TRUE(patches.insert(c.patch).second) << "patch " << int(c.patch) << " twice";
+    EXPECT_GE(seenCount[i], 8u);
+    EXPECT_GE(renderedCount[i], 8u);
+    EXPECT_LT((c.observed - seen[i]).norm(), 1e-3f);
+    EXPECT_LT((c.predicted - rendered[i]).norm(), 1e-3f);
+    EXPECT_GT(c.weight, 0.0f);
+    EXPECT_LT(c.weight, 1.0f);
+    // The vertex belongs to a triangle of the patch that won pixels in the predicted render.
+    bool onVisibleTriangle = false;
+    for (int y = 0; y < camera_.height && !onVisibleTriangle; ++y) {
+      for (int x = 0; x < camera_.width && !onVisibleTriangle; ++x) {
+        const std::int32_t t = predicted_.triangles.at(x, y);
+        if (t < 0 || mesh.trianglePatch[static_cast<std::size_t>(t)] != c.patch) continue;
+        for (const std::uint32_t v : mesh.triangles[static_cast<std::size_t>(t)])
+          onVisibleTriangle = onVisibleTriangle || static_cast<int>(v) == c.vertex;
+      }
+    }
+    EXPECT_TRUE(onVisibleTriangle) << "patch " << int(c.patch);
+    // ... and is not hidden: the depth buffer at its pixel is not nearer than it.
+    const Vec3f& p = predicted_.posed.vertices[static_cast<std::size_t>(c.vertex)];
+    const Vec2d px = camera_.project(p.cast<double>());
+    const float depth = predicted_.depth.at(static_cast<int>(std::lround(px.x())),
+                                            static_cast<int>(std::lround(px.y())));
+    EXPECT_LE(p.z(), depth + b.config().depthToleranceMm) << "patch " << int(c.patch);
+    // The nearest such vertex: a few pixels from the predicted centroid at most.
+    EXPECT_LT((px.cast<float>() - c.predicted).norm(), 6.0f) << "patch " << int(c.patch);
+  }
+}
+
+TEST_F(IkCorrespondences, RenderedConstraintsMoveThePoseTowardTheTruth) {
+  CorrespondenceBuilder b = builder();
+  Result<IkSolver> solver = IkSolver::create(model_, camera_, defaultIkCovariances());
+  ASSERT_TRUE(solver.isOk()) << solver.message();
+  double before = 0.0, once = 0.0, thrice = 0.0;
+  constexpr int kScenes = 6;
+  for (int scene = 0; scene < kScenes; ++scene) {
+    renderScene(100u + static_cast<std::uint32_t>(scene));
+    HandPose q = prior_;
+    before += iktest::jointErrorMm(model_, prior_, truth_);
+    // Three rounds of render the estimate, correspond, solve; the prior stays q_p.
+    for (int round = 0; round < 3; ++round) {
+      if (round > 0) predicted_.render(rasterizer_, model_, camera_, q);
+      IkConstraintSet set;
+      ASSERT_EQ(b.build(predicted_.predicted(), observed_.ids.view(), whole(), set),
+                CorrespondenceStatus::kOk);
+      IkProblem p;
+      p.prior = prior_;
+      p.start = q;
+      p.constraints = set.view();
+      const IkResult r = solver->solve(p);
+      ASSERT_EQ(r.status, IkStatus::kOk);
+      EXPECT_LT(r.finalRmsPx, r.initialRmsPx);
+      q = r.pose;
+      if (round == 0) once += iktest::jointErrorMm(model_, q, truth_);
+    }
+    thrice += iktest::jointErrorMm(model_, q, truth_);
+  }
+  std::printf("rendered correspondences: joint error %.2f mm -> %.2f (one solve) -> %.2f (three)\n",
+              before / kScenes, once / kScenes, thrice / kScenes);
+  EXPECT_LT(once, 0.8 * before);
+  EXPECT_LT(thrice, 0.6 * before);
+}
+
+TEST_F(IkCorrespondences, OnlyPixelsInsideTheRegionCount) {
+  renderScene(43);
+  CorrespondenceBuilder b = builder();
+  IkConstraintSet set;
+  // The left half of the hand's bounding box.
+  int x0 = camera_.width, x1 = 0, y0 = camera_.height, y1 = 0;
+  for (int y = 0; y < camera_.height; ++y)
+    for (int x = 0; x < camera_.width; ++x)
+      if (observed_.ids.at(x, y) != kBackground)
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  const ImageRegion half{x0 - 2, y0 - 2, (x0 + x1) / 2, y1 + 3};
+  ASSERT_EQ(b.build(predicted_.predicted(), observed_.ids.view(), half, set),
+            CorrespondenceStatus::kOk);
+  ASSERT_GT(set.count, 0);
+  std::array<Vec2f, kPatchCount> seen{};
+  std::array<std::uint32_t, kPatchCount> count{};
+  computeIdCentroids(subView(observed_.ids.view(), half), kPatchCount, seen, count);
+  for (const IkConstraint& c : set.view()) {
+    const auto i = static_cast<std::size_t>(c.patch - 1);
+    EXPECT_LT((c.observed - (seen[i] + Vec2f(float(half.x0), float(half.y0)))).norm(), 1e-3f);
+    EXPECT_LT(c.observed.x(), static_cast<float>(half.x1));
+    const Vec2d px = camera_.project(predicted_.posed.vertices[static_cast<std::size_t>(c.vertex)].cast<double>());
+    EXPECT_TRUE(half.contains(static_cast<int>(std::lround(px.x())), static_cast<int>(std::lround(px.y()))));
+  }
+  IkConstraintSet whole;
+  ASSERT_EQ(b.build(predicted_.predicted(), observed_.ids.view(), this->whole(), whole),
+            CorrespondenceStatus::kOk);
+  EXPECT_LT(set.count, whole.count);
+  // An empty region or one off the frame: nothing, and no error.
+  EXPECT_EQ(b.build(predicted_.predicted(), observed_.ids.view(), ImageRegion{}, set),
+            CorrespondenceStatus::kOk);
+  EXPECT_EQ(set.count, 0);
+  EXPECT_EQ(b.build(predicted_.predicted(), observed_.ids.view(), ImageRegion{700, 0, 900, 100}, set),
+            CorrespondenceStatus::kOk);
+  EXPECT_EQ(set.count, 0);
+}
+
+TEST_F(IkCorrespondences, SmallPatchesGiveNoConstraint) {
+  renderScene(45);
+  CorrespondenceConfig config;
+  config.minPixels = 1 << 20;
+  CorrespondenceBuilder b = builder(config);
+  IkConstraintSet set;
+  ASSERT_EQ(b.build(predicted_.predicted(), observed_.ids.view(), whole(), set),
+            CorrespondenceStatus::kOk);
+  EXPECT_EQ(set.count, 0);
+}
+
+TEST_F(IkCorrespondences, RejectsMismatchedInput) {
+  renderScene(47);
+  CorrespondenceBuilder b = builder();
+  IkConstraintSet set;
+  PredictedRender bad = predicted_.predicted();
+  bad.depth = {};
+  EXPECT_EQ(b.build(bad, observed_.ids.view(), whole(), set), CorrespondenceStatus::kBadView);
+  Image<std::uint8_t> small(320, 240);
+  EXPECT_EQ(b.build(predicted_.predicted(), small.view(), whole(), set),
+            CorrespondenceStatus::kBadView);
+  PosedMesh shortMesh;
+  shortMesh.vertices.resize(3);
+  bad = predicted_.predicted();
+  bad.posed = &shortMesh;
+  EXPECT_EQ(b.build(bad, observed_.ids.view(), whole(), set), CorrespondenceStatus::kMeshMismatch);
+  CorrespondenceConfig config;
+  config.halfWeightPixels = 0.0f;
+  Result<CorrespondenceBuilder> r = CorrespondenceBuilder::create(model_.mesh(), camera_, config);
+  ASSERT_FALSE(r.isOk());
+  EXPECT_NE(r.message().find("ik.half_weight_pixels"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace chromocap
