@@ -1,4 +1,4 @@
 # tests/core/ik: §4.3 inverse kinematics.
-foreach(name ik_kinematics ik_solver ik_correspondences)
+foreach(name ik_kinematics ik_solver ik_correspondences ik_covariances)
   chromocap_add_test(NAME ${name}_test SOURCES ${name}_test.cpp LIBS chromocap::core LABELS core)
 endforeach()
