@@ -9,6 +9,10 @@ if(CHROMOCAP_CORE_ONLY)
   return()
 endif()
 
+# §4.3 IK per frame: correspondences, Gauss-Newton, both, and the predicted render.
+add_executable(ik_bench ik_bench.cpp)
+target_link_libraries(ik_bench PRIVATE chromocap::core benchmark::benchmark chromocap::warnings)
+
 # The full §4.2 lookup on a real database against brute force, stage by stage; and its memory.
 add_executable(lookup_bench lookup_bench.cpp)
 target_link_libraries(lookup_bench PRIVATE chromocap::core chromocap::platform benchmark::benchmark

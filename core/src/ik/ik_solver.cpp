@@ -14,21 +14,19 @@ namespace {
 
 using Normal = Eigen::Matrix<double, kDofCount, kDofCount>;
 
-// d e / d dq of a pose term e = q (-) ref: identity except the rotation block.
-Normal differenceJacobian(const PoseTangent& e) {
-  Normal a = Normal::Identity();
-  a.block<3, 3>(dof::kRx, dof::kRx) = rotationDifferenceJacobian(e.segment<3>(dof::kRx));
-  return a;
-}
-
-// Adds the pose term ||q (-) ref||^2 with information `info` to the normal equations.
+// Adds the pose term ||q (-) ref||^2 with information `info` to the normal equations. Its
+// Jacobian A = d e / d dq is the identity but for the 3x3 rotation block B (the inverse left
+// Jacobian of SO(3)), so A^T info A and A^T info e are formed from that block alone.
 void addPoseTerm(const HandPose& q, const HandPose& ref, const PoseCovariance& info,
                  Normal& h, PoseTangent& g) {
   const PoseTangent e = poseDifference(q, ref);
-  const Normal a = differenceJacobian(e);
-  const Normal ata = a.transpose() * info;
-  h.noalias() += ata * a;
-  g.noalias() -= ata * e;
+  const Eigen::Matrix3d b = rotationDifferenceJacobian(e.segment<3>(dof::kRx));
+  Normal m = info;
+  m.middleRows<3>(dof::kRx) = b.transpose() * info.middleRows<3>(dof::kRx);  // A^T info
+  PoseTangent ge = m * e;                                                      // A^T info e
+  m.middleCols<3>(dof::kRx) = m.middleCols<3>(dof::kRx) * b;                 // A^T info A
+  h += m;
+  g -= ge;
 }
 
 }  // namespace
