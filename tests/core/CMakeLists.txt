@@ -1,3 +1,3 @@
-foreach(module hand render vision database codes lookup tracker simd)
+foreach(module hand render vision colour database codes lookup tracker simd)
   add_subdirectory(${module})
 endforeach()

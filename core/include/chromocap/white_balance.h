@@ -6,6 +6,9 @@
 
 #include "chromocap/types.h"
 
+#include <algorithm>
+#include <array>
+#include <cstdint>
 #include <span>
 
 namespace chromocap {
@@ -16,5 +19,30 @@ namespace chromocap {
 // was. Spans must have equal sizes; weights must be >= 0.
 bool solveWhiteBalance(std::span<const Vec3f> observed, std::span<const Vec3f> model,
                        std::span<const float> weights, Mat3f& w);
+
+// W in Q12 fixed point, applied per pixel before the colour lookup tables (§5.3.1), so a new W
+// costs nothing: the tables depend only on the colour model. Each output channel is
+// round(sum_j W_ij I_j) with W_ij rounded to 1/4096, saturated to 0..255; integer arithmetic,
+// so every architecture gets the same bytes. Entries are clamped to +-kMaxWhiteBalanceGain
+// (no illuminant needs more; it keeps the sums inside int32).
+inline constexpr float kMaxWhiteBalanceGain = 64.0f;
+inline constexpr int kWhiteBalanceFractionBits = 12;
+
+struct WhiteBalanceQ12 {
+  std::array<std::int32_t, 9> m{4096, 0, 0, 0, 4096, 0, 0, 0, 4096};  // row-major
+
+  static WhiteBalanceQ12 fromMatrix(const Mat3f& w);
+  Mat3f toMatrix() const;
+  bool isIdentity() const { return *this == WhiteBalanceQ12{}; }
+
+  void apply(const std::uint8_t* rgb, std::uint8_t* out) const {
+    constexpr std::int32_t kHalf = 1 << (kWhiteBalanceFractionBits - 1);
+    for (int i = 0; i < 3; ++i) {
+      const std::int32_t v = m[3 * i] * rgb[0] + m[3 * i + 1] * rgb[1] + m[3 * i + 2] * rgb[2];
+      out[i] = static_cast<std::uint8_t>(std::clamp((v + kHalf) >> kWhiteBalanceFractionBits, 0, 255));
+    }
+  }
+  friend bool operator==(const WhiteBalanceQ12&, const WhiteBalanceQ12&) = default;
+};
 
 }  // namespace chromocap

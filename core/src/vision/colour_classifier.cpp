@@ -1,8 +1,11 @@
 // The lookup-table colour classifier (§5.3.1); see colour_classifier.h for the contract.
 #include "chromocap/colour_classifier.h"
 
+#include "vision/majority_row.h"
+
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cassert>
 #include <cstddef>
 
@@ -27,8 +30,10 @@ constexpr float binValue(int bin) {
 
 }  // namespace
 
-ColourClassifier::ColourClassifier(const ColourModel& model)
-    : lut_(static_cast<std::size_t>(kBins) * kBins * kBins, kBackground) {
+ColourClassifier::ColourClassifier(const ColourModel& model, int maxRegionWidth)
+    : maxRegionWidth_(std::max(maxRegionWidth, 1)),
+      lut_(static_cast<std::size_t>(kBins) * kBins * kBins, kBackground),
+      ring_(4 * static_cast<std::size_t>(maxRegionWidth_), kBackground) {
   assert(validateColourModel(model).isOk());
   for (int k = 0; k < kColourCount; ++k) {
     const ColourGaussian& g = model.colours[static_cast<std::size_t>(k)];
@@ -40,7 +45,7 @@ ColourClassifier::ColourClassifier(const ColourModel& model)
 
 void ColourClassifier::setWhiteBalance(const Mat3f& w) {
   whiteBalance_ = w;
-  rebuild();
+  whiteBalanceQ12_ = WhiteBalanceQ12::fromMatrix(w);
 }
 
 void ColourClassifier::setThreshold(float t) {
@@ -56,19 +61,14 @@ void ColourClassifier::rebuild() {
                 p(1, 2) + p(2, 1)};
   }
   const float limit = threshold_ * threshold_;  // compare squared distances
-  // W I = W.col(0) r + W.col(1) g + W.col(2) b: tabulate each column's contribution once.
-  std::array<Vec3f, kBins> byR{}, byG{}, byB{};
-  for (int i = 0; i < kBins; ++i) {
-    byR[static_cast<std::size_t>(i)] = whiteBalance_.col(0) * binValue(i);
-    byG[static_cast<std::size_t>(i)] = whiteBalance_.col(1) * binValue(i);
-    byB[static_cast<std::size_t>(i)] = whiteBalance_.col(2) * binValue(i);
-  }
+  // The table is indexed by the white-balanced pixel: evaluate each bin at its representative.
+  std::array<float, kBins> value{};
+  for (int i = 0; i < kBins; ++i) value[static_cast<std::size_t>(i)] = binValue(i);
   std::uint8_t* out = lut_.data();
-  for (const Vec3f& r : byR) {
-    for (const Vec3f& g : byG) {
-      const Vec3f rg = r + g;
-      for (const Vec3f& b : byB) {
-        const Vec3f v = rg + b;
+  for (const float r : value) {
+    for (const float g : value) {
+      for (const float b : value) {
+        const Vec3f v(r, g, b);
         float best = limit;
         std::uint8_t id = kBackground;
         for (std::size_t k = 0; k < forms.size(); ++k) {
@@ -90,8 +90,68 @@ void ColourClassifier::classify(const RgbImageView& image, IdImageView out) cons
   for (int y = 0; y < image.height; ++y) {
     const std::uint8_t* in = image.row(y);
     std::uint8_t* ids = out.row(y);
-    for (int x = 0; x < image.width; ++x, in += 3) ids[x] = classifyPixel(in[0], in[1], in[2]);
+    std::uint8_t balanced[3];
+    for (int x = 0; x < image.width; ++x, in += 3) {
+      whiteBalanceQ12_.apply(in, balanced);
+      ids[x] = lookup(balanced);
+    }
   }
+}
+
+template <bool kMasked>
+int ColourClassifier::classifyRow(const RgbImageView& frame, const ImageRegion& region, int y,
+                                  const WhiteBalanceQ12& w, const ConstIdImageView& mask,
+                                  std::uint8_t* dst) const {
+  const std::uint8_t* in = frame.pixel(region.x0, y);
+  const std::uint8_t* fg = kMasked ? mask.row(y) + region.x0 : nullptr;
+  int classified = 0;
+  std::uint8_t balanced[3];
+  for (int x = 0; x < region.width(); ++x, in += 3) {
+    w.apply(in, balanced);
+    std::uint8_t id = lookup(balanced);
+    if constexpr (kMasked) id = fg[x] != 0 ? id : kBackground;
+    dst[x] = id;
+    classified += id != kBackground ? 1 : 0;
+  }
+  return classified;
+}
+
+RegionClassification ColourClassifier::classifyRegion(const RgbImageView& frame,
+                                                      const ImageRegion& region,
+                                                      const WhiteBalanceQ12& w,
+                                                      const RegionClassifyOptions& options,
+                                                      IdImageView out) {
+  assert(region.x0 >= 0 && region.y0 >= 0 && region.x1 <= frame.width && region.y1 <= frame.height);
+  assert(region.width() <= maxRegionWidth_);
+  assert(out.empty() || (out.width == region.width() && out.height == region.height()));
+  const ConstIdImageView& mask = options.foreground;
+  assert(mask.empty() || (mask.width == frame.width && mask.height == frame.height));
+  RegionClassification result;
+  if (region.empty()) return result;
+  const int width = region.width(), height = region.height();
+  const auto rowOf = [&](int r) { return ring_.data() + static_cast<std::size_t>(r % 3) * static_cast<std::size_t>(width); };
+  const auto classifyInto = [&](int r, std::uint8_t* dst) {
+    return mask.empty() ? classifyRow<false>(frame, region, region.y0 + r, w, mask, dst)
+                        : classifyRow<true>(frame, region, region.y0 + r, w, mask, dst);
+  };
+  if (!options.denoise) {
+    for (int r = 0; r < height; ++r) {
+      std::uint8_t* dst = out.empty() ? ring_.data() : out.row(r);
+      result.classified += classifyInto(r, dst);
+    }
+    result.glovePixels = result.classified;
+    return result;
+  }
+  // A ring of three raw rows: row r + 1 is classified just before row r is filtered.
+  result.classified += classifyInto(0, rowOf(0));
+  for (int r = 0; r < height; ++r) {
+    if (r + 1 < height) result.classified += classifyInto(r + 1, rowOf(r + 1));
+    const std::uint8_t* up = r > 0 ? rowOf(r - 1) : nullptr;
+    const std::uint8_t* down = r + 1 < height ? rowOf(r + 1) : nullptr;
+    std::uint8_t* dst = out.empty() ? ring_.data() + 3 * static_cast<std::size_t>(width) : out.row(r);
+    result.glovePixels += vision::majorityRow(up, rowOf(r), down, width, dst);
+  }
+  return result;
 }
 
 }  // namespace chromocap

@@ -3,7 +3,11 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
+#include "vision/fixed_point.h"
+
+#include <algorithm>
 #include <cassert>
+#include <cmath>
 
 namespace chromocap {
 
@@ -31,6 +35,29 @@ bool solveWhiteBalance(std::span<const Vec3f> observed, std::span<const Vec3f> m
   if (!rows.allFinite()) return false;
   w = rows.transpose().cast<float>();
   return true;
+}
+
+WhiteBalanceQ12 WhiteBalanceQ12::fromMatrix(const Mat3f& w) {
+  WhiteBalanceQ12 q;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const float v = std::isfinite(w(i, j)) ? std::clamp(w(i, j), -kMaxWhiteBalanceGain, kMaxWhiteBalanceGain) : 0.0f;
+      q.m[static_cast<std::size_t>(3 * i + j)] =
+          static_cast<std::int32_t>(vision::toFixed(v, kWhiteBalanceFractionBits));
+    }
+  }
+  return q;
+}
+
+Mat3f WhiteBalanceQ12::toMatrix() const {
+  Mat3f w;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      w(i, j) = static_cast<float>(m[static_cast<std::size_t>(3 * i + j)]) /
+                static_cast<float>(1 << kWhiteBalanceFractionBits);
+    }
+  }
+  return w;
 }
 
 }  // namespace chromocap

@@ -6,6 +6,7 @@
 
 #include <Eigen/LU>
 
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -126,12 +127,11 @@ TEST(ColourClassifier, WhiteBalanceUndoesAColouredIlluminant) {
   EXPECT_EQ(classifier.whiteBalance(), Mat3f(gain.cwiseInverse().asDiagonal()));
 }
 
+// The table depends only on the model and T (W is applied per pixel before it).
 TEST(ColourClassifier, TableEqualsTheExactRuleAtBinRepresentatives) {
   const ColourModel model = fittedModel(9.0f);
   ColourClassifier classifier(model);
-  Mat3f w;
-  w << 1.1f, 0.05f, 0.0f, -0.03f, 0.95f, 0.02f, 0.0f, 0.04f, 1.2f;
-  classifier.setWhiteBalance(w);
+  const Mat3f w = Mat3f::Identity();
   classifier.setThreshold(3.5f);
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> bin(0, (1 << kColourLutBits) - 1);
@@ -154,6 +154,50 @@ TEST(ColourClassifier, TableEqualsTheExactRuleAtBinRepresentatives) {
     EXPECT_EQ(classifier.classifyPixel(200, static_cast<std::uint8_t>(v), 30),
               classifier.classifyPixel(200, static_cast<std::uint8_t>(rep), 30));
   }
+}
+
+// W is applied to each pixel in Q12 before the table. The former classifier baked W into the
+// table, evaluating the exact rule at W times the representative of the pixel's bin; now the
+// table is read at the bin of W I. Both agree with the exact rule on the pixel itself except
+// near decision boundaries; the per-pixel W agrees at least as often, and with the former
+// table on almost every glove pixel.
+TEST(ColourClassifier, WhiteBalanceIsAppliedPerPixelBeforeTheTable) {
+  const ColourModel model = fittedModel(5.0f);
+  ColourClassifier classifier(model);
+  Mat3f w;
+  w << 1.1f, 0.05f, 0.0f, -0.03f, 0.95f, 0.02f, 0.0f, 0.04f, 1.2f;
+  classifier.setWhiteBalance(w);
+  const Mat3f cast = w.inverse();
+  std::mt19937 rng(9);
+  std::normal_distribution<float> noise(0.0f, 5.0f);
+  const auto rep = [](int v) { return static_cast<float>(v / kColourLutBinWidth * kColourLutBinWidth + kColourLutBinWidth / 2); };
+  int newExact = 0, oldExact = 0, newOld = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const auto& c = kTestPalette[static_cast<std::size_t>(i % kColourCount)];
+    const Vec3f seen = cast * Vec3f(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
+    std::uint8_t p[3];
+    for (int ch = 0; ch < 3; ++ch) p[ch] = static_cast<std::uint8_t>(std::clamp(std::lround(seen[ch] + noise(rng)), 0l, 255l));
+    const Vec3f pixel(p[0], p[1], p[2]);
+    const std::uint8_t exact = exactRule(model, w, kDefaultColourThreshold, pixel);
+    const std::uint8_t former = exactRule(model, w, kDefaultColourThreshold, Vec3f(rep(p[0]), rep(p[1]), rep(p[2])));
+    const std::uint8_t now = classifier.classifyPixel(p[0], p[1], p[2]);
+    // The Q12 product is within half a level (rounding) plus 3 x 255 / 8192 (the Q12
+    // coefficients) of the float product, then saturated.
+    std::uint8_t balanced[3];
+    classifier.whiteBalanceQ12().apply(p, balanced);
+    const Vec3f exactBalanced = w * pixel;
+    for (int ch = 0; ch < 3; ++ch) ASSERT_LE(std::abs(balanced[ch] - std::clamp(exactBalanced[ch], 0.0f, 255.0f)), 0.6f);
+    ASSERT_EQ(now, classifier.lookup(balanced));
+    newExact += now == exact;
+    oldExact += former == exact;
+    newOld += now == former;
+  }
+  EXPECT_GT(newExact, n * 95 / 100);
+  EXPECT_GE(newExact, oldExact);
+  EXPECT_GT(newOld, n * 93 / 100);
+  std::printf("agreement with the exact rule: per-pixel W %.2f%%, W-baked table %.2f%%; with each other %.2f%%\n",
+              100.0 * newExact / n, 100.0 * oldExact / n, 100.0 * newOld / n);
 }
 
 TEST(ColourClassifier, AgreesWithTheExactRuleOnAlmostAllPixelsNearTheGloveColours) {
