@@ -1,0 +1,171 @@
+// §5.3.3 pose-assisted colour classification; contract and choices in the header.
+#include "chromocap/pose_assisted_classifier.h"
+
+#include "chromocap/colour_classifier.h"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstddef>
+#include <string>
+
+namespace chromocap {
+namespace {
+
+constexpr int kBins = 1 << kColourLutBits;
+constexpr int kScoreOne = 16;  // scores and distances in 1/16 sigma
+
+}  // namespace
+
+Status validatePoseAssistedConfig(const PoseAssistedConfig& c) {
+  if (!std::isfinite(c.priorGain) || c.priorGain < 0.0f) {
+    return Status::error("PoseAssistedConfig.priorGain must be finite and >= 0, got " + std::to_string(c.priorGain));
+  }
+  if (!std::isfinite(c.threshold) || c.threshold <= 0.0f || c.threshold * kScoreOne > 255.0f) {
+    return Status::error("PoseAssistedConfig.threshold must be in (0, 15.9], got " + std::to_string(c.threshold));
+  }
+  if (c.maxGridSide < 4 || c.maxGridSide > 180) {
+    return Status::error("PoseAssistedConfig.maxGridSide must be in 4..180, got " + std::to_string(c.maxGridSide));
+  }
+  return Status::ok();
+}
+
+Result<PoseAssistedClassifier> PoseAssistedClassifier::create(const ColourModel& model,
+                                                              const Garment& garment,
+                                                              const PoseAssistedConfig& config) {
+  if (Status s = validatePoseAssistedConfig(config); !s) return s;
+  if (Status s = validateColourModel(model); !s) return Result<PoseAssistedClassifier>::error("PoseAssistedClassifier: colour model: " + s.message());
+  for (int p = 0; p < kPatchCount; ++p) {
+    const int c = garment.patchColour[static_cast<std::size_t>(p)];
+    if (c < 1 || c > kColourCount) {
+      return Result<PoseAssistedClassifier>::error("PoseAssistedClassifier: garment '" + garment.name + "' patch " +
+                                                   std::to_string(p + 1) + " has colour " + std::to_string(c) +
+                                                   ", expected 1.." + std::to_string(kColourCount));
+    }
+  }
+  return PoseAssistedClassifier(model, garment, config);
+}
+
+PoseAssistedClassifier::PoseAssistedClassifier(const ColourModel& model, const Garment& garment,
+                                               const PoseAssistedConfig& config)
+    : config_(config),
+      distanceLut_(static_cast<std::size_t>(kBins) * kBins * kBins * kColourCount),
+      sqrtQ8_(2 * static_cast<std::size_t>(config.maxGridSide - 1) * static_cast<std::size_t>(config.maxGridSide - 1) + 1),
+      transform_(config.maxGridSide),
+      sites_(static_cast<std::size_t>(kColourCount) * static_cast<std::size_t>(config.maxGridSide) * static_cast<std::size_t>(config.maxGridSide)),
+      squared_(sites_.size()),
+      labels_(sites_.size()) {
+  for (int p = 0; p < kPatchCount; ++p) patchColour_[static_cast<std::size_t>(p + 1)] = garment.patchColour[static_cast<std::size_t>(p)];
+  std::array<Mat3f, kColourCount> precision;
+  for (std::size_t k = 0; k < precision.size(); ++k) precision[k] = model.colours[k].covariance.inverse();
+  // The distance table, evaluated at each bin's representative value (as ColourClassifier).
+  std::uint8_t* out = distanceLut_.data();
+  for (int r = 0; r < kBins; ++r) {
+    for (int g = 0; g < kBins; ++g) {
+      for (int b = 0; b < kBins; ++b) {
+        const Vec3f v(static_cast<float>(r * kColourLutBinWidth + kColourLutBinWidth / 2),
+                      static_cast<float>(g * kColourLutBinWidth + kColourLutBinWidth / 2),
+                      static_cast<float>(b * kColourLutBinWidth + kColourLutBinWidth / 2));
+        for (std::size_t k = 0; k < precision.size(); ++k) {
+          const Vec3f d = v - model.colours[k].mean;
+          const float q = std::max(d.dot(precision[k] * d), 0.0f);
+          *out++ = static_cast<std::uint8_t>(std::min(std::lround(std::sqrt(q) * kScoreOne), 255l));
+        }
+      }
+    }
+  }
+  for (std::size_t i = 0; i < sqrtQ8_.size(); ++i) {
+    sqrtQ8_[i] = static_cast<std::uint32_t>(std::floor(std::sqrt(static_cast<double>(i) * 65536.0)));
+  }
+}
+
+const std::uint8_t* PoseAssistedClassifier::distances(const std::uint8_t* balancedRgb) const {
+  return distanceLut_.data() + colourLutIndex(balancedRgb) * kColourCount;
+}
+
+void PoseAssistedClassifier::buildSites(const PoseAssistedInput& in, int cell, int gw, int gh) {
+  const std::size_t n = static_cast<std::size_t>(gw) * static_cast<std::size_t>(gh);
+  std::fill(sites_.begin(), sites_.begin() + static_cast<std::ptrdiff_t>(n * kColourCount), std::uint8_t{0});
+  present_.fill(false);
+  for (int r = 0; r < in.region.height(); ++r) {
+    const std::uint8_t* row = in.predicted.row(in.region.y0 + r) + in.region.x0;
+    const std::size_t cellRow = static_cast<std::size_t>(r / cell) * static_cast<std::size_t>(gw);
+    for (int x = 0, cx = 0, left = cell; x < in.region.width(); ++x) {
+      const std::uint8_t p = row[x];
+      if (p != 0 && p <= kPatchCount) {
+        const std::size_t k = patchColour_[p] - 1u;
+        sites_[k * n + cellRow + static_cast<std::size_t>(cx)] = p;
+        present_[k] = true;
+      }
+      if (--left == 0) {
+        left = cell;
+        ++cx;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < static_cast<std::size_t>(kColourCount); ++k) {
+    if (present_[k]) transform_.compute(sites_.data() + k * n, gw, gh, squared_.data() + k * n, labels_.data() + k * n);
+  }
+}
+
+PoseAssistedStats PoseAssistedClassifier::classify(const PoseAssistedInput& in, const PoseAssistedOutput& out) {
+  const ImageRegion& region = in.region;
+  assert(region.x0 >= 0 && region.y0 >= 0 && region.x1 <= in.frame.width && region.y1 <= in.frame.height);
+  assert(in.predicted.width == in.frame.width && in.predicted.height == in.frame.height);
+  assert(in.foreground.empty() || (in.foreground.width == in.frame.width && in.foreground.height == in.frame.height));
+  assert(out.colours.width == region.width() && out.colours.height == region.height());
+  assert(out.patches.width == region.width() && out.patches.height == region.height());
+  assert(in.cropScale > 0.0f);
+  PoseAssistedStats stats;
+  if (region.empty()) return stats;
+  const int side = std::max(region.width(), region.height());
+  const int cell = (side + config_.maxGridSide - 1) / config_.maxGridSide;
+  const int gw = (region.width() + cell - 1) / cell, gh = (region.height() + cell - 1) / cell;
+  stats.cellSize = cell;
+  stats.gridWidth = gw;
+  stats.gridHeight = gh;
+  buildSites(in, cell, gw, gh);
+  for (const bool p : present_) stats.predictedColours += p ? 1 : 0;
+
+  // prior(D2) = C c sqrt(D2) in 1/16 sigma = (sqrtQ8[D2] * gain + 2^15) >> 16.
+  const double c = static_cast<double>(config_.priorGain) / static_cast<double>(std::max(in.cropScale, 1e-3f));
+  const auto gain = static_cast<std::uint64_t>(std::llround(std::min(c * cell * 4096.0, 1e9)));
+  const int limit = static_cast<int>(std::lround(config_.threshold * kScoreOne));
+  const std::size_t n = static_cast<std::size_t>(gw) * static_cast<std::size_t>(gh);
+  const bool masked = !in.foreground.empty();
+  for (int r = 0; r < region.height(); ++r) {
+    const std::uint8_t* px = in.frame.pixel(region.x0, region.y0 + r);
+    const std::uint8_t* fg = masked ? in.foreground.row(region.y0 + r) + region.x0 : nullptr;
+    std::uint8_t* colours = out.colours.row(r);
+    std::uint8_t* patches = out.patches.row(r);
+    const std::size_t cellRow = static_cast<std::size_t>(r / cell) * static_cast<std::size_t>(gw);
+    for (int x = 0; x < region.width(); ++x, px += 3) {
+      std::uint8_t colour = kBackground, patch = 0;
+      if (!masked || fg[x] != 0) {
+        std::uint8_t balanced[3];
+        in.whiteBalance.apply(px, balanced);
+        const std::uint8_t* m = distances(balanced);
+        const std::size_t at = cellRow + static_cast<std::size_t>(x / cell);
+        int best = limit;
+        for (std::size_t k = 0; k < static_cast<std::size_t>(kColourCount); ++k) {
+          if (m[k] >= best || !present_[k]) continue;  // the prior is >= 0
+          const std::size_t i = k * n + at;
+          const int score = m[k] + static_cast<int>(std::min<std::uint64_t>((sqrtQ8_[squared_[i]] * gain + (1u << 15)) >> 16, 0xFFFF));
+          if (score < best) {
+            best = score;
+            colour = static_cast<std::uint8_t>(k + 1);
+            patch = labels_[i];
+          }
+        }
+      }
+      colours[x] = colour;
+      patches[x] = patch;
+      stats.classified += colour != kBackground ? 1 : 0;
+    }
+  }
+  return stats;
+}
+
+}  // namespace chromocap
