@@ -9,6 +9,10 @@ if(CHROMOCAP_CORE_ONLY)
   return()
 endif()
 
+# The per-frame colour stages (§5.3.1, §5.3.3, §5.3.5) against the former full-frame passes.
+add_executable(colour_bench colour_bench.cpp)
+target_link_libraries(colour_bench PRIVATE chromocap::core benchmark::benchmark chromocap::warnings)
+
 # The full §4.2 lookup on a real database against brute force, stage by stage; and its memory.
 add_executable(lookup_bench lookup_bench.cpp)
 target_link_libraries(lookup_bench PRIVATE chromocap::core chromocap::platform benchmark::benchmark

@@ -46,6 +46,13 @@ inline std::size_t colourLutIndex(const std::uint8_t* rgb) {
          static_cast<std::size_t>(rgb[2] >> kShift);
 }
 
+// The same for channels already in registers.
+inline std::size_t colourLutIndex(int r, int g, int b) {
+  constexpr int kShift = 8 - kColourLutBits;
+  return (static_cast<std::size_t>(r >> kShift) << (2 * kColourLutBits)) |
+         (static_cast<std::size_t>(g >> kShift) << kColourLutBits) | static_cast<std::size_t>(b >> kShift);
+}
+
 struct RegionClassifyOptions {
   bool denoise = true;  // the 3x3 two-thirds majority of denoiseIds, fused into the pass
   // §5.3.1 (end): a background-subtraction mask the size of the frame; a pixel whose flag is 0

@@ -45,4 +45,24 @@ struct WhiteBalanceQ12 {
   friend bool operator==(const WhiteBalanceQ12&, const WhiteBalanceQ12&) = default;
 };
 
+// apply() with the coefficients held in registers, for inner loops that write bytes (a byte
+// store may alias anything, so a loop calling apply() reloads the matrix every pixel).
+class WhiteBalanceKernel {
+ public:
+  explicit WhiteBalanceKernel(const WhiteBalanceQ12& w)
+      : m0_(w.m[0]), m1_(w.m[1]), m2_(w.m[2]), m3_(w.m[3]), m4_(w.m[4]), m5_(w.m[5]),
+        m6_(w.m[6]), m7_(w.m[7]), m8_(w.m[8]) {}
+  // The white-balanced channels, each 0..255 (identical to WhiteBalanceQ12::apply).
+  void operator()(const std::uint8_t* rgb, int& r, int& g, int& b) const {
+    constexpr std::int32_t kHalf = 1 << (kWhiteBalanceFractionBits - 1);
+    const std::int32_t i0 = rgb[0], i1 = rgb[1], i2 = rgb[2];
+    r = std::clamp((m0_ * i0 + m1_ * i1 + m2_ * i2 + kHalf) >> kWhiteBalanceFractionBits, 0, 255);
+    g = std::clamp((m3_ * i0 + m4_ * i1 + m5_ * i2 + kHalf) >> kWhiteBalanceFractionBits, 0, 255);
+    b = std::clamp((m6_ * i0 + m7_ * i1 + m8_ * i2 + kHalf) >> kWhiteBalanceFractionBits, 0, 255);
+  }
+
+ private:
+  std::int32_t m0_, m1_, m2_, m3_, m4_, m5_, m6_, m7_, m8_;
+};
+
 }  // namespace chromocap

@@ -135,28 +135,40 @@ PoseAssistedStats PoseAssistedClassifier::classify(const PoseAssistedInput& in, 
   const int limit = static_cast<int>(std::lround(config_.threshold * kScoreOne));
   const std::size_t n = static_cast<std::size_t>(gw) * static_cast<std::size_t>(gh);
   const bool masked = !in.foreground.empty();
+  // Locals: the byte stores below may alias any member.
+  const WhiteBalanceKernel balance(in.whiteBalance);
+  const std::uint8_t* const lut = distanceLut_.data();
+  const std::uint16_t* const squared = squared_.data();
+  const std::uint8_t* const labels = labels_.data();
+  const std::uint32_t* const sqrtQ8 = sqrtQ8_.data();
+  const std::array<bool, kColourCount> present = present_;
   for (int r = 0; r < region.height(); ++r) {
     const std::uint8_t* px = in.frame.pixel(region.x0, region.y0 + r);
     const std::uint8_t* fg = masked ? in.foreground.row(region.y0 + r) + region.x0 : nullptr;
     std::uint8_t* colours = out.colours.row(r);
     std::uint8_t* patches = out.patches.row(r);
     const std::size_t cellRow = static_cast<std::size_t>(r / cell) * static_cast<std::size_t>(gw);
-    for (int x = 0; x < region.width(); ++x, px += 3) {
+    std::size_t at = cellRow;
+    for (int x = 0, left = cell; x < region.width(); ++x, px += 3) {
+      if (left == 0) {
+        left = cell;
+        ++at;
+      }
+      --left;
       std::uint8_t colour = kBackground, patch = 0;
       if (!masked || fg[x] != 0) {
-        std::uint8_t balanced[3];
-        in.whiteBalance.apply(px, balanced);
-        const std::uint8_t* m = distances(balanced);
-        const std::size_t at = cellRow + static_cast<std::size_t>(x / cell);
+        int cr, cg, cb;
+        balance(px, cr, cg, cb);
+        const std::uint8_t* m = lut + colourLutIndex(cr, cg, cb) * kColourCount;
         int best = limit;
         for (std::size_t k = 0; k < static_cast<std::size_t>(kColourCount); ++k) {
-          if (m[k] >= best || !present_[k]) continue;  // the prior is >= 0
+          if (m[k] >= best || !present[k]) continue;  // the prior is >= 0
           const std::size_t i = k * n + at;
-          const int score = m[k] + static_cast<int>(std::min<std::uint64_t>((sqrtQ8_[squared_[i]] * gain + (1u << 15)) >> 16, 0xFFFF));
+          const int score = m[k] + static_cast<int>(std::min<std::uint64_t>((sqrtQ8[squared[i]] * gain + (1u << 15)) >> 16, 0xFFFF));
           if (score < best) {
             best = score;
             colour = static_cast<std::uint8_t>(k + 1);
-            patch = labels_[i];
+            patch = labels[i];
           }
         }
       }

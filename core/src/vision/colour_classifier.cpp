@@ -104,11 +104,14 @@ int ColourClassifier::classifyRow(const RgbImageView& frame, const ImageRegion& 
                                   std::uint8_t* dst) const {
   const std::uint8_t* in = frame.pixel(region.x0, y);
   const std::uint8_t* fg = kMasked ? mask.row(y) + region.x0 : nullptr;
+  const std::uint8_t* const lut = lut_.data();
+  const WhiteBalanceKernel balance(w);
+  const int width = region.width();
   int classified = 0;
-  std::uint8_t balanced[3];
-  for (int x = 0; x < region.width(); ++x, in += 3) {
-    w.apply(in, balanced);
-    std::uint8_t id = lookup(balanced);
+  for (int x = 0; x < width; ++x, in += 3) {
+    int r, g, b;
+    balance(in, r, g, b);
+    std::uint8_t id = lut[colourLutIndex(r, g, b)];
     if constexpr (kMasked) id = fg[x] != 0 ? id : kBackground;
     dst[x] = id;
     classified += id != kBackground ? 1 : 0;

@@ -16,11 +16,20 @@ inline int majorityRow(const std::uint8_t* up, const std::uint8_t* mid, const st
   const std::uint8_t* rows[3] = {up, mid, down};
   const int firstRow = up ? 0 : 1, lastRow = down ? 2 : 1;
   const int rowCount = lastRow - firstRow + 1;
+  const bool full = rowCount == 3;
   int glove = 0;
   for (int x = 0; x < width; ++x) {
+    const std::uint8_t own = mid[x];
+    // Interior pixels of a uniform 3x3 (most of a frame: background, patch interiors).
+    if (full && x > 0 && x + 1 < width && mid[x - 1] == own && mid[x + 1] == own &&
+        up[x - 1] == own && up[x] == own && up[x + 1] == own && down[x - 1] == own &&
+        down[x] == own && down[x + 1] == own) {
+      dst[x] = own;
+      glove += own != 0 ? 1 : 0;
+      continue;
+    }
     const int x0 = std::max(x - 1, 0), x1 = std::min(x + 1, width - 1);
     const int voters = rowCount * (x1 - x0 + 1);
-    const std::uint8_t own = mid[x];
     int votes = 0;
     for (int r = firstRow; r <= lastRow; ++r) {
       for (int u = x0; u <= x1; ++u) votes += rows[r][u] == own ? 1 : 0;
