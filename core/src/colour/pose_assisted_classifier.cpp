@@ -69,8 +69,15 @@ PoseAssistedClassifier::PoseAssistedClassifier(const ColourModel& model, const G
                       static_cast<float>(g * kColourLutBinWidth + kColourLutBinWidth / 2),
                       static_cast<float>(b * kColourLutBinWidth + kColourLutBinWidth / 2));
         for (std::size_t k = 0; k < precision.size(); ++k) {
-          const Vec3f d = v - model.colours[k].mean;
-          const float q = std::max(d.dot(precision[k] * d), 0.0f);
+          // Written out rather than Eigen's dot(), whose vectorised summation order differs
+          // between SSE and NEON: the table must be the same bytes on every architecture.
+          const Mat3f& p = precision[k];
+          const float dx = v.x() - model.colours[k].mean.x(), dy = v.y() - model.colours[k].mean.y(),
+                      dz = v.z() - model.colours[k].mean.z();
+          const float q = std::max(p(0, 0) * dx * dx + p(1, 1) * dy * dy + p(2, 2) * dz * dz +
+                                       (p(0, 1) + p(1, 0)) * dx * dy + (p(0, 2) + p(2, 0)) * dx * dz +
+                                       (p(1, 2) + p(2, 1)) * dy * dz,
+                                   0.0f);
           *out++ = static_cast<std::uint8_t>(std::min(std::lround(std::sqrt(q) * kScoreOne), 255l));
         }
       }
