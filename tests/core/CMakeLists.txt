@@ -1,3 +1,3 @@
-foreach(module hand render vision locate database codes lookup ik tracker simd)
+foreach(module hand render vision colour locate database codes lookup ik tracker simd)
   add_subdirectory(${module})
 endforeach()
