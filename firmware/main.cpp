@@ -61,12 +61,14 @@ int runSynthetic(const ApplianceConfig& config, eval::Session& session, Sinks& s
   const eval::SequenceMetrics& m = run.metrics;
   std::printf("\n%s: tracked %d of %d frames\n  joint error   %.1f mm mean, %.1f mm median "
               "(root-relative; answering the mean pose: %.1f mm)\n  2-D error     %.1f px\n"
-              "  jitter        %.2f mm (ground truth's own: %.2f mm)\n  time/frame    %.2f ms median "
-              "(classify %.2f, crop %.2f, tiny %.2f, lookup %.2f, blend %.2f)\n",
+              "  jitter        %.2f mm (ground truth's own: %.2f mm)\n  time/frame    %.2f ms median\n",
               m.name.c_str(), m.found, m.frames, m.jointErrorMm, m.jointErrorMedianMm,
               m.meanPoseErrorMm, m.keypointErrorPx, m.jitterMm, m.truthJitterMm,
-              m.medianTimes.total * 1e-6, m.medianTimes.classify * 1e-6, m.medianTimes.crop * 1e-6,
-              m.medianTimes.normalise * 1e-6, m.medianTimes.lookup * 1e-6, m.medianTimes.blend * 1e-6);
+              m.medianTimes.total * 1e-6);
+  std::printf("  stages (ms)  ");
+  for (const StageTimeField& f : kStageTimeFields)
+    if (f.field != &StageTimes::total) std::printf(" %s %.2f", f.name, m.medianTimes.*f.field * 1e-6);
+  std::printf("\n");
   if (!config.strip.empty()) {
     if (Status s = platform::writePng(config.strip, run.strip.view()); !s) {
       std::fprintf(stderr, "chromocapd: %s\n", s.message().c_str());

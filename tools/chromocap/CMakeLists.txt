@@ -5,6 +5,7 @@ add_executable(chromocap
   db_command.cpp
   evaluate_command.cpp
   figure_command.cpp
+  ik_command.cpp
   simulate_command.cpp
   track_command.cpp)
 target_link_libraries(chromocap PRIVATE chromocap::session chromocap::dbbuild chromocap::platform

@@ -25,6 +25,7 @@ struct EvaluateArgs {
   bool perFrame = false;
   std::string strip;     // PNG path prefix: <prefix>-<sequence>.png
   std::string markdown;  // table file
+  bool ablation = false;
 };
 
 double ms(std::uint64_t ns) { return static_cast<double>(ns) * 1e-6; }
@@ -32,18 +33,71 @@ double ms(std::uint64_t ns) { return static_cast<double>(ns) * 1e-6; }
 std::string table(const std::vector<eval::SequenceMetrics>& all) {
   std::ostringstream out;
   out << "| sequence | frames | tracked | joint error mm (mean / median) | mean-pose baseline mm | "
-         "2-D error px | jitter mm (truth) | classify | crop | tiny | lookup | blend | total ms |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "ratio | 2-D error px | jitter mm (truth) |";
+  for (const StageTimeField& f : kStageTimeFields) out << ' ' << f.name << " |";
+  out << "\n|---|---|---|---|---|---|---|---|";
+  for (std::size_t i = 0; i < kStageTimeFields.size(); ++i) out << "---|";
+  out << "\n";
   char line[512];
   for (const auto& m : all) {
-    std::snprintf(line, sizeof line,
-                  "| %s | %d | %d | %.1f / %.1f | %.1f | %.1f | %.2f (%.2f) | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n",
+    std::snprintf(line, sizeof line, "| %s | %d | %d | %.1f / %.1f | %.1f | %.2f | %.1f | %.2f (%.2f) |",
                   m.name.c_str(), m.frames, m.found, m.jointErrorMm, m.jointErrorMedianMm,
-                  m.meanPoseErrorMm, m.keypointErrorPx, m.jitterMm, m.truthJitterMm,
-                  ms(m.medianTimes.classify), ms(m.medianTimes.crop), ms(m.medianTimes.normalise),
-                  ms(m.medianTimes.lookup), ms(m.medianTimes.blend), ms(m.medianTimes.total));
+                  m.meanPoseErrorMm, m.meanPoseErrorMm > 0 ? m.jointErrorMm / m.meanPoseErrorMm : 0.0,
+                  m.keypointErrorPx, m.jitterMm, m.truthJitterMm);
     out << line;
+    for (const StageTimeField& f : kStageTimeFields) {
+      std::snprintf(line, sizeof line, " %.2f |", ms(m.medianTimes.*f.field));
+      out << line;
+    }
+    out << "\n";
   }
+  return out.str();
+}
+
+// The ablation of Figures 6-7 / 6-10: each row adds one stage to the one above.
+struct Variant {
+  const char* name;
+  TrackerStages stages;
+};
+std::vector<Variant> ablationVariants() {
+  TrackerStages s;
+  s.blend = s.ik = s.temporal = s.poseAssisted = s.whiteBalance = false;
+  std::vector<Variant> v{{"NN only", s}};
+  s.blend = true;
+  v.push_back({"+ blending", s});
+  s.ik = true;
+  v.push_back({"+ IK", s});
+  s.temporal = true;
+  v.push_back({"+ temporal", s});
+  s.poseAssisted = true;
+  v.push_back({"+ pose-assisted colour", s});
+  s.whiteBalance = true;
+  v.push_back({"+ white balance", s});
+  return v;
+}
+
+std::string ablationTable(const std::vector<std::string>& sequences,
+                          const std::vector<std::pair<std::string, std::vector<eval::SequenceMetrics>>>& rows) {
+  std::ostringstream out;
+  out << "| stages |";
+  for (const std::string& s : sequences) out << ' ' << s << " |";
+  out << " mean |\n|---|";
+  for (std::size_t i = 0; i <= sequences.size(); ++i) out << "---|";
+  out << "\n";
+  char cell[96];
+  for (const auto& [name, metrics] : rows) {
+    out << "| " << name << " |";
+    double sum = 0;
+    for (const auto& m : metrics) {
+      std::snprintf(cell, sizeof cell, " %.1f mm / %.1f px%s |", m.jointErrorMm, m.keypointErrorPx,
+                    m.found < m.frames ? " *" : "");
+      out << cell;
+      sum += m.jointErrorMm;
+    }
+    std::snprintf(cell, sizeof cell, " %.1f mm |\n", metrics.empty() ? 0.0 : sum / static_cast<double>(metrics.size()));
+    out << cell;
+  }
+  out << "\nCells: mean root-relative joint error / mean 2-D keypoint error; * = glove lost in some frames.\n";
   return out.str();
 }
 
@@ -57,6 +111,44 @@ int runEvaluate(EvaluateArgs& a) {
   if (!a.sim.poses.empty()) a.sequences = {a.sim.poses};
   if (a.sequences.empty()) a.sequences = poses::Sequence::names();
   eval::SequenceRunner runner(s.model, s.garment, a.session.camera);
+  if (a.ablation) {
+    std::vector<std::pair<std::string, std::vector<eval::SequenceMetrics>>> rows;
+    for (const Variant& v : ablationVariants()) {
+      TrackerConfig config = a.session.tracker;
+      config.stages = v.stages;
+      if (Status st = eval::rebuildTracker(s, config, a.session.camera); !st) {
+        std::cerr << "chromocap evaluate: " << st.message() << "\n";
+        return 2;
+      }
+      std::vector<eval::SequenceMetrics> metrics;
+      for (const std::string& name : a.sequences) {
+        Result<poses::Sequence> seq = a.sim.sequence(name);
+        if (!seq) {
+          std::cerr << "chromocap evaluate: " << seq.message() << "\n";
+          return 2;
+        }
+        eval::SimulatedFrameSource source(s.model, s.garment, a.sim.config(), std::move(seq.value()));
+        eval::RunOptions options;
+        options.stripTiles = 0;
+        metrics.push_back(runner.run(*s.tracker, source, options).metrics);
+      }
+      std::cerr << "ablation: " << v.name << " done\n";
+      rows.emplace_back(v.name, std::move(metrics));
+    }
+    std::vector<std::string> names;
+    for (const auto& m : rows.front().second) names.push_back(m.name);
+    const std::string text = ablationTable(names, rows);
+    std::cout << "database " << a.session.database << " (" << s.database.view().size()
+              << " entries), seed " << a.sim.seed << ", background " << a.sim.background
+              << (a.sim.distractors ? " + distractors" : "") << ", occluders " << a.sim.occluders
+              << ", lighting " << a.sim.lighting << ", blur " << a.sim.blur << "\n" << text;
+    if (!a.markdown.empty())
+      if (Status st = eval::writeTextFile(a.markdown, text); !st) {
+        std::cerr << "chromocap evaluate: " << st.message() << "\n";
+        return 1;
+      }
+    return 0;
+  }
   std::vector<eval::SequenceMetrics> all;
   for (const std::string& name : a.sequences) {
     Result<poses::Sequence> seq = a.sim.sequence(name);
@@ -64,6 +156,7 @@ int runEvaluate(EvaluateArgs& a) {
       std::cerr << "chromocap evaluate: " << seq.message() << "\n";
       return 2;
     }
+    const std::string shortName = seq->name();
     eval::SimulatedFrameSource source(s.model, s.garment, a.sim.config(), std::move(seq.value()));
     eval::RunOptions options;
     options.perFrame = a.perFrame ? &std::cout : nullptr;
@@ -71,7 +164,7 @@ int runEvaluate(EvaluateArgs& a) {
     eval::SequenceRun run = runner.run(*s.tracker, source, options);
     all.push_back(run.metrics);
     if (!a.strip.empty()) {
-      const std::string path = a.strip + "-" + name + ".png";
+      const std::string path = a.strip + "-" + shortName + ".png";
       if (Status st = platform::writePng(path, run.strip.view()); !st) {
         std::cerr << "chromocap evaluate: " << st.message() << "\n";
         return 1;
@@ -103,6 +196,9 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--per-frame", args->perFrame, "Print one line per frame");
   cmd->add_option("--strip", args->strip, "Write <prefix>-<sequence>.png: frames with truth and estimate");
   cmd->add_option("--markdown", args->markdown, "Write the results table (Markdown) to this file");
+  cmd->add_flag("--ablation", args->ablation,
+                "Figures 6-7/6-10: run each sequence with NN only, + blending, + IK, + temporal,\n"
+                "+ pose-assisted colour, + white balance, and print one table");
   args->sim.addTo(*cmd);
   cmd->callback([args, &exitCode] { exitCode = runEvaluate(*args); });
 }

@@ -105,6 +105,8 @@ void addSessionOptions(CLI::App& command, eval::SessionOptions& s) {
   command.add_option("--colours", s.colours,
                      "Colour model file (default: fitted on simulated calibration frames)");
   command.add_option("-k,--neighbours", s.tracker.neighbours, "Neighbours blended (Eq. 4.1)")->capture_default_str();
+  command.add_option("--ik", s.ikCovariances,
+                     "IK covariances file (chromocap ik learn; default: the shipped deploy/tracker/ik.covariances)");
 }
 
 void addTrackCommand(CLI::App& app, int& exitCode) {

@@ -8,6 +8,7 @@ add_library(chromocap_session STATIC
   ch4_report.cpp
   colour_calibration.cpp
   coverage.cpp
+  ik_training.cpp
   metrics.cpp
   overlay.cpp
   plot.cpp

@@ -21,6 +21,11 @@ std::string dataDirectory() {
 
 std::string defaultGarmentPath() { return dataDirectory() + "/garments/glove20.garment"; }
 
+std::string defaultIkCovariancesPath() {
+  const std::string path = dataDirectory() + "/tracker/ik.covariances";
+  return std::ifstream(path).good() ? path : std::string();
+}
+
 Result<std::string> readTextFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Status::error(path + ": cannot open: " + std::strerror(errno));

@@ -14,6 +14,9 @@ namespace chromocap::eval {
 // deploy/ in the source tree (or CHROMOCAP_DATA_DIR when set): garments/, colours/.
 std::string dataDirectory();
 std::string defaultGarmentPath();  // <data>/garments/glove20.garment
+// <data>/tracker/ik.covariances (learned by `chromocap ik learn`), or empty when it is not
+// installed: the tracker then uses defaultIkCovariances().
+std::string defaultIkCovariancesPath();
 
 Result<std::string> readTextFile(const std::string& path);
 Result<Garment> loadGarment(const std::string& path);

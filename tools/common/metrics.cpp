@@ -82,12 +82,7 @@ SequenceMetrics summarise(const std::string& name, const std::vector<FrameRecord
   m.meanPoseErrorMm = frames.empty() ? 0.0 : baseline / static_cast<double>(frames.size());
   m.jitterMm = jitter(frames, false);
   m.truthJitterMm = jitter(frames, true);
-  m.medianTimes.classify = medianTime(frames, &StageTimes::classify);
-  m.medianTimes.crop = medianTime(frames, &StageTimes::crop);
-  m.medianTimes.normalise = medianTime(frames, &StageTimes::normalise);
-  m.medianTimes.lookup = medianTime(frames, &StageTimes::lookup);
-  m.medianTimes.blend = medianTime(frames, &StageTimes::blend);
-  m.medianTimes.total = medianTime(frames, &StageTimes::total);
+  for (const StageTimeField& f : kStageTimeFields) m.medianTimes.*f.field = medianTime(frames, f.field);
   return m;
 }
 

@@ -26,7 +26,16 @@ Result<std::unique_ptr<Session>> openSession(const SessionOptions& options) {
 
   auto session = std::unique_ptr<Session>(new Session{std::move(db.value()), std::move(garment.value()),
                                                       std::move(model), colours.value(), {}, nullptr});
-  if (Status s = rebuildTracker(*session, options.tracker, options.camera); !s) return s;
+  TrackerConfig config = options.tracker;
+  const std::string ikPath = options.ikCovariances.empty() ? defaultIkCovariancesPath() : options.ikCovariances;
+  if (!ikPath.empty()) {
+    Result<std::string> text = readTextFile(ikPath);
+    if (!text) return text.status();
+    Result<IkCovariances> c = parseIkCovariances(*text, ikPath);
+    if (!c) return c.status();
+    config.ikCovariances = c.value();
+  }
+  if (Status s = rebuildTracker(*session, config, options.camera); !s) return s;
   return session;
 }
 
@@ -49,7 +58,8 @@ Status matchCameraToSource(Session& session, const Frame& frame, const std::stri
 
 Status rebuildTracker(Session& session, const TrackerConfig& config, const CameraIntrinsics& camera) {
   Result<std::unique_ptr<Tracker>> tracker = Tracker::create(
-      config, session.database.view(), session.model, session.colours, camera, &session.clock);
+      config, session.database.view(), session.model, session.colours, session.garment, camera,
+      &session.clock);
   if (!tracker) return tracker.status();
   session.tracker = std::move(tracker.value());
   return Status::ok();

@@ -18,6 +18,7 @@ struct SessionOptions {
   std::string database;  // required
   std::string garment;   // empty: the default glove file
   std::string colours;   // empty: fit on simulated calibration frames (colour_calibration.h)
+  std::string ikCovariances;  // empty: the shipped file if there is one, else the defaults
   TrackerConfig tracker;
   CameraIntrinsics camera;
 };

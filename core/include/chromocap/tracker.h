@@ -1,9 +1,18 @@
-// The hand tracker, stage by stage as Figure 5-6: pick the search region (around the previous
-// crop while tracking, the whole frame on loss), classify its colours, crop the glove by
-// mean-shift, normalise to a tiny image, find the nearest database entries (§4.2 codes or
-// brute force), blend them (Eq. 4.1) and place the blended hand in the camera frame from the
-// crop. Each stage lives in its own file under core/src/tracker/ with its scratch sized at
-// creation; TrackerStages switches the optional ones for the ablations of `chromocap evaluate`.
+// The hand tracker, stage by stage as Figure 5-6:
+//   region      around the previous crop while tracking, the whole frame on loss / periodically
+//   locate      §5.1 histogram localisation inside it -> the region to classify
+//   classify    §5.3.1 white balance W + Gaussian classes + denoise, one pass over the region,
+//               with the reference-illuminant recovery when too few pixels classify
+//   crop        mean-shift inside the region (§4.1.2)
+//   lookup      tiny image -> §4.2 codes (or brute force) -> k nearest
+//   blend       Eq. 4.1, placed in the camera from the crop -> the prior q_p
+//   predict     rasterize q_p (§5.3.2)
+//   refine      §5.3.3 pose-assisted classification -> colour and patch maps
+//   ik          §4.3 / §5.3.4 centroid correspondences, Gauss-Newton with prior Q and
+//               temporal P terms -> q*
+//   white bal.  §5.3.5 W for the next frame from q*'s rasterization
+// Each stage lives in its own file under core/src/tracker/ with its scratch sized at creation;
+// TrackerStages switches the optional ones for the ablations of `chromocap evaluate`.
 //
 // track() allocates nothing: every buffer is sized by create() for the camera's resolution.
 #pragma once
@@ -11,6 +20,13 @@
 #include "chromocap/camera.h"
 #include "chromocap/colour_classifier.h"
 #include "chromocap/database.h"
+#include "chromocap/garment.h"
+#include "chromocap/histogram_locator.h"
+#include "chromocap/ik_correspondences.h"
+#include "chromocap/ik_covariances.h"
+#include "chromocap/ik_solver.h"
+#include "chromocap/pose_assisted_classifier.h"
+#include "chromocap/white_balance_tracker.h"
 #include "chromocap/hamming_lookup.h"
 #include "chromocap/hand_model.h"
 #include "chromocap/image.h"
@@ -34,8 +50,13 @@ enum class LookupMethod { Auto, BruteForce, Hamming };
 // The optional stages (the ablations of Figures 6-7 and 6-10). Switching one off changes what
 // track() computes, not how the other stages work.
 struct TrackerStages {
-  bool blend = true;   // §4.1.4 Eq. 4.1 over k neighbours; off: the nearest neighbour alone
-  bool region = true;  // classify and search only around the previous crop while tracking
+  bool blend = true;         // §4.1.4 Eq. 4.1 over k neighbours; off: the nearest neighbour alone
+  bool ik = true;            // §4.3 refinement from patch centroids (with the prior term Q)
+  bool temporal = true;      // §4.3.1 term P toward the previous frame's pose (needs ik)
+  bool poseAssisted = true;  // §5.3.3 the prediction as a colour prior for the IK's centroids
+  bool whiteBalance = true;  // §5.3.5 W re-estimated every frame, §5.3.1 cached-W recovery
+  bool localise = true;      // §5.1 histogram localisation before classification
+  bool region = true;        // classify and search only around the previous crop while tracking
 };
 
 struct TrackerConfig {
@@ -47,6 +68,13 @@ struct TrackerConfig {
   int minGlovePixels = 150;   // fewer classified pixels than this: 'no glove'
   bool denoise = true;        // 3x3 two-thirds filter on the id map (stands in for §4.1.2's bilateral; see denoiseIds)
   MeanShiftParams crop;
+  HistogramLocatorConfig locator;
+  float locatorMargin = kDefaultRegionMargin;  // classified region = margin x the located side
+  PoseAssistedConfig poseAssisted;
+  CorrespondenceConfig correspondences;
+  IkSolverConfig ik;
+  IkCovariances ikCovariances = defaultIkCovariances();
+  WhiteBalanceTrackerConfig whiteBalance;
   // While tracking, the search region's half side is (1 + regionMargin) times the previous
   // crop's, at least regionMinHalfSize pixels; the whole frame is searched again on loss and
   // every fullSearchInterval frames (0: only on loss).
@@ -61,8 +89,20 @@ struct TrackerConfig {
 
 // Wall time of each stage of the last frame, nanoseconds (zero without a Clock).
 struct StageTimes {
-  std::uint64_t classify = 0, crop = 0, normalise = 0, lookup = 0, blend = 0, total = 0;
+  std::uint64_t locate = 0, classify = 0, crop = 0, normalise = 0, lookup = 0, blend = 0,
+                predict = 0, refine = 0, ik = 0, whiteBalance = 0, total = 0;
 };
+// Every field of StageTimes with its name, for tables and logs.
+struct StageTimeField {
+  const char* name;
+  std::uint64_t StageTimes::*field;
+};
+inline constexpr std::array<StageTimeField, 11> kStageTimeFields = {{
+    {"locate", &StageTimes::locate}, {"classify", &StageTimes::classify},
+    {"crop", &StageTimes::crop}, {"tiny", &StageTimes::normalise},
+    {"lookup", &StageTimes::lookup}, {"blend", &StageTimes::blend},
+    {"predict", &StageTimes::predict}, {"refine", &StageTimes::refine}, {"ik", &StageTimes::ik},
+    {"white balance", &StageTimes::whiteBalance}, {"total", &StageTimes::total}}};
 
 // Why a frame gave no pose. kFrameSize is a set-up fault (the tracker was built for another
 // resolution than the source delivers) and deserves an error message; kNoGlove is a normal
@@ -76,6 +116,11 @@ struct TrackerDiagnostics {
   ImageRegion region;     // where the frame was classified and searched
   bool fullFrame = true;  // region is the whole frame (first frame, after a loss, periodic)
   int glovePixels = 0;    // classified glove pixels inside the region
+  LocatorResult located;  // §5.1 (when the stage ran)
+  bool recoverySearched = false;  // §5.3.1: too few pixels classified, the W cache was searched
+  IkConstraintSet constraints;    // §4.3 IK constraints of the last solve
+  IkResult ik;                    // the last solve (when the stage ran)
+  HandPose prior = HandPose::Zero();  // q_p: the blended, placed estimate before IK
   bool cropFound = false;
   Crop crop;
   TinyImage query;
@@ -93,6 +138,7 @@ class Tracker {
                                                  const DatabaseView& database,
                                                  const HandModel& model,
                                                  const ColourModel& colours,
+                                                 const Garment& garment,
                                                  const CameraIntrinsics& camera,
                                                  const Clock* clock = nullptr);
   ~Tracker();
@@ -104,7 +150,10 @@ class Tracker {
   // Forgets earlier frames (search region, history): the next frame is searched from scratch.
   void reset();
 
+  // The white balance W for the next frame (a calibration profile's, §5.2); with the
+  // whiteBalance stage it also becomes the first reference illumination.
   void setWhiteBalance(const Mat3f& w);
+  const Mat3f& whiteBalance() const;
   const TrackerDiagnostics& diagnostics() const { return diagnostics_; }
   // The classified colour ids of the last frame (background outside diagnostics().region).
   ConstIdImageView classified() const;
@@ -120,6 +169,8 @@ class Tracker {
           const CameraIntrinsics& camera, const Clock* clock, std::unique_ptr<Pipeline> pipeline);
   std::uint64_t now() const;
   TrackedPose notFound(const Frame& frame, TrackStatus why);
+  bool findGlove(const Frame& frame, std::uint64_t start);
+  HandPose refine(const Frame& frame, const HandPose& prior);
 
   TrackerConfig config_;
   const DatabaseView& database_;

@@ -3,5 +3,9 @@ target_sources(chromocap_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/tracker.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tracker_config.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/search_region.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/region_classifier.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/place_in_camera.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/locate_stage.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/classify_stage.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/place_in_camera.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/pose_render.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/refine_stage.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/ik_stage.cpp)

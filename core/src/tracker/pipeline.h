@@ -1,21 +1,33 @@
 // The tracker's stages and their scratch, created once by Tracker::create (tracker.h). One
-// member per stage of Figure 5-6, in the order track() runs them.
+// member per stage of Figure 5-6, in the order track() runs them; optional stages are absent
+// when TrackerStages switches them off.
 #pragma once
 
 #include "chromocap/tracker.h"
-#include "tracker/region_classifier.h"
+#include "tracker/classify_stage.h"
+#include "tracker/ik_stage.h"
+#include "tracker/locate_stage.h"
+#include "tracker/pose_render.h"
+#include "tracker/refine_stage.h"
 #include "tracker/search_region.h"
 
 #include <memory>
+#include <optional>
 
 namespace chromocap {
 
 struct Tracker::Pipeline {
   tracking::SearchRegion region;
-  tracking::RegionClassifier classify;
+  std::optional<tracking::LocateStage> locate;
+  tracking::ClassifyStage classify;
   // Exactly one of the two lookups is set.
   std::unique_ptr<BruteForceLookup> bruteForce;
   std::unique_ptr<HammingLookup> hamming;
+  // Present when any of IK, pose-assisted colour or white balance runs.
+  std::optional<tracking::PoseRender> render;
+  std::optional<tracking::RefineStage> refine;  // with IK
+  std::optional<tracking::IkStage> ik;
+  int expectedPixels = 0;  // the last final pose's rendered area (0 after a loss)
 
   std::size_t search(const TinyImage& query, std::span<Neighbour> out) {
     return hamming ? hamming->search(query, out) : bruteForce->search(query, out);

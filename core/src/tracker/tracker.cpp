@@ -16,6 +16,7 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
                                                  const DatabaseView& database,
                                                  const HandModel& model,
                                                  const ColourModel& colours,
+                                                 const Garment& garment,
                                                  const CameraIntrinsics& camera,
                                                  const Clock* clock) {
   if (Status s = config.validate(); !s) return s;
@@ -28,12 +29,22 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
   if (camera.width <= 0 || camera.height <= 0)
     return Status::error("camera: width and height must be positive");
   if (Status s = validateColourModel(colours); !s) return Status::error("colour model: " + s.message());
-  auto pipeline = std::unique_ptr<Pipeline>(new Pipeline{
+  const TrackerStages& on = config.stages;
+  Result<tracking::ClassifyStage> classify = tracking::ClassifyStage::create(
+      colours, garment, camera.width, camera.height,
+      {config.colourThreshold, config.denoise, on.whiteBalance, config.whiteBalance});
+  if (!classify) return Status::error("tracker.white_balance: " + classify.message());
+  auto p = std::unique_ptr<Pipeline>(new Pipeline{
       tracking::SearchRegion(camera.width, camera.height,
                              {config.regionMargin, config.regionMinHalfSize, config.fullSearchInterval}),
-      tracking::RegionClassifier(colours, camera.width, camera.height, config.colourThreshold,
-                                 config.denoise),
-      nullptr, nullptr});
+      std::nullopt, std::move(classify.value()), nullptr, nullptr, std::nullopt, std::nullopt,
+      std::nullopt, 0});
+  if (on.localise) {
+    Result<tracking::LocateStage> l =
+        tracking::LocateStage::create(config.locator, config.locatorMargin, camera.width, camera.height);
+    if (!l) return l.status();
+    p->locate.emplace(std::move(l.value()));
+  }
   const bool wantHamming = config.lookup == LookupMethod::Hamming ||
                            (config.lookup == LookupMethod::Auto && database.hasCodes());
   if (wantHamming) {
@@ -41,12 +52,27 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
     Result<std::unique_ptr<HammingLookup>> h =
         HammingLookup::create(database, static_cast<std::size_t>(config.rerank));
     if (!h) return Status::error("tracker.lookup = hamming: " + h.message());
-    pipeline->hamming = std::move(h.value());
+    p->hamming = std::move(h.value());
   } else {
-    pipeline->bruteForce = std::make_unique<BruteForceLookup>(database);
+    p->bruteForce = std::make_unique<BruteForceLookup>(database);
   }
-  return std::unique_ptr<Tracker>(
-      new Tracker(config, database, model, camera, clock, std::move(pipeline)));
+  if (on.ik || on.whiteBalance) p->render.emplace(model, camera);
+  if (on.ik) {
+    PoseAssistedConfig refine = config.poseAssisted;
+    if (!on.poseAssisted) {  // colour alone, patch labels only (refine_stage.h)
+      refine.priorGain = 0.0f;
+      refine.threshold = config.colourThreshold;
+    }
+    Result<tracking::RefineStage> r =
+        tracking::RefineStage::create(colours, garment, camera.width, camera.height, refine);
+    if (!r) return Status::error("tracker.pose_assisted: " + r.message());
+    p->refine.emplace(std::move(r.value()));
+    Result<tracking::IkStage> ik = tracking::IkStage::create(
+        model, camera, config.correspondences, config.ik, config.ikCovariances, on.temporal);
+    if (!ik) return ik.status();
+    p->ik.emplace(std::move(ik.value()));
+  }
+  return std::unique_ptr<Tracker>(new Tracker(config, database, model, camera, clock, std::move(p)));
 }
 
 Tracker::Tracker(const TrackerConfig& config, const DatabaseView& database,
@@ -61,7 +87,8 @@ Tracker::Tracker(const TrackerConfig& config, const DatabaseView& database,
 
 Tracker::~Tracker() = default;
 
-void Tracker::setWhiteBalance(const Mat3f& w) { p_->classify.classifier().setWhiteBalance(w); }
+void Tracker::setWhiteBalance(const Mat3f& w) { p_->classify.setWhiteBalance(w); }
+const Mat3f& Tracker::whiteBalance() const { return p_->classify.whiteBalance(); }
 ConstIdImageView Tracker::classified() const { return p_->classify.ids(); }
 LookupMethod Tracker::lookupMethod() const {
   return p_->hamming ? LookupMethod::Hamming : LookupMethod::BruteForce;
@@ -70,17 +97,97 @@ LookupMethod Tracker::lookupMethod() const {
 void Tracker::reset() {
   p_->region.lost();
   p_->classify.clear();
+  p_->expectedPixels = 0;
+  if (p_->ik) p_->ik->forget();
 }
 
 std::uint64_t Tracker::now() const { return clock_ ? clock_->nowNs() : 0; }
 
 TrackedPose Tracker::notFound(const Frame& frame, TrackStatus why) {
   diagnostics_.status = why;
-  if (why != TrackStatus::kFrameSize) p_->region.lost();
+  if (why != TrackStatus::kFrameSize) {
+    // A loss starts the next frame clean: whole-frame search, no temporal history.
+    p_->region.lost();
+    p_->expectedPixels = 0;
+    if (p_->ik) p_->ik->forget();
+  }
   TrackedPose out;
   out.frame = frame.sequence;
   out.timestampNs = frame.timestampNs;
   return out;  // found = false, every other field zero: never a stale pose
+}
+
+// Region, localisation, classification and crop. A region that lost the glove is retried on
+// the whole frame at once, so a fast hand costs no frame.
+bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
+  StageTimes& times = diagnostics_.times;
+  const ImageRegion whole = ImageRegion::whole(camera_.width, camera_.height);
+  ImageRegion search = config_.stages.region ? p_->region.next() : whole;
+  std::uint64_t t = start;
+  for (;;) {
+    diagnostics_.fullFrame = search == whole;
+    ImageRegion region = search;
+    if (p_->locate) {
+      const ImageRegion located = p_->locate->locate(frame.image, search, diagnostics_.located);
+      if (!located.empty()) region = located;  // nothing colourful: classify the search region
+    }
+    const std::uint64_t t1 = now();
+    times.locate += t1 - t;
+    diagnostics_.region = region;
+    diagnostics_.glovePixels = p_->classify.classify(frame.image, region, p_->expectedPixels,
+                                                     diagnostics_.recoverySearched);
+    const std::uint64_t t2 = now();
+    times.classify += t2 - t1;
+    Crop crop;
+    const bool found = diagnostics_.glovePixels >= config_.minGlovePixels &&
+                       meanShiftCrop(subView(p_->classify.ids(), region), config_.crop, crop);
+    t = now();
+    times.crop += t - t2;
+    if (found) {
+      crop.centreX += static_cast<float>(region.x0);
+      crop.centreY += static_cast<float>(region.y0);
+      diagnostics_.crop = crop;
+      return true;
+    }
+    if (diagnostics_.fullFrame) return false;
+    search = whole;
+  }
+}
+
+// §5.3.3-§5.3.5 after the lookup: rasterize the prior, re-classify with it, IK, and W for the
+// next frame from the final pose. Returns the final pose.
+HandPose Tracker::refine(const Frame& frame, const HandPose& prior) {
+  StageTimes& times = diagnostics_.times;
+  const ImageRegion& region = diagnostics_.region;
+  HandPose q = prior;
+  std::uint64_t t = now();
+  if (p_->ik) {
+    const int rendered = p_->render->render(prior);
+    const std::uint64_t t1 = now();
+    times.predict = t1 - t;
+    if (rendered > 0) {
+      p_->refine->refine(frame.image, region, p_->classify.whiteBalanceQ12(),
+                         p_->render->patchIds(), 2.0f * diagnostics_.crop.halfSize);
+      const std::uint64_t t2 = now();
+      times.refine = t2 - t1;
+      const IkResult& ik = p_->ik->solve(p_->render->predicted(), p_->refine->patches(), region, prior);
+      diagnostics_.ik = ik;
+      diagnostics_.constraints = p_->ik->constraints();
+      if (ik.status == IkStatus::kOk) q = ik.pose;
+      p_->ik->remember(q);
+      t = now();
+      times.ik = t - t2;
+    } else {
+      t = t1;
+    }
+  }
+  if (config_.stages.whiteBalance) {
+    p_->expectedPixels = p_->render->render(q);
+    p_->classify.updateWhiteBalance(frame.image, region, p_->render->patchIds(),
+                                    p_->refine ? p_->refine->regionColours() : ConstIdImageView{});
+    times.whiteBalance = now() - t;
+  }
+  return q;
 }
 
 TrackedPose Tracker::track(const Frame& frame) {
@@ -89,35 +196,19 @@ TrackedPose Tracker::track(const Frame& frame) {
   diagnostics_.cropFound = false;
   diagnostics_.neighbourCount = 0;
   diagnostics_.glovePixels = 0;
+  diagnostics_.located = {};
+  diagnostics_.constraints.count = 0;
+  diagnostics_.ik = {};
+  diagnostics_.recoverySearched = false;
   StageTimes& times = diagnostics_.times;
   times = {};
   if (frame.image.width != camera_.width || frame.image.height != camera_.height)
     return notFound(frame, TrackStatus::kFrameSize);
 
-  // Region, classification and crop. A region that lost the glove is retried on the whole
-  // frame at once, so a fast hand costs no frame.
-  const ImageRegion whole = ImageRegion::whole(camera_.width, camera_.height);
-  ImageRegion region = config_.stages.region ? p_->region.next() : whole;
-  Crop crop;
-  std::uint64_t tc = t0;
-  for (;;) {
-    diagnostics_.region = region;
-    diagnostics_.fullFrame = region == whole;
-    diagnostics_.glovePixels = p_->classify.classify(frame.image, region);
-    const std::uint64_t t1 = now();
-    times.classify += t1 - tc;
-    diagnostics_.cropFound = diagnostics_.glovePixels >= config_.minGlovePixels &&
-                             meanShiftCrop(subView(p_->classify.ids(), region), config_.crop, crop);
-    tc = now();
-    times.crop += tc - t1;
-    if (diagnostics_.cropFound || diagnostics_.fullFrame) break;
-    region = whole;
-  }
+  diagnostics_.cropFound = findGlove(frame, t0);
   if (!diagnostics_.cropFound) return notFound(frame, TrackStatus::kNoGlove);
-  crop.centreX += static_cast<float>(region.x0);
-  crop.centreY += static_cast<float>(region.y0);
-  diagnostics_.crop = crop;
-  const std::uint64_t t2 = tc;
+  const Crop& crop = diagnostics_.crop;
+  const std::uint64_t t2 = now();
 
   normaliseToTiny(p_->classify.ids(), crop, diagnostics_.query);
   const std::uint64_t t3 = now();
@@ -134,12 +225,15 @@ TrackedPose Tracker::track(const Frame& frame) {
   const std::size_t blended = config_.stages.blend ? k : 1;
   const BlendedEstimate estimate = blendNeighbours(
       database_, std::span<const Neighbour>(diagnostics_.neighbours.data(), blended));
+  diagnostics_.prior = model_.clampToLimits(
+      tracking::placeInCamera(estimate, crop, camera_, database_.metadata().referenceDepthMm));
+  times.blend = now() - t4;
+
   TrackedPose out;
   out.frame = frame.sequence;
   out.timestampNs = frame.timestampNs;
   out.found = true;
-  out.pose = model_.clampToLimits(
-      tracking::placeInCamera(estimate, crop, camera_, database_.metadata().referenceDepthMm));
+  out.pose = refine(frame, diagnostics_.prior);
   model_.forwardKinematics(out.pose, out.joints3);
   for (int j = 0; j < kJointCount; ++j)
     out.joints2[static_cast<std::size_t>(j)] =
@@ -149,9 +243,7 @@ TrackedPose Tracker::track(const Frame& frame) {
   const float bestPx = tinyDistanceToPixels(diagnostics_.neighbours[0].distance);
   out.confidence = std::exp(-bestPx / config_.confidenceScalePx);
   p_->region.found(crop);
-  const std::uint64_t t5 = now();
-  times.blend = t5 - t4;
-  times.total = t5 - t0;
+  times.total = now() - t0;
   return out;
 }
 

@@ -175,20 +175,20 @@ TEST_F(CodeTraining, TrackerRefusesHammingWithoutCodesAndPicksItWithCodes) {
   camera.height = 240;
   TrackerConfig config;
   config.lookup = LookupMethod::Hamming;
-  auto refused = Tracker::create(config, without, model, colours, camera);
+  auto refused = Tracker::create(config, without, model, colours, defaultGlove(), camera);
   ASSERT_FALSE(refused.isOk());
   EXPECT_NE(refused.message().find("built-in-test.chromodb"), std::string::npos) << refused.message();
   EXPECT_NE(refused.message().find("no §4.2 codes"), std::string::npos) << refused.message();
 
   config.lookup = LookupMethod::Auto;
-  auto slow = Tracker::create(config, without, model, colours, camera);
+  auto slow = Tracker::create(config, without, model, colours, defaultGlove(), camera);
   ASSERT_TRUE(slow.isOk()) << slow.message();
   EXPECT_EQ((*slow)->lookupMethod(), LookupMethod::BruteForce);
-  auto fast = Tracker::create(config, withCodes, model, colours, camera);
+  auto fast = Tracker::create(config, withCodes, model, colours, defaultGlove(), camera);
   ASSERT_TRUE(fast.isOk()) << fast.message();
   EXPECT_EQ((*fast)->lookupMethod(), LookupMethod::Hamming);
   config.rerank = 0;
-  EXPECT_FALSE(Tracker::create(config, withCodes, model, colours, camera).isOk());
+  EXPECT_FALSE(Tracker::create(config, withCodes, model, colours, defaultGlove(), camera).isOk());
 }
 
 }  // namespace

@@ -6,7 +6,13 @@
 #include "sequence.h"
 #include "session.h"
 
+#include "chromocap/platform/output/can_messages.h"
+#include "chromocap/platform/output/input_mapping.h"
+#include "chromocap/platform/output/pose_json.h"
+#include "chromocap/platform/output/pose_report_codec.h"
 #include "chromocap/tiny_distance.h"
+
+#include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
@@ -107,6 +113,60 @@ TEST_F(TrackerEndToEnd, ReportsNoGloveWithANeutralPoseWhenTheHandIsAbsent) {
   EXPECT_TRUE(pose.pose.isZero());
 }
 
+// A frame without the glove is neutral in every output a user reads: the JSON line, the vendor
+// HID pose report, the gamepad and the CAN frames carry zeros (and 'not found'), never stale
+// or uninitialised values (joints3 once printed numbers like 2.8e+23 here).
+TEST_F(TrackerEndToEnd, NoGloveFrameIsNeutralInEveryOutput) {
+  eval::Session& s = *session_;
+  // First a tracked frame, so any stale state would show in the lost one.
+  auto seq = poses::Sequence::make("medley", 2, 5);
+  ASSERT_TRUE(seq);
+  eval::SimulatedFrameSource source(s.model, s.garment, sim::SimulationConfig{}, std::move(seq.value()));
+  Frame f;
+  ASSERT_EQ(source.next(f, 0), 0);
+  ASSERT_TRUE(s.tracker->track(f).found);
+  RgbImage empty(f.image.width, f.image.height);
+  for (int y = 0; y < empty.height(); ++y)
+    for (int x = 0; x < empty.width(); ++x) std::fill_n(empty.pixel(x, y), 3, std::uint8_t{96});
+  Frame lostFrame;
+  lostFrame.image = empty.view();
+  lostFrame.sequence = 7;
+  const TrackedPose lost = s.tracker->track(lostFrame);
+  ASSERT_FALSE(lost.found);
+  EXPECT_EQ(s.tracker->diagnostics().status, TrackStatus::kNoGlove);
+
+  const auto j = nlohmann::json::parse(platform::formatPoseJson(lost));
+  EXPECT_FALSE(j.at("found").get<bool>());
+  EXPECT_EQ(j.at("confidence").get<float>(), 0.0f);
+  for (const auto& v : j.at("dofs")) EXPECT_EQ(v.get<float>(), 0.0f);
+  for (const auto& joint : j.at("joints3"))
+    for (const auto& v : joint) EXPECT_EQ(v.get<float>(), 0.0f);
+  for (const auto& joint : j.at("joints2"))
+    for (const auto& v : joint) EXPECT_EQ(v.get<float>(), 0.0f);
+  ASSERT_EQ(j.at("box").size(), 4u);
+  for (const auto& v : j.at("box")) EXPECT_EQ(v.get<float>(), 0.0f);
+
+  const platform::hid::VendorPoseReport report = platform::hid::packPoseReport(lost, 3);
+  EXPECT_EQ(report.confidence, 0);
+  for (std::int16_t v : report.dofs) EXPECT_EQ(v, 0);
+  for (const auto& joint : report.joints)
+    for (std::int16_t v : joint) EXPECT_EQ(v, 0);
+
+  const platform::GamepadState pad = platform::mapGamepad(lost, platform::MappingConfig{});
+  for (std::int16_t a : pad.axes) EXPECT_EQ(a, 0);
+  EXPECT_EQ(pad.buttons, 0);
+
+  namespace can = platform::can;
+  std::array<can::Frame, can::kClassicFramesPerPose> classic;
+  std::array<can::Frame, can::kFdFramesPerPose> fd;
+  can::packClassic(lost, {}, can::kDefaultBaseId, classic);
+  can::packFd(lost, {}, can::kDefaultBaseId, fd);
+  for (const can::Frame& frame : fd) {
+    if (frame.id == can::kDefaultBaseId + can::kPosition) continue;  // status: counters
+    for (std::size_t b = 0; b < frame.length; ++b) EXPECT_EQ(frame.data[b], 0) << frame.id << " byte " << b;
+  }
+}
+
 TEST_F(TrackerEndToEnd, RefusesADatabaseBuiltForAnotherGarment) {
   Garment other = defaultGlove();
   std::swap(other.patchColour[0], other.patchColour[1]);
@@ -126,6 +186,31 @@ TEST_F(TrackerEndToEnd, RefusesAFrameOfTheWrongSize) {
   Frame f;
   f.image = small.view();
   EXPECT_FALSE(session_->tracker->track(f).found);
+  EXPECT_EQ(session_->tracker->diagnostics().status, TrackStatus::kFrameSize);
+}
+
+// The camera model follows the source: a first frame of another size rescales it (a vimc
+// camera delivers 636x480), a later change of size is an error that names the source.
+TEST(TrackerCamera, FollowsTheSourcesFirstFrameAndRefusesALaterChange) {
+  eval::SessionOptions options;
+  options.database = testDatabase();
+  auto opened = eval::openSession(options);
+  ASSERT_TRUE(opened) << opened.message();
+  eval::Session& s = **opened;
+  RgbImage first(636, 480), second(320, 240);
+  Frame f;
+  f.image = first.view();
+  ASSERT_TRUE(eval::matchCameraToSource(s, f, "v4l2:/dev/video3"));
+  EXPECT_EQ(s.tracker->camera().width, 636);
+  s.tracker->track(f);
+  EXPECT_NE(s.tracker->diagnostics().status, TrackStatus::kFrameSize);
+  f.image = second.view();
+  f.sequence = 9;
+  const Status changed = eval::matchCameraToSource(s, f, "v4l2:/dev/video3");
+  ASSERT_FALSE(changed);
+  EXPECT_NE(changed.message().find("v4l2:/dev/video3"), std::string::npos) << changed.message();
+  EXPECT_NE(changed.message().find("320x240"), std::string::npos) << changed.message();
+  EXPECT_NE(changed.message().find("636x480"), std::string::npos) << changed.message();
 }
 
 }  // namespace

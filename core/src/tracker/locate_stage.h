@@ -1,0 +1,28 @@
+// §5.1: the histogram search for the most colourful region inside the search region, and the
+// region to classify around it. Without the stage the search region is classified as it is.
+#pragma once
+
+#include "chromocap/histogram_locator.h"
+#include "chromocap/status.h"
+
+#include <optional>
+
+namespace chromocap::tracking {
+
+class LocateStage {
+ public:
+  static Result<LocateStage> create(const HistogramLocatorConfig& config, float margin,
+                                    int width, int height);
+
+  // The region to classify inside `search`, or an empty region when no colourful window was
+  // found there. `out` receives the locator's answer.
+  ImageRegion locate(const RgbImageView& frame, const ImageRegion& search, LocatorResult& out);
+
+ private:
+  LocateStage(HistogramLocator locator, float margin) : locator_(std::move(locator)), margin_(margin) {}
+
+  HistogramLocator locator_;
+  float margin_;
+};
+
+}  // namespace chromocap::tracking
