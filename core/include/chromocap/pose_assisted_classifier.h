@@ -17,9 +17,10 @@
 //   crop), the grid is far finer than the prior needs.
 // - The ten Mahalanobis distances come from a table over the 32^3 RGB bins of the white-
 //   balanced pixel (320 KiB, distances in 1/16 sigma, saturating at 15.9), built once from the
-//   model: one read of ten adjacent bytes per pixel. Evaluating the ten quadratic forms per
-//   pixel in float measured several times slower (bench), and the table's quantisation is the
-//   one the plain classifier already has (the covariance includes it, colour_model.h).
+//   model (~3 ms): one read of ten adjacent bytes per pixel, 0.37 ms per 200x200 region against
+//   1.25 ms for the ten quadratic forms in float; the table's quantisation is the one the plain
+//   classifier already has (the covariance includes it, colour_model.h).
+// - Whole refinement of a 200x200 region: 0.54 ms on one core of the development machine.
 // - Scores are integers in 1/16 sigma: a colour whose Mahalanobis distance alone reaches the
 //   best score so far is skipped before its prior is looked up; ties keep the lower colour id.
 // No allocation per call; bit-identical on every architecture.

@@ -90,10 +90,12 @@ void ColourClassifier::classify(const RgbImageView& image, IdImageView out) cons
   for (int y = 0; y < image.height; ++y) {
     const std::uint8_t* in = image.row(y);
     std::uint8_t* ids = out.row(y);
-    std::uint8_t balanced[3];
+    const std::uint8_t* const lut = lut_.data();
+    const WhiteBalanceKernel balance(whiteBalanceQ12_);
     for (int x = 0; x < image.width; ++x, in += 3) {
-      whiteBalanceQ12_.apply(in, balanced);
-      ids[x] = lookup(balanced);
+      int r, g, b;
+      balance(in, r, g, b);
+      ids[x] = lut[colourLutIndex(r, g, b)];
     }
   }
 }
