@@ -1,5 +1,6 @@
 # tests/tools
 add_subdirectory(sim)
+add_subdirectory(colour)
 add_subdirectory(poses)
 add_subdirectory(tracking)
 add_subdirectory(codes)
