@@ -90,7 +90,8 @@ class ColourClassifier {
   // region's id map: pixels outside the region do not vote) and the glove pixel count. `out`
   // has the region's size (pixel (0, 0) is (region.x0, region.y0)); an empty `out` only counts
   // (the §5.3.1 recovery search). `region` must lie inside `frame` and be at most
-  // maxRegionWidth() wide; a non-empty mask has the frame's size. No allocation.
+  // maxRegionWidth() wide; a non-empty mask has the frame's size. No allocation. Non-const:
+  // it uses the classifier's row ring, so one classifier serves one thread at a time.
   RegionClassification classifyRegion(const RgbImageView& frame, const ImageRegion& region,
                                        const WhiteBalanceQ12& w, const RegionClassifyOptions& options,
                                        IdImageView out);
