@@ -32,6 +32,7 @@ class Fnv {
     add(r.found ? 1 : 0, 1);
     for (const float f : {r.centreX, r.centreY, r.side, r.uMax, r.confidence, r.spread, r.modeShare}) addFloat(f);
     add(static_cast<std::uint32_t>(r.windows), 4);
+    for (const int v : {r.extent.x0, r.extent.y0, r.extent.x1, r.extent.y1}) add(static_cast<std::uint32_t>(v), 4);
   }
   std::uint64_t value() const { return hash_; }
 
@@ -81,7 +82,7 @@ TEST(LocateGolden, ResultsAreBitIdenticalEverywhere) {
     hash.addResult(region);
   }
   EXPECT_GE(found, 6);
-  EXPECT_EQ(hash.value(), 0x7e5b00a26b57ce32ull) << std::hex << "0x" << hash.value();
+  EXPECT_EQ(hash.value(), 0x3cad6d212149925aull) << std::hex << "0x" << hash.value();
 }
 
 TEST(LocateFramePath, DoesNotAllocate) {

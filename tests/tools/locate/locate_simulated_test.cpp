@@ -4,7 +4,8 @@
 // The region the tracker would classify (classificationRegion with kDefaultRegionMargin) must
 // hold every ground-truth joint of the hand (joints2) in at least 99% of frames. The raw
 // window (x', y', s') is reported too: it sits on the glove's most colourful part (the palm
-// and knuckles), so the fingers reach past it by design.
+// and knuckles), so the fingers reach past it by design. The same holds when each frame is
+// searched only around the previous frame's region (the tracker's case).
 //
 // CHROMOCAP_LOCATE_FRAMES sets the frames per sequence (default 60); CHROMOCAP_LOCATE_VERBOSE
 // prints every frame (misses are always printed).
@@ -24,6 +25,10 @@
 namespace chromocap {
 namespace {
 
+// The tracker's search region in the next frame: the last classification region (about 300 px)
+// grown 1.5x, large enough for every scale.
+constexpr float kSearchFactor = 1.5f;
+
 const HandModel& model() {
   static const HandModel m = HandModel::create();
   return m;
@@ -39,6 +44,8 @@ bool holdsJoints(const ImageRegion& r, const Joints2& joints) {
 struct Rates {
   int frames = 0, found = 0, inWindow = 0, inRegion = 0;
   float minUniformity = 1.0f;
+  int trackedInRegion = 0;  // searching around the previous frame's region only
+  double trackSeconds = 0.0;
   double locateSeconds = 0.0;
 };
 
@@ -74,8 +81,19 @@ Rates runScene(const sim::SimulationConfig& config, const char* label) {
     auto seq = poses::Sequence::make(name, frames, 11);
     EXPECT_TRUE(seq) << seq.message();
     if (!seq) continue;
+    ImageRegion previous;  // the last frame's classification region (tracking mode)
     for (int i = 0; i < frames; ++i) {
       const sim::SimulatedFrame frame = simulator.render(seq.value(), i);
+      {
+        const ImageRegion search = previous.empty() ? ImageRegion::whole(width, height)
+                                                    : searchRegionAround(previous, kSearchFactor, width, height);
+        LocatorResult tracked;
+        const auto start = std::chrono::steady_clock::now();
+        EXPECT_EQ(locator->locate(frame.image.view(), search, tracked), 0);
+        rates.trackSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        previous = classificationRegion(tracked, kDefaultRegionMargin, width, height);
+        rates.trackedInRegion += holdsJoints(previous, frame.truth.joints2);
+      }
       LocatorResult result;
       const auto start = std::chrono::steady_clock::now();
       EXPECT_EQ(locator->locate(frame.image.view(), ImageRegion::whole(width, height), result), 0);
@@ -90,7 +108,10 @@ Rates runScene(const sim::SimulationConfig& config, const char* label) {
       if (verbose || !inRegion) printFrame(label, name, i, result, frame.truth.joints2, inRegion);
     }
   }
-  std::printf("%s: lowest u_max %.3f\n", label, rates.minUniformity);
+  std::printf("%s: lowest u_max %.3f; searching %.1fx around the last region: all joints inside the region %d "
+              "(%.1f%%), locate %.2f ms a frame\n",
+              label, rates.minUniformity, kSearchFactor, rates.trackedInRegion,
+              100.0 * rates.trackedInRegion / rates.frames, 1e3 * rates.trackSeconds / rates.frames);
   std::printf("%s: %d frames, found %d; all joints inside the window %d (%.1f%%), inside the %.1fx region %d "
               "(%.1f%%); locate %.2f ms a frame (wall clock, debug-info build, shared machine)\n",
               label, rates.frames, rates.found, rates.inWindow, 100.0 * rates.inWindow / rates.frames,
@@ -103,6 +124,7 @@ void expectRates(const Rates& r) {
   ASSERT_GT(r.frames, 0);
   EXPECT_EQ(r.found, r.frames);
   EXPECT_GE(r.inRegion, 0.99 * r.frames);
+  EXPECT_GE(r.trackedInRegion, 0.99 * r.frames);
 }
 
 TEST(LocateSimulated, FindsTheHandOnADesk) {
