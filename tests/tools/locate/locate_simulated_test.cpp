@@ -11,6 +11,7 @@
 // prints every frame (misses are always printed).
 #include "sim/frame_simulator.h"
 
+#include "chromocap/background_model.h"
 #include "chromocap/histogram_locator.h"
 #include "sequence.h"
 
@@ -168,6 +169,48 @@ TEST(LocateSimulated, ReportsNoGloveWhenTheHandIsAbsent) {
       }
     }
   }
+}
+
+// §5.1 with background subtraction (static camera): once the empty colourful scene is learnt,
+// the cube and the mousepad are background, so the masked search no longer mistakes them for
+// a glove, and the glove is still found as the sequence plays (model frozen under it).
+TEST(LocateSimulated, BackgroundSubtractionRemovesTheStaticDistractors) {
+  sim::SimulationConfig config;
+  config.background = sim::BackgroundKind::Colourful;
+  config.distractors = true;
+  sim::FrameSimulator simulator(model(), defaultGlove(), config);
+  const int width = config.camera.width, height = config.camera.height;
+  const ImageRegion whole = ImageRegion::whole(width, height);
+  auto locator = HistogramLocator::create(HistogramLocatorConfig{}, width, height);
+  auto background = BackgroundModel::create(BackgroundModelConfig{}, width, height);
+  ASSERT_TRUE(locator && background);
+  Image<std::uint8_t> mask(width, height, 1);
+  HandPose behind = HandModel::neutralPose();
+  behind[dof::kTz] = -500.0f;
+  for (int f = 0; f < 40; ++f) ASSERT_EQ(background->update(simulator.renderPose(behind, f).image.view()), 0);
+  const sim::SimulatedFrame empty = simulator.renderPose(behind, 40);
+  LocatorResult plain, masked;
+  ASSERT_EQ(locator->locate(empty.image.view(), whole, plain), 0);
+  ASSERT_EQ(background->foreground(empty.image.view(), whole, mask.view()), 0);
+  ASSERT_EQ(locator->locate(empty.image.view(), whole, masked, std::as_const(mask).view()), 0);
+  std::printf("empty colourful scene: u_max %.3f unmasked, %.3f masked\n", plain.uMax, masked.uMax);
+  EXPECT_TRUE(plain.found);  // the cube
+  EXPECT_FALSE(masked.found);
+
+  auto seq = poses::Sequence::make("medley", 60, 11);
+  ASSERT_TRUE(seq) << seq.message();
+  int inRegion = 0;
+  for (int i = 0; i < 60; ++i) {
+    const sim::SimulatedFrame frame = simulator.render(seq.value(), i);
+    LocatorResult r;
+    ASSERT_EQ(background->foreground(frame.image.view(), whole, mask.view()), 0);
+    ASSERT_EQ(locator->locate(frame.image.view(), whole, r, std::as_const(mask).view()), 0);
+    const ImageRegion region = classificationRegion(r, kDefaultRegionMargin, width, height);
+    ASSERT_EQ(background->update(frame.image.view(), region), 0);
+    inRegion += r.found && holdsJoints(region, frame.truth.joints2);
+  }
+  std::printf("medley with background subtraction: all joints inside the region in %d of 60 frames\n", inRegion);
+  EXPECT_GE(inRegion, 59);
 }
 
 }  // namespace
