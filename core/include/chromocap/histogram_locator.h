@@ -15,7 +15,10 @@
 //
 //     (x', y', s') = sum w (x, y, s) / sum w,  w = exp(-((u - u_max) / sigma_u)^2),
 //
-// rather than the arg-max window, which the thesis found unreliable.
+// rather than the arg-max window, which the thesis found unreliable. One departure: the sum runs
+// only over the windows centred near the weight's mode (the 4 x 4-cell block whose
+// neighbourhood, about the smallest window wide, holds the most weight), because with two
+// colourful objects (the glove and a Rubik's cube) the frame-wide average lands between them.
 //
 // sigma_u. The thesis' text is garbled here ("u_sigma = e u_max"); we read it as
 // sigma_u = epsilon * u_max with a small epsilon (sigmaFraction): the width of the weight is a
