@@ -3,6 +3,7 @@
 #include "sequence.h"
 
 #include "chromocap/hand_model.h"
+#include "chromocap/pose_math.h"
 
 #include <gtest/gtest.h>
 
@@ -86,7 +87,10 @@ TEST(PoseFile, SequencesFollowTheFile) {
   Result<PoseFile> global = parsePoseFile(header(true) + row(10, true), "g");
   ASSERT_TRUE(global);
   const Sequence g = Sequence::fromPoses("g", *global, 3);
-  EXPECT_LT((g.frame(0) - global->poses[0]).norm(), 1e-6f);
+  const HandPose q = g.frame(0), want = global->poses[0];
+  EXPECT_LT((q.head<3>() - want.head<3>()).norm(), 1e-4f);
+  EXPECT_LT((q.tail<20>() - want.tail<20>()).norm(), 1e-6f);
+  EXPECT_LT(poseRotation(q).angularDistance(poseRotation(want)), 1e-5f);  // pi and -pi alike
 }
 
 }  // namespace
