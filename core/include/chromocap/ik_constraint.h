@@ -10,12 +10,19 @@
 
 namespace chromocap {
 
+// The solver moves the vertex onto target() = observed + offset. §4.3 uses offset = 0 (the
+// vertex nearest the predicted centroid should land on the observed centroid);
+// CorrespondenceBuilder can instead keep the vertex's offset from the predicted centroid, so a
+// vertex a few pixels off its patch's centre is not pulled onto it (docs/IK.md measures both).
 struct IkConstraint {
   std::int32_t vertex = 0;          // index into HandModel::mesh().vertices
   Vec2f observed = Vec2f::Zero();   // c_i: the patch's centroid in the observed id map, pixels
+  Vec2f offset = Vec2f::Zero();     // added to `observed` to give the target, pixels
   float weight = 1.0f;              // in (0, 1]; scales R^-1 (more pixels, firmer centroid)
   std::uint8_t patch = 0;           // 1..kPatchCount, for diagnostics
   Vec2f predicted = Vec2f::Zero();  // the patch's centroid in the predicted render, pixels
+
+  Vec2f target() const { return observed + offset; }
 };
 
 // At most one constraint per patch, so a fixed array holds every frame's set.

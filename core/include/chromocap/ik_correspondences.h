@@ -10,6 +10,7 @@
 // behind another part of the hand, which a partly covered triangle does not rule out). When
 // no vertex of a patch passes the depth test (a patch a few pixels wide whose vertices all
 // fall on its silhouette), the nearest vertex of its visible triangles is used instead.
+// Nearest is measured in the image, between the vertex's projection and the predicted centroid.
 #pragma once
 
 #include "chromocap/camera.h"
@@ -27,6 +28,11 @@ struct CorrespondenceConfig {
   int minPixels = 8;               // a patch with fewer pixels in either map gives no constraint
   float halfWeightPixels = 40.0f;  // weight = m / (m + this), m = min(observed, predicted) count
   float depthToleranceMm = 2.0f;   // see the visibility rule above
+  // Set each constraint's offset to the vertex's projection minus the predicted centroid (the
+  // solver then moves the vertex by the centroid's displacement); false: offset 0, as §4.3.
+  // On by default: on rendered scenes it cut the joint error after one solve from 10.3 to
+  // 6.1 mm (ik_correspondences_test, docs/IK.md).
+  bool keepVertexOffset = true;
   Status validate() const;         // names the offending field
 };
 

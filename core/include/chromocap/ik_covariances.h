@@ -66,7 +66,7 @@ struct IkTrainingFrame {
 class HandModel;
 struct CameraIntrinsics;
 
-// R = mean over constraints of w (c - f(q_ref))(c - f(q_ref))^T, Q = mean (q_p - q_ref)(...)^T,
+// R = mean over constraints of w (c - f(q_ref))(c - f(q_ref))^T (c = the constraint's target()), Q = mean (q_p - q_ref)(...)^T,
 // P = mean (q_h - q_ref)(...)^T over frames with a q_h; all about zero (the thesis' sums, not
 // about the sample mean), then shrinkage and floors. Errors name the term with too few samples
 // or a vertex id outside the mesh.

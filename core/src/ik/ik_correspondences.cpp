@@ -175,6 +175,8 @@ CorrespondenceStatus CorrespondenceBuilder::build(const PredictedRender& predict
     c.vertex = v;
     c.observed = seen.centroid[i];
     c.predicted = rendered.centroid[i];
+    c.offset = config_.keepVertexOffset ? Vec2f(pixel_[static_cast<std::size_t>(v)] - c.predicted)
+                                        : Vec2f::Zero();
     c.weight = m / (m + config_.halfWeightPixels);
     c.patch = static_cast<std::uint8_t>(p);
   }

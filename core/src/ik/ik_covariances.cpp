@@ -96,7 +96,7 @@ Result<IkCovariances> learnIkCovariances(std::span<const IkTrainingFrame> frames
                              std::to_string(c.vertex) + " is outside the mesh");
       const Vec3d v = kinematics.vertex(c.vertex);
       if (v.z() < kNearPlaneMm) continue;
-      const Vec2d e = c.observed.cast<double>() - camera.project(v);
+      const Vec2d e = c.target().cast<double>() - camera.project(v);
       r += static_cast<double>(c.weight) * e * e.transpose();
       ++constraints;
     }

@@ -75,7 +75,7 @@ IkSolver::Energy IkSolver::energy(const HandPose& q, const IkProblem& problem) {
   for (const IkConstraint& c : problem.constraints) {
     const Vec3d p = kinematics_.vertex(c.vertex);
     if (p.z() < kNearPlaneMm) continue;  // behind the camera: no projection, no constraint
-    const Vec2d r = c.observed.cast<double>() - camera_.project(p);
+    const Vec2d r = c.target().cast<double>() - camera_.project(p);
     e.cost += c.weight * r.dot(constraintInformation_ * r);
     e.squaredPx += r.squaredNorm();
     ++e.used;
@@ -97,7 +97,7 @@ bool IkSolver::step(const HandPose& q, const IkProblem& problem, PoseTangent& de
     const Vec3d p = kinematics_.vertex(c.vertex);
     if (p.z() < kNearPlaneMm) continue;
     const PixelJacobian j = projectionJacobian(camera_, p) * kinematics_.vertexJacobian(c.vertex);
-    const Vec2d r = c.observed.cast<double>() - camera_.project(p);
+    const Vec2d r = c.target().cast<double>() - camera_.project(p);
     const Eigen::Matrix<double, kDofCount, 2> jw =
         j.transpose() * (static_cast<double>(c.weight) * constraintInformation_);
     h.noalias() += jw * j;

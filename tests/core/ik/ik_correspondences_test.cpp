@@ -69,6 +69,8 @@ TEST_F(IkCorrespondences, OneConstraintPerSharedPatchOnAVisibleVertexOfThatPatch
     EXPECT_LT((c.predicted - rendered[i]).norm(), 1e-3f);
     EXPECT_GT(c.weight, 0.0f);
     EXPECT_LT(c.weight, 1.0f);
+    const Vec2d vertexPx = camera_.project(predicted_.posed.vertices[static_cast<std::size_t>(c.vertex)].cast<double>());
+    EXPECT_LT((c.offset - (vertexPx.cast<float>() - c.predicted)).norm(), 1e-3f);
     // The vertex belongs to a triangle of the patch that won pixels in the predicted render.
     bool onVisibleTriangle = false;
     for (int y = 0; y < camera_.height && !onVisibleTriangle; ++y) {
@@ -91,38 +93,45 @@ TEST_F(IkCorrespondences, OneConstraintPerSharedPatchOnAVisibleVertexOfThatPatch
   }
 }
 
+// Three rounds of the tracker's loop on rendered maps, with §4.3's constraints (offset 0) and
+// with the vertex offset kept.
 TEST_F(IkCorrespondences, RenderedConstraintsMoveThePoseTowardTheTruth) {
-  CorrespondenceBuilder b = builder();
-  Result<IkSolver> solver = IkSolver::create(model_, camera_, defaultIkCovariances());
-  ASSERT_TRUE(solver.isOk()) << solver.message();
-  double before = 0.0, once = 0.0, thrice = 0.0;
-  constexpr int kScenes = 6;
-  for (int scene = 0; scene < kScenes; ++scene) {
-    renderScene(100u + static_cast<std::uint32_t>(scene));
-    HandPose q = prior_;
-    before += iktest::jointErrorMm(model_, prior_, truth_);
-    // Three rounds of render the estimate, correspond, solve; the prior stays q_p.
-    for (int round = 0; round < 3; ++round) {
-      if (round > 0) predicted_.render(rasterizer_, model_, camera_, q);
-      IkConstraintSet set;
-      ASSERT_EQ(b.build(predicted_.predicted(), observed_.ids.view(), whole(), set),
-                CorrespondenceStatus::kOk);
-      IkProblem p;
-      p.prior = prior_;
-      p.start = q;
-      p.constraints = set.view();
-      const IkResult r = solver->solve(p);
-      ASSERT_EQ(r.status, IkStatus::kOk);
-      EXPECT_LT(r.finalRmsPx, r.initialRmsPx);
-      q = r.pose;
-      if (round == 0) once += iktest::jointErrorMm(model_, q, truth_);
+  for (const bool keepOffset : {false, true}) {
+    CorrespondenceConfig config;
+    config.keepVertexOffset = keepOffset;
+    CorrespondenceBuilder b = builder(config);
+    Result<IkSolver> solver = IkSolver::create(model_, camera_, defaultIkCovariances());
+    ASSERT_TRUE(solver.isOk()) << solver.message();
+    double before = 0.0, once = 0.0, thrice = 0.0;
+    constexpr int kScenes = 6;
+    for (int scene = 0; scene < kScenes; ++scene) {
+      renderScene(100u + static_cast<std::uint32_t>(scene));
+      HandPose q = prior_;
+      before += iktest::jointErrorMm(model_, prior_, truth_);
+      // Three rounds of render the estimate, correspond, solve; the prior stays q_p.
+      for (int round = 0; round < 3; ++round) {
+        if (round > 0) predicted_.render(rasterizer_, model_, camera_, q);
+        IkConstraintSet set;
+        ASSERT_EQ(b.build(predicted_.predicted(), observed_.ids.view(), whole(), set),
+                  CorrespondenceStatus::kOk);
+        IkProblem p;
+        p.prior = prior_;
+        p.start = q;
+        p.constraints = set.view();
+        const IkResult r = solver->solve(p);
+        ASSERT_EQ(r.status, IkStatus::kOk);
+        EXPECT_LT(r.finalRmsPx, r.initialRmsPx);
+        q = r.pose;
+        if (round == 0) once += iktest::jointErrorMm(model_, q, truth_);
+      }
+      thrice += iktest::jointErrorMm(model_, q, truth_);
     }
-    thrice += iktest::jointErrorMm(model_, q, truth_);
+    std::printf("rendered correspondences, vertex offset %s: joint error %.2f mm -> %.2f (one "
+                "solve) -> %.2f (three)\n",
+                keepOffset ? "kept" : "0 (§4.3)", before / kScenes, once / kScenes, thrice / kScenes);
+    EXPECT_LT(once, (keepOffset ? 0.3 : 0.45) * before);
+    EXPECT_LT(thrice, (keepOffset ? 0.25 : 0.35) * before);
   }
-  std::printf("rendered correspondences: joint error %.2f mm -> %.2f (one solve) -> %.2f (three)\n",
-              before / kScenes, once / kScenes, thrice / kScenes);
-  EXPECT_LT(once, 0.8 * before);
-  EXPECT_LT(thrice, 0.6 * before);
 }
 
 TEST_F(IkCorrespondences, OnlyPixelsInsideTheRegionCount) {
