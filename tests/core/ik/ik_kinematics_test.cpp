@@ -59,9 +59,9 @@ TEST(IkKinematics, VertexJacobianMatchesCentralDifferencesOnEveryBone) {
   const HandModel m = HandModel::create();
   IkKinematics k(m);
   std::mt19937 rng(11);
-  const std::vector<int> vertices = iktest::verticesOnEveryBone(m, 3);
   int checked = 0;
   for (int trial = 0; trial < 6; ++trial) {
+    const std::vector<int> vertices = iktest::randomVerticesOnEveryBone(m, 3, rng);
     const HandPose q = iktest::randomPose(m, rng);
     k.setPose(q);
     for (const int v : vertices) {
@@ -86,9 +86,9 @@ TEST(IkKinematics, PixelJacobianMatchesCentralDifferencesWithAndWithoutDistortio
   const HandModel m = HandModel::create();
   IkKinematics k(m);
   std::mt19937 rng(13);
-  const std::vector<int> vertices = iktest::verticesOnEveryBone(m, 2);
   for (const CameraIntrinsics& cam : {iktest::pinholeCamera(), iktest::distortedCamera()}) {
     for (int trial = 0; trial < 4; ++trial) {
+      const std::vector<int> vertices = iktest::randomVerticesOnEveryBone(m, 2, rng);
       const HandPose q = iktest::randomPose(m, rng);
       k.setPose(q);
       for (const int v : vertices) {

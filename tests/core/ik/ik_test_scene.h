@@ -103,6 +103,20 @@ inline std::vector<int> verticesOnEveryBone(const HandModel& m, int perBone) {
   return out;
 }
 
+// `perBone` vertices drawn at random from every bone.
+inline std::vector<int> randomVerticesOnEveryBone(const HandModel& m, int perBone, std::mt19937& rng) {
+  const Mesh& mesh = m.mesh();
+  std::vector<int> out;
+  for (int b = 0; b < kBoneCount; ++b) {
+    std::vector<int> onBone;
+    for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+      if (mesh.vertexBone[v] == b) onBone.push_back(static_cast<int>(v));
+    std::uniform_int_distribution<std::size_t> pick(0, onBone.size() - 1);
+    for (int k = 0; k < perBone; ++k) out.push_back(onBone[pick(rng)]);
+  }
+  return out;
+}
+
 // Constraints that put `vertices` exactly where `truth` projects them (weight 1).
 inline std::vector<IkConstraint> syntheticConstraints(const HandModel& m, const CameraIntrinsics& cam,
                                                       const HandPose& truth,
