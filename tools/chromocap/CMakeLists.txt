@@ -5,7 +5,8 @@ add_executable(chromocap
   db_command.cpp
   evaluate_command.cpp
   figure_command.cpp
+  garment_command.cpp
   simulate_command.cpp
   track_command.cpp)
-target_link_libraries(chromocap PRIVATE chromocap::session chromocap::dbbuild chromocap::platform
+target_link_libraries(chromocap PRIVATE chromocap::session chromocap::dbbuild chromocap::garment chromocap::platform
   CLI11::CLI11 nlohmann_json::nlohmann_json chromocap::warnings)

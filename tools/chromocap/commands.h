@@ -15,6 +15,8 @@ void addSimulateCommand(CLI::App& app, int& exitCode);
 void addTrackCommand(CLI::App& app, int& exitCode);
 void addEvaluateCommand(CLI::App& app, int& exitCode);
 void addFigureCommand(CLI::App& app, int& exitCode);
+void addGarmentCommand(CLI::App& app, int& exitCode);
+void addExportCommand(CLI::App& app, int& exitCode);
 
 // --db, --garment, --colours, -k: shared by track and evaluate.
 void addSessionOptions(CLI::App& command, eval::SessionOptions& session);

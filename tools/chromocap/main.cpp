@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   chromocap::cli::addTrackCommand(app, exitCode);
   chromocap::cli::addEvaluateCommand(app, exitCode);
   chromocap::cli::addFigureCommand(app, exitCode);
+  chromocap::cli::addGarmentCommand(app, exitCode);
   CLI11_PARSE(app, argc, argv);
   return exitCode;
 }

@@ -1,0 +1,1 @@
+# tests/tools/export: glTF and BVH export (tools/export) and `chromocap export`.

@@ -1,0 +1,7 @@
+# tests/tools/garment: ch. 3 garment design (tools/garment) and `chromocap garment`.
+chromocap_add_test(NAME garment_selection_test SOURCES colour_selection_test.cpp
+  LIBS chromocap::garment LABELS tools)
+chromocap_add_test(NAME garment_assignment_test SOURCES colour_assignment_test.cpp
+  LIBS chromocap::garment LABELS tools)
+chromocap_add_test(NAME garment_chart_model_test SOURCES chart_model_test.cpp
+  LIBS chromocap::garment chromocap::platform LABELS tools)
