@@ -1,12 +1,14 @@
-# tools/chromocap: the command-line program (db build/info, colours, simulate, track, evaluate).
+# tools/chromocap: the command-line program (db build/info, colours, simulate, track, evaluate,
+# figure, garment, export).
 add_executable(chromocap
   main.cpp
   colours_command.cpp
   db_command.cpp
   evaluate_command.cpp
   figure_command.cpp
+  export_command.cpp
   garment_command.cpp
   simulate_command.cpp
   track_command.cpp)
-target_link_libraries(chromocap PRIVATE chromocap::session chromocap::dbbuild chromocap::garment chromocap::platform
+target_link_libraries(chromocap PRIVATE chromocap::session chromocap::dbbuild chromocap::garment chromocap::export chromocap::platform
   CLI11::CLI11 nlohmann_json::nlohmann_json chromocap::warnings)

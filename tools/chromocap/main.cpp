@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   chromocap::cli::addEvaluateCommand(app, exitCode);
   chromocap::cli::addFigureCommand(app, exitCode);
   chromocap::cli::addGarmentCommand(app, exitCode);
+  chromocap::cli::addExportCommand(app, exitCode);
   CLI11_PARSE(app, argc, argv);
   return exitCode;
 }
