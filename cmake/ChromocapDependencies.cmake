@@ -55,3 +55,9 @@ if(NOT CHROMOCAP_CORE_ONLY)
   endif()
   find_package(ZLIB REQUIRED)
 endif()
+
+# Printable garment patterns (tools/garment): cairo's PDF and SVG surfaces (Debian libcairo2-dev).
+if(NOT CHROMOCAP_CORE_ONLY)
+  pkg_check_modules(CAIRO QUIET IMPORTED_TARGET cairo cairo-pdf cairo-svg)
+  set(CHROMOCAP_HAVE_CAIRO ${CAIRO_FOUND})
+endif()

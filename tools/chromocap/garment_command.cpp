@@ -10,6 +10,11 @@
 #include "colour_selection.h"
 #include "plot.h"
 
+#include "chromocap/config.h"
+#if CHROMOCAP_HAVE_CAIRO
+#include "pattern.h"
+#endif
+
 #include "chromocap/platform/png_file.h"
 
 #include <chrono>
@@ -229,6 +234,64 @@ int runAssign(const AssignArgs& a) {
   return 0;
 }
 
+// ---- pattern -------------------------------------------------------------------------------
+
+struct PatternArgs {
+  std::string output;
+  std::string garment;
+  float handLength = 190.0f;
+  double sizeMm = 180.0;
+  int hueCount = garment::kChartHues;
+};
+
+int runPattern(const PatternArgs& a, bool chart) {
+#if CHROMOCAP_HAVE_CAIRO
+  Status s = Status::ok();
+  if (chart) {
+    s = garment::writeChartPattern(a.output, {a.hueCount, a.sizeMm});
+  } else {
+    Result<Garment> g = eval::loadGarment(a.garment.empty() ? eval::defaultGarmentPath() : a.garment);
+    if (!g) {
+      std::cerr << "chromocap garment pattern: " << g.message() << "\n";
+      return 2;
+    }
+    if (!(a.handLength >= 100 && a.handLength <= 400)) {
+      std::cerr << "chromocap garment pattern: --hand-length must be 100..400 mm\n";
+      return 2;
+    }
+    s = garment::writeGlovePattern(a.output, HandModel::create(a.handLength), *g);
+  }
+  if (!s) {
+    std::cerr << "chromocap garment pattern: " << s.message() << "\n";
+    return 2;
+  }
+  std::cout << "wrote " << a.output << "\n";
+  return 0;
+#else
+  (void)a;
+  (void)chart;
+  std::cerr << "chromocap garment pattern: this chromocap was built without cairo (install libcairo2-dev and reconfigure)\n";
+  return 1;
+#endif
+}
+
+void addPatternCommands(CLI::App& garmentCommand, int& exitCode) {
+  CLI::App* pattern = garmentCommand.add_subcommand("pattern", "Printable patterns at true scale (PDF or SVG, by extension)");
+  pattern->require_subcommand(1);
+  auto chart = std::make_shared<PatternArgs>();
+  CLI::App* c = pattern->add_subcommand("chart", "The 36-hue chart of §3.1 on A4, with a 100 mm scale bar");
+  c->add_option("-o,--output", chart->output, "chart.pdf or chart.svg")->required();
+  c->add_option("--size-mm", chart->sizeMm, "Side of the hue grid (the thesis: 203.2)")->capture_default_str();
+  c->add_option("--hues", chart->hueCount, "Hues on the chart")->capture_default_str();
+  c->callback([chart, &exitCode] { exitCode = runPattern(*chart, true); });
+  auto glove = std::make_shared<PatternArgs>();
+  CLI::App* g = pattern->add_subcommand("glove", "The glove's 20 patches unfolded at true scale, with a colour legend");
+  g->add_option("-o,--output", glove->output, "glove.pdf or glove.svg")->required();
+  g->add_option("--garment", glove->garment, "Garment file (default: deploy/garments/glove20.garment)");
+  g->add_option("--hand-length", glove->handLength, "Hand length, mm (§6.1.1)")->capture_default_str();
+  g->callback([glove, &exitCode] { exitCode = runPattern(*glove, false); });
+}
+
 }  // namespace
 
 void addGarmentCommand(CLI::App& app, int& exitCode) {
@@ -266,6 +329,8 @@ void addGarmentCommand(CLI::App& app, int& exitCode) {
   a->add_option("--images", assign->images, "Hand images for the patch distances")->capture_default_str();
   a->add_option("--image-seed", assign->imageSeed, "Pose seed of the hand images")->capture_default_str();
   a->callback([assign, &exitCode] { exitCode = runAssign(*assign); });
+
+  addPatternCommands(*garment, exitCode);
 
 }
 

@@ -7,8 +7,13 @@ add_library(chromocap_garment STATIC
   colour_assignment.cpp
   colour_selection.cpp
   hand_images.cpp
+  patch_unfold.cpp
   hue_chart.cpp)
 add_library(chromocap::garment ALIAS chromocap_garment)
 target_include_directories(chromocap_garment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(chromocap_garment PUBLIC chromocap::core chromocap::sim chromocap::poses
   chromocap::dbbuild chromocap::platform PRIVATE chromocap::warnings)
+if(CHROMOCAP_HAVE_CAIRO)
+  target_sources(chromocap_garment PRIVATE pattern.cpp)
+  target_link_libraries(chromocap_garment PRIVATE PkgConfig::CAIRO)
+endif()
