@@ -8,6 +8,7 @@ add_executable(chromocap
   figure_command.cpp
   export_command.cpp
   garment_command.cpp
+  garment_study_command.cpp
   simulate_command.cpp
   track_command.cpp)
 target_link_libraries(chromocap PRIVATE chromocap::session chromocap::dbbuild chromocap::garment chromocap::export chromocap::platform

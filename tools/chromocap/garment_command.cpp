@@ -331,6 +331,7 @@ void addGarmentCommand(CLI::App& app, int& exitCode) {
   a->callback([assign, &exitCode] { exitCode = runAssign(*assign); });
 
   addPatternCommands(*garment, exitCode);
+  addGarmentStudyCommand(*garment, exitCode);
 
 }
 

@@ -7,6 +7,7 @@ add_library(chromocap_garment STATIC
   colour_assignment.cpp
   colour_selection.cpp
   hand_images.cpp
+  patch_study.cpp
   patch_unfold.cpp
   hue_chart.cpp)
 add_library(chromocap::garment ALIAS chromocap_garment)
