@@ -1,4 +1,5 @@
-# tools/chromocap: the command-line program (db build/info, colours, simulate, track, evaluate).
+# tools/chromocap: the command-line program (db build/info, colours, simulate, track, evaluate,
+# figure, garment, export).
 add_executable(chromocap
   main.cpp
   colours_command.cpp
@@ -6,7 +7,10 @@ add_executable(chromocap
   evaluate_command.cpp
   figure_command.cpp
   ik_command.cpp
+  export_command.cpp
+  garment_command.cpp
+  garment_study_command.cpp
   simulate_command.cpp
   track_command.cpp)
-target_link_libraries(chromocap PRIVATE chromocap::session chromocap::dbbuild chromocap::platform
+target_link_libraries(chromocap PRIVATE chromocap::session chromocap::dbbuild chromocap::garment chromocap::export chromocap::platform
   CLI11::CLI11 nlohmann_json::nlohmann_json chromocap::warnings)
