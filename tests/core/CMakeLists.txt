@@ -1,3 +1,3 @@
-foreach(module hand render vision database codes lookup tracker simd)
+foreach(module hand render vision database codes lookup tracker simd profile)
   add_subdirectory(${module})
 endforeach()
