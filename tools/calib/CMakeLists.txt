@@ -4,6 +4,9 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
 add_library(chromocap_calib STATIC
   board.cpp
+  chroma_histogram.cpp
+  colour_fit.cpp
+  peak_alignment.cpp
   camera_calibration.cpp
   cv_convert.cpp
   desk_plane.cpp
