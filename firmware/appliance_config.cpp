@@ -49,6 +49,7 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
     if (key == "database") config.database = value;
     else if (key == "garment") config.garment = value;
     else if (key == "colours") config.colours = value;
+    else if (key == "profile") config.profile = value;
     else if (key == "source") config.source = value;
     else if (key == "sink") config.sinks.push_back(value);
     else if (key == "sequence") config.sequence = value;
@@ -67,7 +68,7 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
         return Status::error(where + "rerank: '" + value + "' is not within 1.." + std::to_string(kHammingMaxK));
     } else {
       return Status::error(where + "unknown key '" + std::string(key) +
-                           "' (known: database, garment, colours, source, sink, sequence, frames, "
+                           "' (known: database, garment, colours, profile, source, sink, sequence, frames, "
                            "neighbours, lookup, rerank, strip)");
     }
   }

@@ -15,7 +15,8 @@ namespace chromocap::firmware {
 struct ApplianceConfig {
   std::string database;                 // pose database file (required)
   std::string garment;                  // empty: the default glove
-  std::string colours;                  // empty: fitted on simulated calibration frames
+  std::string colours;                  // empty: the profile's, else fitted on simulated frames
+  std::string profile;                  // calibration profile (camera, colours, white balance); empty: none
   std::string source = "auto";          // auto: first V4L2 camera, else the synthetic sequence
   std::vector<std::string> sinks;       // pose outputs (platform::openPoseSink URIs)
   std::string sequence = "medley";      // synthetic sequence when there is no camera

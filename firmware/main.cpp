@@ -125,6 +125,7 @@ int run(int argc, char** argv) {
   app.add_option("--db", cli.database, "Pose database file");
   app.add_option("--garment", cli.garment, "Garment file");
   app.add_option("--colours", cli.colours, "Colour model file");
+  app.add_option("--profile", cli.profile, "Calibration profile (chromocap calibrate, colours fit)");
   app.add_option("--source", cli.source, "auto | sim | v4l2:/dev/videoN | libcamera:N | video:F | folder:D | recording:F");
   app.add_option("--sink", sinks, "Pose output (repeatable): hid:..., hidraw:/dev/hidg0, can:can0, uinput:gamepad, json:-");
   app.add_option("--sequence", cli.sequence, "Synthetic sequence when there is no camera");
@@ -154,6 +155,7 @@ int run(int argc, char** argv) {
   if (app.count("--db")) config.database = cli.database;
   if (app.count("--garment")) config.garment = cli.garment;
   if (app.count("--colours")) config.colours = cli.colours;
+  if (app.count("--profile")) config.profile = cli.profile;
   if (app.count("--source")) config.source = cli.source;
   if (app.count("--sequence")) config.sequence = cli.sequence;
   if (app.count("--frames")) config.frames = cli.frames;
@@ -167,6 +169,7 @@ int run(int argc, char** argv) {
   options.database = config.database;
   options.garment = config.garment;
   options.colours = config.colours;
+  options.profile = config.profile;
   options.tracker.neighbours = config.neighbours;
   options.tracker.lookup = config.lookup;
   options.tracker.rerank = config.rerank;

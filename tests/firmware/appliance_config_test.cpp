@@ -19,7 +19,8 @@ TEST(ApplianceConfig, ParsesEveryKeyAndKeepsWhatTheTextDoesNotSet) {
       "source = v4l2:/dev/video0?width=640&height=480\n"
       "sink = hid:\n"
       "sink = can:can0?base=0x300   # a second output\n"
-      "frames = 0\nneighbours = 12\nsequence = alphabet\nlookup = brute-force\nrerank = 100\n",
+      "frames = 0\nneighbours = 12\nsequence = alphabet\nlookup = brute-force\nrerank = 100\n"
+      "profile = /etc/chromocap/desk.profile\n",
       "test.conf", c);
   ASSERT_TRUE(s) << s.message();
   EXPECT_EQ(c.database, "/var/lib/chromocap/hand.chromodb");
@@ -31,6 +32,7 @@ TEST(ApplianceConfig, ParsesEveryKeyAndKeepsWhatTheTextDoesNotSet) {
   EXPECT_EQ(c.garment, "kept.garment");
   EXPECT_EQ(c.lookup, LookupMethod::BruteForce);
   EXPECT_EQ(c.rerank, 100);
+  EXPECT_EQ(c.profile, "/etc/chromocap/desk.profile");
 }
 
 TEST(ApplianceConfig, LookupDefaultsToAutoWithTheThesisK) {

@@ -1,11 +1,13 @@
-# tools/chromocap: the command-line program (db build/info, colours, simulate, track, evaluate).
+# tools/chromocap: the command-line program (db build/info, colours, calibrate, simulate, track, evaluate).
 add_executable(chromocap
   main.cpp
+  calibrate_command.cpp
   colours_command.cpp
+  colours_fit.cpp
   db_command.cpp
   evaluate_command.cpp
   figure_command.cpp
   simulate_command.cpp
   track_command.cpp)
-target_link_libraries(chromocap PRIVATE chromocap::session chromocap::dbbuild chromocap::platform
+target_link_libraries(chromocap PRIVATE chromocap::session chromocap::calib chromocap::dbbuild chromocap::platform
   CLI11::CLI11 nlohmann_json::nlohmann_json chromocap::warnings)

@@ -3,6 +3,7 @@
 
 #include "assets.h"
 #include "colour_calibration.h"
+#include "colours_fit.h"
 
 #include <iostream>
 #include <memory>
@@ -52,6 +53,25 @@ void addColoursCommand(CLI::App& app, int& exitCode) {
   fit->add_option("--frames", args->frames, "Calibration frames")->capture_default_str();
   fit->add_option("--seed", args->seed, "Simulation seed")->capture_default_str();
   fit->callback([args, &exitCode] { exitCode = runFitSim(*args); });
+
+  auto real = std::make_shared<ColoursFitArgs>();
+  CLI::App* fitReal = colours->add_subcommand(
+      "fit", "Fit the colour model of your glove from photographs (§5.2): from label images (--labels),\n"
+             "or from a box around the open hand (--box: chrominance peaks aligned with the garment's\n"
+             "colours); prints each colour's separation, writes the model, an overlay and the profile");
+  fitReal->add_option("--photo", real->photos, "Photograph(s) of the glove (PNG); --box uses the first")->required();
+  fitReal->add_option("--labels", real->labels,
+                      "Label image per photo: grey PNG, pixel value = colour id (0 = unlabelled)");
+  fitReal->add_option("--box", real->box, "X,Y,W,H: box around the open hand in the first photo");
+  fitReal->add_option("--white-patch", real->whitePatch,
+                      "X,Y,W,H of a grey card in the first photo: manual white balance");
+  fitReal->add_option("--reference", real->reference,
+                      "Reference colour model: align to its colours and solve the W onto it (§5.2)");
+  fitReal->add_option("--garment", real->garment, "Garment file (default: deploy/garments/glove20.garment)");
+  fitReal->add_option("-o,--output", real->output, "Colour model file to write")->required();
+  fitReal->add_option("--profile", real->profile, "Calibration profile to write the colours and W into");
+  fitReal->add_option("--overlay", real->overlay, "PNG: the first photo classified with the model");
+  fitReal->callback([real, &exitCode] { exitCode = runColoursFit(*real); });
 }
 
 }  // namespace chromocap::cli

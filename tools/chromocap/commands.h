@@ -11,6 +11,7 @@ namespace chromocap::cli {
 // Each adds its subcommand to `app`; the callback runs it and sets the process exit code.
 void addDatabaseCommands(CLI::App& app, int& exitCode);
 void addColoursCommand(CLI::App& app, int& exitCode);
+void addCalibrateCommand(CLI::App& app, int& exitCode);
 void addSimulateCommand(CLI::App& app, int& exitCode);
 void addTrackCommand(CLI::App& app, int& exitCode);
 void addEvaluateCommand(CLI::App& app, int& exitCode);

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   int exitCode = 0;
   chromocap::cli::addDatabaseCommands(app, exitCode);
   chromocap::cli::addColoursCommand(app, exitCode);
+  chromocap::cli::addCalibrateCommand(app, exitCode);
   chromocap::cli::addSimulateCommand(app, exitCode);
   chromocap::cli::addTrackCommand(app, exitCode);
   chromocap::cli::addEvaluateCommand(app, exitCode);

@@ -62,7 +62,7 @@ int runTrack(TrackArgs& a) {
     }
     source = std::move(opened.value());
   }
-  eval::HandOverlay overlay(s.model, s.garment, a.session.camera);
+  eval::HandOverlay overlay(s.model, s.garment, s.tracker->camera());
   Frame frame;
   int count = 0, lost = 0;
   for (;;) {
@@ -97,7 +97,9 @@ void addSessionOptions(CLI::App& command, eval::SessionOptions& s) {
   command.add_option("--db", s.database, "Pose database file (chromocap db build)")->required();
   command.add_option("--garment", s.garment, "Garment file (default: deploy/garments/glove20.garment)");
   command.add_option("--colours", s.colours,
-                     "Colour model file (default: fitted on simulated calibration frames)");
+                     "Colour model file (default: the profile's, else fitted on simulated calibration frames)");
+  command.add_option("--profile", s.profile,
+                     "Calibration profile (chromocap calibrate / colours fit): camera, colours, white balance");
   command.add_option("-k,--neighbours", s.tracker.neighbours, "Neighbours blended (Eq. 4.1)")->capture_default_str();
 }
 

@@ -11,6 +11,7 @@ add_library(chromocap_session STATIC
   metrics.cpp
   overlay.cpp
   plot.cpp
+  profile_file.cpp
   session.cpp
   sequence_run.cpp
   sim_source.cpp)

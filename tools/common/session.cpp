@@ -2,6 +2,7 @@
 
 #include "assets.h"
 #include "colour_calibration.h"
+#include "profile_file.h"
 
 namespace chromocap::eval {
 
@@ -17,18 +18,22 @@ Result<std::unique_ptr<Session>> openSession(const SessionOptions& options) {
     return Status::error(options.database + ": built for garment '" + meta.garmentName +
                          "', whose patch colours differ from " + garmentPath);
   HandModel model = HandModel::create(meta.handLengthMm);
-  Result<ColourModel> colours = options.colours.empty()
-                                    ? fitColourModelFromSimulation(model, *garment)
-                                    : loadColourModel(options.colours);
+  Result<std::optional<SessionProfile>> profile = loadSessionProfile(options.profile);
+  if (!profile) return profile.status();
+  const SessionProfile* p = profile->has_value() ? &**profile : nullptr;
+  Result<ColourModel> colours = !options.colours.empty() ? loadColourModel(options.colours)
+                                : p && p->colours        ? Result<ColourModel>(*p->colours)
+                                                         : fitColourModelFromSimulation(model, *garment);
   if (!colours) return colours.status();
 
   auto session = std::unique_ptr<Session>(new Session{std::move(db.value()), std::move(garment.value()),
                                                       std::move(model), colours.value(), {}, nullptr});
   Result<std::unique_ptr<Tracker>> tracker =
       Tracker::create(options.tracker, session->database.view(), session->model, session->colours,
-                      options.camera, &session->clock);
+                      p ? p->camera : options.camera, &session->clock);
   if (!tracker) return tracker.status();
   session->tracker = std::move(tracker.value());
+  if (p && p->whiteBalance) session->tracker->setWhiteBalance(*p->whiteBalance);  // §5.2: from the first frame
   return session;
 }
 

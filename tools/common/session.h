@@ -17,9 +17,10 @@ namespace chromocap::eval {
 struct SessionOptions {
   std::string database;  // required
   std::string garment;   // empty: the default glove file
-  std::string colours;   // empty: fit on simulated calibration frames (colour_calibration.h)
+  std::string colours;   // empty: the profile's, else fit on simulated calibration frames (colour_calibration.h)
+  std::string profile;   // empty: none; else camera, colours and white balance come from it (profile.h)
   TrackerConfig tracker;
-  CameraIntrinsics camera;
+  CameraIntrinsics camera;  // replaced by the profile's camera when there is a profile
 };
 
 struct Session {
