@@ -2,6 +2,7 @@
 add_executable(chromocap
   main.cpp
   calibrate_command.cpp
+  calibrate_simulate.cpp
   colours_command.cpp
   colours_fit.cpp
   db_command.cpp

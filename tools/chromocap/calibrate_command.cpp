@@ -4,6 +4,7 @@
 #include "commands.h"
 
 #include "board.h"
+#include "calibrate_simulate.h"
 #include "camera_calibration.h"
 #include "desk_plane.h"
 #include "profile_file.h"
@@ -282,6 +283,12 @@ void addCalibrateCommand(CLI::App& app, int& exitCode) {
   p->add_option("--markers", pr->markersOutput, "Prefix of the four marker images (<prefix>-<id>.png)");
   p->add_option("--px-per-square", pr->pxPerSquare, "Pixels per board square")->capture_default_str();
   p->callback([pr, &exitCode] { exitCode = runPrint(*pr); });
+
+  auto simOut = std::make_shared<std::string>();
+  CLI::App* sim = cal->add_subcommand("simulate", "Simulated calibration inputs with known truth (board views, desk\n"
+                                                  "markers, the glove under tungsten light with its labels)");
+  sim->add_option("-o,--output", *simOut, "Folder to write")->required();
+  sim->callback([simOut, &exitCode] { exitCode = runCalibrateSimulate(*simOut); });
 }
 
 }  // namespace chromocap::cli

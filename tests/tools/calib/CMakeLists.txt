@@ -4,3 +4,8 @@ foreach(name camera_calibration stereo_calibration desk_plane)
 endforeach()
 chromocap_add_test(NAME colour_fit_test SOURCES colour_fit_test.cpp peak_alignment_test.cpp
   LIBS chromocap::calib chromocap::sim chromocap::poses LABELS tools)
+# The whole path through the command line: simulate, calibrate camera/desk/hand, colours fit.
+chromocap_add_test(NAME calibration_cli_test SOURCES calibration_cli_test.cpp
+  LIBS chromocap::session LABELS tools)
+target_compile_definitions(calibration_cli_test PRIVATE CHROMOCAP_CLI="$<TARGET_FILE:chromocap>")
+add_dependencies(calibration_cli_test chromocap)

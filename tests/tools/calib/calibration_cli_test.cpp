@@ -1,0 +1,109 @@
+// `chromocap calibrate` and `chromocap colours fit` end to end on the simulated inputs of
+// `chromocap calibrate simulate`, and the profile they write read back.
+#include "profile_file.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace chromocap {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int status;
+  std::string output;
+};
+
+CliRun run(const std::string& args) {
+  const std::string log = (fs::temp_directory_path() / "chromocap_cli_test.log").string();
+  const int rc = std::system((std::string(CHROMOCAP_CLI) + " " + args + " > " + log + " 2>&1").c_str());
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, text.str()};
+}
+
+class CalibrationCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("chromocap_calib_cli_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    const CliRun sim = run("calibrate simulate -o " + dir_.string());
+    ASSERT_EQ(sim.status, 0) << sim.output;
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static std::string at(const std::string& name) { return (dir_ / name).string(); }
+  static fs::path dir_;
+};
+fs::path CalibrationCli::dir_;
+
+TEST_F(CalibrationCli, CameraDeskHandAndColoursLandInOneProfile) {
+  const std::string profile = at("my.profile");
+  CliRun cam = run("calibrate camera --images " + at("boards") + " --board chessboard:10x7:28 -o " + profile);
+  ASSERT_EQ(cam.status, 0) << cam.output;
+  EXPECT_NE(cam.output.find("RMS reprojection error"), std::string::npos);
+  CliRun desk = run("calibrate desk --profile " + profile + " --image " + at("desk.png") + " --marker-mm 60");
+  ASSERT_EQ(desk.status, 0) << desk.output;
+  CliRun hand = run("calibrate hand --profile " + profile + " --length 187");
+  ASSERT_EQ(hand.status, 0) << hand.output;
+  CliRun colours = run("colours fit --photo " + at("glove.png") + " --box 187,0,241,273 -o " + at("glove.colours") +
+                    " --profile " + profile + " --overlay " + at("overlay.png"));
+  ASSERT_EQ(colours.status, 0) << colours.output;
+  EXPECT_NE(colours.output.find("10 of 10 colours aligned"), std::string::npos) << colours.output;
+  EXPECT_TRUE(fs::exists(at("overlay.png")));
+
+  Result<CalibrationProfile> p = eval::loadProfile(profile);
+  ASSERT_TRUE(p) << p.message();
+  EXPECT_LT(std::abs(p->camera.fx / 622.0 - 1), 0.005);
+  EXPECT_LT(std::abs(p->camera.fy / 617.5 - 1), 0.005);
+  ASSERT_TRUE(p->desk && p->handLengthMm && p->colours && p->whiteBalance);
+  EXPECT_EQ(*p->handLengthMm, 187.0f);
+  // calibrate simulate's desk: targetPose((150, 100), 550, -0.8, 0.1, 0.05).
+  const Vec3d trueNormal(-0.0336148, -0.719936, -0.693226);
+  EXPECT_GT(p->desk->normal().dot(trueNormal), std::cos(0.5 * M_PI / 180));
+  Result<std::optional<eval::SessionProfile>> session = eval::loadSessionProfile(profile);
+  ASSERT_TRUE(session) << session.message();
+  ASSERT_TRUE(session->has_value());
+  EXPECT_TRUE((*session)->colours.has_value());
+}
+
+TEST_F(CalibrationCli, ScribblesAndBadInputsNameTheFile) {
+  CliRun labels = run("colours fit --photo " + at("glove.png") + " --labels " + at("glove-labels.png") + " -o " +
+                   at("scribbled.colours"));
+  ASSERT_EQ(labels.status, 0) << labels.output;
+  CliRun noLabels = run("colours fit --photo " + at("glove.png") + " --labels " + at("missing.png") + " -o " + at("x.colours"));
+  EXPECT_NE(noLabels.status, 0);
+  EXPECT_NE(noLabels.output.find("missing.png"), std::string::npos) << noLabels.output;
+  CliRun photoAsLabels = run("colours fit --photo " + at("glove.png") + " --labels " + at("glove.png") + " -o " + at("x.colours"));
+  EXPECT_NE(photoAsLabels.status, 0);
+  EXPECT_NE(photoAsLabels.output.find("is not grey"), std::string::npos) << photoAsLabels.output;
+  // A profile cut short is refused, naming it.
+  {
+    std::ofstream cut(at("cut.profile"));
+    cut << "chromocap-profile 1\ncamera width 640 height 480 fx 600 fy 600 cx 319.5 cy 239.5\n"
+           "distortion k1 0 k2 0 p1 0 p2 0 k3 0\nhand len";
+  }
+  CliRun truncated = run("calibrate hand --profile " + at("cut.profile") + " --length 190");
+  EXPECT_NE(truncated.status, 0);
+  EXPECT_NE(truncated.output.find("cut.profile:4: field 'length': missing"), std::string::npos) << truncated.output;
+  CliRun emptyFolder = run("calibrate camera --images " + at("nothing") + " -o " + at("n.profile"));
+  EXPECT_NE(emptyFolder.status, 0);
+  EXPECT_NE(emptyFolder.output.find("nothing: not a folder"), std::string::npos) << emptyFolder.output;
+  EXPECT_FALSE(fs::exists(at("n.profile")));
+}
+
+}  // namespace
+}  // namespace chromocap
