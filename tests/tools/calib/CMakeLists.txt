@@ -9,3 +9,7 @@ chromocap_add_test(NAME calibration_cli_test SOURCES calibration_cli_test.cpp
   LIBS chromocap::session LABELS tools)
 target_compile_definitions(calibration_cli_test PRIVATE CHROMOCAP_CLI="$<TARGET_FILE:chromocap>")
 add_dependencies(calibration_cli_test chromocap)
+# openSession --profile against the end-to-end test database (tests/tools/tracking's fixture).
+chromocap_add_test(NAME session_profile_test SOURCES session_profile_test.cpp LIBS chromocap::session LABELS tools)
+set_tests_properties(session_profile_test PROPERTIES FIXTURES_REQUIRED test_database
+  ENVIRONMENT "CHROMOCAP_TEST_DB=${CMAKE_BINARY_DIR}/tests/tools/tracking/e2e-test.chromodb;CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
