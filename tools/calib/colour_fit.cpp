@@ -219,8 +219,8 @@ RgbImage classifiedOverlay(const RgbImageView& photo, ConstIdImageView ids, std:
         const auto grey = static_cast<std::uint8_t>((p[0] + p[1] + p[2]) / 6 + 20);
         o[0] = o[1] = o[2] = grey;
       }
-      const bool edge = !box.empty() && ((x == box.x0 || x == box.x1 - 1) && y >= box.y0 && y < box.y1) |
-                                            ((y == box.y0 || y == box.y1 - 1) && x >= box.x0 && x < box.x1);
+      const bool edge = !box.empty() && (((x == box.x0 || x == box.x1 - 1) && y >= box.y0 && y < box.y1) ||
+                                         ((y == box.y0 || y == box.y1 - 1) && x >= box.x0 && x < box.x1));
       if (edge) {
         o[0] = 255;
         o[1] = 255;

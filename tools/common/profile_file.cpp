@@ -37,7 +37,7 @@ Result<std::optional<SessionProfile>> loadSessionProfile(const std::string& path
   if (!profile) return profile.status();
   Result<std::optional<ColourModel>> colours = profileColours(*profile, path);
   if (!colours) return colours.status();
-  return std::optional<SessionProfile>(SessionProfile{profile->camera, *colours, profile->whiteBalance});
+  return std::optional<SessionProfile>(SessionProfile{profile->camera, *colours, profile->whiteBalance, profile->handLengthMm});
 }
 
 }  // namespace chromocap::eval

@@ -28,8 +28,11 @@ struct SessionProfile {
   CameraIntrinsics camera;
   std::optional<ColourModel> colours;
   std::optional<Mat3f> whiteBalance;
+  std::optional<float> handLengthMm;
 };
-// An empty path is no profile (nullopt).
+// An empty path is no profile (nullopt). openSession refuses a profile whose hand length differs
+// from the database's by more than kHandLengthToleranceMm: the database is rendered for one size.
+inline constexpr float kHandLengthToleranceMm = 2.0f;
 Result<std::optional<SessionProfile>> loadSessionProfile(const std::string& path);
 
 }  // namespace chromocap::eval

@@ -4,6 +4,8 @@
 #include "colour_calibration.h"
 #include "profile_file.h"
 
+#include <cmath>
+
 namespace chromocap::eval {
 
 Result<std::unique_ptr<Session>> openSession(const SessionOptions& options) {
@@ -21,6 +23,10 @@ Result<std::unique_ptr<Session>> openSession(const SessionOptions& options) {
   Result<std::optional<SessionProfile>> profile = loadSessionProfile(options.profile);
   if (!profile) return profile.status();
   const SessionProfile* p = profile->has_value() ? &**profile : nullptr;
+  if (p && p->handLengthMm && std::abs(*p->handLengthMm - meta.handLengthMm) > kHandLengthToleranceMm)
+    return Status::error(options.profile + ": hand length " + std::to_string(*p->handLengthMm) + " mm, but " +
+                         options.database + " was built for " + std::to_string(meta.handLengthMm) +
+                         " mm (chromocap db build --hand-length)");
   Result<ColourModel> colours = !options.colours.empty() ? loadColourModel(options.colours)
                                 : p && p->colours        ? Result<ColourModel>(*p->colours)
                                                          : fitColourModelFromSimulation(model, *garment);

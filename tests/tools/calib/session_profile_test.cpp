@@ -72,6 +72,14 @@ TEST(SessionProfile, TheTrackerUsesTheProfilesCameraColoursAndWhiteBalance) {
   EXPECT_GT(balanced, 1000);
   EXPECT_LT(darkened, balanced / 10);
 
+  p.handLengthMm = 230.0f;  // the test database is built for 190 mm
+  const std::string big = (dir / "big-hand.profile").string();
+  ASSERT_TRUE(eval::saveProfile(big, p));
+  options.profile = big;
+  Result<std::unique_ptr<eval::Session>> wrongSize = eval::openSession(options);
+  ASSERT_FALSE(wrongSize);
+  EXPECT_NE(wrongSize.message().find("hand length 230"), std::string::npos) << wrongSize.message();
+  EXPECT_NE(wrongSize.message().find("--hand-length"), std::string::npos);
   {
     std::ofstream bad(dir / "bad.profile");
     bad << "chromocap-profile 1\ncamera width 640 height 480 fx 600 fy 600 cx 319.5 cy 239.5\nend\n";
