@@ -7,6 +7,7 @@ add_library(chromocap_calib STATIC
   chroma_histogram.cpp
   colour_fit.cpp
   peak_alignment.cpp
+  uniformity_locator.cpp
   camera_calibration.cpp
   cv_convert.cpp
   desk_plane.cpp

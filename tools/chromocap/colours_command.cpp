@@ -62,7 +62,8 @@ void addColoursCommand(CLI::App& app, int& exitCode) {
   fitReal->add_option("--photo", real->photos, "Photograph(s) of the glove (PNG); --box uses the first")->required();
   fitReal->add_option("--labels", real->labels,
                       "Label image per photo: grey PNG, pixel value = colour id (0 = unlabelled)");
-  fitReal->add_option("--box", real->box, "X,Y,W,H: box around the open hand in the first photo");
+  fitReal->add_option("--box", real->box,
+                      "X,Y,W,H: box around the open hand in the first photo; 'auto': found by §5.1's uniformity");
   fitReal->add_option("--white-patch", real->whitePatch,
                       "X,Y,W,H of a grey card in the first photo: manual white balance");
   fitReal->add_option("--reference", real->reference,

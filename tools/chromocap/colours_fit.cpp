@@ -5,6 +5,7 @@
 #include "assets.h"
 #include "colour_fit.h"
 #include "profile_file.h"
+#include "uniformity_locator.h"
 
 #include "chromocap/colour_classifier.h"
 #include "chromocap/platform/png_file.h"
@@ -123,9 +124,18 @@ int runColoursFit(const ColoursFitArgs& a) {
   std::array<int, kColourCount> counts{};
   ImageRegion box;
   if (!a.box.empty()) {
-    Result<ImageRegion> b = parseRegion("--box", a.box);
-    if (!b) return fail(b.message(), 2);
-    box = *b;
+    if (a.box == "auto") {
+      // §5.1's uniformity search (tool-side version, uniformity_locator.h).
+      Result<calib::LocatedGlove> located = calib::locateGloveByUniformity(photos.front().view());
+      if (!located) return fail(a.photos.front() + ": " + located.message(), 1);
+      box = located->box;
+      std::printf("%s: glove located at %d,%d,%d,%d (uniformity %.2f, §5.1)\n", a.photos.front().c_str(), box.x0, box.y0,
+                  box.width(), box.height(), located->uniformity);
+    } else {
+      Result<ImageRegion> b = parseRegion("--box", a.box);
+      if (!b) return fail(b.message(), 2);
+      box = *b;
+    }
     Result<calib::BoxFit> fit = calib::fitFromBox(photos.front().view(), box, nominal);
     if (!fit) return fail(a.photos.front() + ": " + fit.message(), 1);
     fitted = fit->model;

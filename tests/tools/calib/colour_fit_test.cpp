@@ -1,5 +1,6 @@
 #include "colour_fit.h"
 #include "colour_fit_test_util.h"
+#include "uniformity_locator.h"
 
 #include "chromocap/colour_classifier.h"
 
@@ -211,6 +212,35 @@ TEST(Separation, NamesTheNearestColour) {
   EXPECT_EQ(s.nearest[9], 9);
   EXPECT_NEAR(s.sigma[9], 3.0f, 1e-4f);
   EXPECT_NEAR(s.sigma[0], 10.0f, 1e-4f);
+}
+
+}  // namespace
+}  // namespace chromocap::calib
+
+namespace chromocap::calib {
+namespace {
+
+// §5.1 in miniature: on the cluttered desk (a glove-coloured cube and mousepad nearby) the most
+// uniform chrominance is the glove's, and the box found serves the §5.2 fit. Weaker than a drawn
+// box: under neutral light the box drifts toward the mousepad and the fit classifies 92 % (a
+// drawn box: 96 %), hence the lower bar here; docs/CALIBRATION.md says to check the overlay.
+TEST(UniformityLocator, FindsTheGloveOnAClutteredDeskForTheBoxFit) {
+  for (const Illuminant& light : {testing::tungsten(), testing::neutral(), testing::coolLed()}) {
+    const sim::SimulatedFrame f = photograph(light, true, false, 11);
+    Result<LocatedGlove> located = locateGloveByUniformity(f.image.view());
+    ASSERT_TRUE(located) << located.message();
+    const ImageRegion truth = boxAround(f.truth.colourIds, 0);
+    const ImageRegion& b = located->box;
+    const int cx = (b.x0 + b.x1) / 2, cy = (b.y0 + b.y1) / 2;
+    EXPECT_TRUE(truth.contains(cx, cy)) << light.name << ": box " << b.x0 << "," << b.y0 << "," << b.x1 << "," << b.y1;
+    Result<BoxFit> fit = fitFromBox(f.image.view(), b, nominalColours());
+    ASSERT_TRUE(fit) << light.name << ": " << fit.message();
+    const Score s = score(f, fit->model, b);
+    EXPECT_GE(s.correct, 0.90) << light.name;
+    std::printf("located %s: box %d,%d %dx%d (glove %d,%d %dx%d), u_max %.2f, %.2f %% right\n", light.name.c_str(), b.x0,
+                b.y0, b.width(), b.height(), truth.x0, truth.y0, truth.width(), truth.height(), located->uniformity,
+                100 * s.correct);
+  }
 }
 
 }  // namespace
