@@ -1,8 +1,11 @@
-# tools/chromocap: the command-line program (db build/info, colours, simulate, track, evaluate,
-# figure, garment, export).
+# tools/chromocap: the command-line program (db build/info, colours, calibrate, simulate, track,
+# evaluate, figure, ik, garment, export).
 add_executable(chromocap
   main.cpp
+  calibrate_command.cpp
+  calibrate_simulate.cpp
   colours_command.cpp
+  colours_fit.cpp
   db_command.cpp
   evaluate_command.cpp
   figure_command.cpp
@@ -12,5 +15,5 @@ add_executable(chromocap
   garment_study_command.cpp
   simulate_command.cpp
   track_command.cpp)
-target_link_libraries(chromocap PRIVATE chromocap::session chromocap::dbbuild chromocap::garment chromocap::export chromocap::platform
+target_link_libraries(chromocap PRIVATE chromocap::session chromocap::calib chromocap::dbbuild chromocap::garment chromocap::export chromocap::platform
   CLI11::CLI11 nlohmann_json::nlohmann_json chromocap::warnings)

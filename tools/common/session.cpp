@@ -2,7 +2,11 @@
 
 #include "assets.h"
 #include "colour_calibration.h"
+#include "profile_file.h"
 
+#include "chromocap/profile.h"
+
+#include <cmath>
 #include <cstdio>
 
 namespace chromocap::eval {
@@ -19,9 +23,16 @@ Result<std::unique_ptr<Session>> openSession(const SessionOptions& options) {
     return Status::error(options.database + ": built for garment '" + meta.garmentName +
                          "', whose patch colours differ from " + garmentPath);
   HandModel model = HandModel::create(meta.handLengthMm);
-  Result<ColourModel> colours = options.colours.empty()
-                                    ? fitColourModelFromSimulation(model, *garment)
-                                    : loadColourModel(options.colours);
+  Result<std::optional<SessionProfile>> profile = loadSessionProfile(options.profile);
+  if (!profile) return profile.status();
+  const SessionProfile* p = profile->has_value() ? &**profile : nullptr;
+  if (p && p->handLengthMm && std::abs(*p->handLengthMm - meta.handLengthMm) > kHandLengthToleranceMm)
+    return Status::error(options.profile + ": hand length " + std::to_string(*p->handLengthMm) + " mm, but " +
+                         options.database + " was built for " + std::to_string(meta.handLengthMm) +
+                         " mm (chromocap db build --hand-length)");
+  Result<ColourModel> colours = !options.colours.empty() ? loadColourModel(options.colours)
+                                : p && p->colours        ? Result<ColourModel>(*p->colours)
+                                                         : fitColourModelFromSimulation(model, *garment);
   if (!colours) return colours.status();
 
   auto session = std::unique_ptr<Session>(new Session{std::move(db.value()), std::move(garment.value()),
@@ -35,7 +46,8 @@ Result<std::unique_ptr<Session>> openSession(const SessionOptions& options) {
     if (!c) return c.status();
     config.ikCovariances = c.value();
   }
-  if (Status s = rebuildTracker(*session, config, options.camera); !s) return s;
+  if (p && p->whiteBalance) session->whiteBalance = *p->whiteBalance;  // §5.2: from the first frame
+  if (Status s = rebuildTracker(*session, config, p ? p->camera : options.camera); !s) return s;
   return session;
 }
 
@@ -50,10 +62,12 @@ Status matchCameraToSource(Session& session, const Frame& frame, const std::stri
   if (!first)
     return Status::error(sourceName + ": frame " + std::to_string(frame.sequence) + " is " + sizes +
                          " (the source changed its format mid-stream)");
-  if (w <= 0 || h <= 0) return Status::error(sourceName + ": frame of size " + sizes);
+  // Same aspect ratio (within 2%): the same camera at another resolution (profile.h).
+  Result<CameraIntrinsics> scaled = cameraForSource(camera, w, h);
+  if (!scaled) return Status::error(sourceName + ": " + scaled.message());
   std::fprintf(stderr, "chromocap: %s delivers %s: scaling the camera model to the source's format\n",
                sourceName.c_str(), sizes.c_str());
-  return rebuildTracker(session, session.tracker->config(), camera.scaled(w, h));
+  return rebuildTracker(session, session.tracker->config(), scaled.value());
 }
 
 Status rebuildTracker(Session& session, const TrackerConfig& config, const CameraIntrinsics& camera) {
@@ -62,6 +76,7 @@ Status rebuildTracker(Session& session, const TrackerConfig& config, const Camer
       &session.clock);
   if (!tracker) return tracker.status();
   session.tracker = std::move(tracker.value());
+  if (session.whiteBalance) session.tracker->setWhiteBalance(*session.whiteBalance);
   return Status::ok();
 }
 

@@ -10,6 +10,7 @@
 #include "chromocap/tracker.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace chromocap::eval {
@@ -17,10 +18,11 @@ namespace chromocap::eval {
 struct SessionOptions {
   std::string database;  // required
   std::string garment;   // empty: the default glove file
-  std::string colours;   // empty: fit on simulated calibration frames (colour_calibration.h)
+  std::string colours;   // empty: the profile's, else fit on simulated calibration frames (colour_calibration.h)
+  std::string profile;   // empty: none; else camera, colours and white balance come from it (profile.h)
   std::string ikCovariances;  // empty: the shipped file if there is one, else the defaults
   TrackerConfig tracker;
-  CameraIntrinsics camera;
+  CameraIntrinsics camera;  // replaced by the profile's camera when there is a profile
 };
 
 struct Session {
@@ -30,6 +32,7 @@ struct Session {
   ColourModel colours;
   platform::SteadyClock clock;
   std::unique_ptr<Tracker> tracker;
+  std::optional<Mat3f> whiteBalance;  // the profile's W (§5.2), applied to every tracker built
   bool cameraMatched = false;  // matchCameraToSource has seen the source's first frame
 };
 
