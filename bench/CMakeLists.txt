@@ -24,6 +24,10 @@ target_link_libraries(lookup_bench PRIVATE chromocap::core chromocap::platform b
 add_executable(lookup_memory lookup_memory.cpp)
 target_link_libraries(lookup_memory PRIVATE chromocap::core chromocap::platform chromocap::warnings)
 
+# The whole Tracker::track() per frame, stage by stage (simulated frames, any database).
+add_executable(tracker_frame tracker_frame.cpp)
+target_link_libraries(tracker_frame PRIVATE chromocap::session CLI11::CLI11 chromocap::warnings)
+
 # §5.1 histogram localisation and the background model on a simulated frame.
 add_executable(locate_bench locate_bench.cpp)
 target_link_libraries(locate_bench PRIVATE chromocap::core chromocap::sim benchmark::benchmark chromocap::warnings)

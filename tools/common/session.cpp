@@ -36,7 +36,7 @@ Result<std::unique_ptr<Session>> openSession(const SessionOptions& options) {
   if (!colours) return colours.status();
 
   auto session = std::unique_ptr<Session>(new Session{std::move(db.value()), std::move(garment.value()),
-                                                      std::move(model), colours.value(), {}, nullptr});
+                                                      std::move(model), colours.value(), {}, nullptr, std::nullopt, false});
   TrackerConfig config = options.tracker;
   const std::string ikPath = options.ikCovariances.empty() ? defaultIkCovariancesPath() : options.ikCovariances;
   if (!ikPath.empty()) {

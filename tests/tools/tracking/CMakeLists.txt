@@ -6,6 +6,6 @@ add_test(NAME build_test_database
 set_tests_properties(build_test_database PROPERTIES FIXTURES_SETUP test_database LABELS tools TIMEOUT 900)
 
 chromocap_add_test(NAME tracker_end_to_end_test SOURCES tracker_end_to_end_test.cpp
-  LIBS chromocap::session chromocap::dbbuild LABELS tools)
+  LIBS chromocap::session chromocap::dbbuild chromocap_allocation_counter LABELS tools)
 set_tests_properties(tracker_end_to_end_test PROPERTIES FIXTURES_REQUIRED test_database
   ENVIRONMENT "CHROMOCAP_TEST_DB=${TEST_DB};CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

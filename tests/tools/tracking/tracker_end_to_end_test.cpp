@@ -11,6 +11,7 @@
 #include "chromocap/platform/output/pose_json.h"
 #include "chromocap/platform/output/pose_report_codec.h"
 #include "chromocap/tiny_distance.h"
+#include "allocation_counter.h"
 
 #include <nlohmann/json.hpp>
 
@@ -71,46 +72,77 @@ struct SequenceBound {
   double maxErrorFraction;  // of the mean-pose baseline
 };
 
-// Tracking must find the glove in every frame, stay on the hand in the image, and on the
-// "rigid" sequence (whole-hand rotation) beat answering the sequence's mean pose by a clear
-// margin, which a tracker that ignores the image cannot. v0 (no IK, a 4,000-entry database)
-// does not yet beat the mean pose on the articulated sequences — docs/RESULTS.md has the
-// numbers — so for those the test holds the error to the level measured, as a regression guard.
+// The fraction of found frames whose true 2-D joints all lie in the reported glove box grown
+// by a quarter of its side (the box is the square crop; a pointing fingertip may poke out).
+double boxHoldsHand(const eval::SequenceRun& run) {
+  int inside = 0, found = 0;
+  for (std::size_t i = 0; i < run.poses.size(); ++i) {
+    const TrackedPose& p = run.poses[i];
+    if (!p.found) continue;
+    ++found;
+    const float m = 0.25f * p.box.width;
+    bool all = true;
+    for (const Vec2f& j : run.records[i].truth2)
+      all = all && j.x() >= p.box.x - m && j.x() <= p.box.x + p.box.width + m &&
+            j.y() >= p.box.y - m && j.y() <= p.box.y + p.box.height + m;
+    inside += all;
+  }
+  return found ? static_cast<double>(inside) / found : 0.0;
+}
+
+eval::SequenceRun runSequence(eval::Session& s, const char* name, const sim::SimulationConfig& config) {
+  eval::SequenceRunner runner(s.model, s.garment, s.tracker->camera());
+  auto seq = poses::Sequence::make(name, 40, 5);
+  EXPECT_TRUE(seq) << seq.message();
+  eval::SimulatedFrameSource source(s.model, s.garment, config, std::move(seq.value()));
+  eval::RunOptions options;
+  options.stripTiles = 0;
+  return runner.run(*s.tracker, source, options);
+}
+
+// The whole Figure 5-6 pipeline on the built-in sequences (a 4,000-entry test database): every
+// frame found, the box on the hand, and the pose far better than the v0 tracker's (which was
+// 1.1-1.8x the mean-pose baseline on alphabet and medley and 9-11 px in 2-D): the bounds below
+// fail on it. They hold what this small database reaches with margin (docs/RESULTS.md has the
+// numbers and the larger databases; the 0.5x target is not met everywhere).
 TEST_F(TrackerEndToEnd, TracksSimulatedSequences) {
   eval::Session& s = *session_;
-  eval::SequenceRunner runner(s.model, s.garment, s.tracker->camera());
-  for (const SequenceBound bound : {SequenceBound{"rigid", 0.7}, SequenceBound{"alphabet", 1.25},
-                                    SequenceBound{"medley", 2.0}}) {
-    auto seq = poses::Sequence::make(bound.name, 40, 5);
-    ASSERT_TRUE(seq) << seq.message();
-    eval::SimulatedFrameSource source(s.model, s.garment, sim::SimulationConfig{}, std::move(seq.value()));
-    eval::RunOptions options;
-    options.stripTiles = 0;
-    const eval::SequenceMetrics m = runner.run(*s.tracker, source, options).metrics;
-    std::printf("%s: %.1f mm (mean pose %.1f mm), %.1f px, jitter %.2f mm\n", bound.name,
-                m.jointErrorMm, m.meanPoseErrorMm, m.keypointErrorPx, m.jitterMm);
+  for (const SequenceBound bound : {SequenceBound{"rigid", 0.8}, SequenceBound{"open-close", 1.0},
+                                    SequenceBound{"alphabet", 0.95}, SequenceBound{"medley", 0.75}}) {
+    const eval::SequenceRun run = runSequence(s, bound.name, sim::SimulationConfig{});
+    const eval::SequenceMetrics& m = run.metrics;
+    std::printf("%s: %.1f mm (mean pose %.1f mm), %.1f px, jitter %.2f mm (truth %.2f), box %.3f\n",
+                bound.name, m.jointErrorMm, m.meanPoseErrorMm, m.keypointErrorPx, m.jitterMm,
+                m.truthJitterMm, boxHoldsHand(run));
     EXPECT_EQ(m.found, m.frames) << bound.name;
     EXPECT_LT(m.jointErrorMm, bound.maxErrorFraction * m.meanPoseErrorMm) << bound.name;
-    EXPECT_LT(m.keypointErrorPx, 15.0) << bound.name;  // the hand is ~160 px tall
+    EXPECT_LT(m.keypointErrorPx, 6.5) << bound.name;  // the hand is ~160 px tall
+    EXPECT_LT(m.jitterMm, 2.0 * m.truthJitterMm + 3.0) << bound.name;
+    EXPECT_GE(boxHoldsHand(run), 0.99) << bound.name;
   }
 }
 
-TEST_F(TrackerEndToEnd, ReportsNoGloveWithANeutralPoseWhenTheHandIsAbsent) {
+// Figure 5-3: a colourful background with a Rubik's-cube-like block and a striped mousepad in
+// the glove's colours. v0 locked onto them (105-196 mm, 105-154 px); the localisation and the
+// search region keep the crop on the glove, and the error stays near the desk's.
+TEST_F(TrackerEndToEnd, StaysOnTheGloveInColourfulClutter) {
   eval::Session& s = *session_;
-  sim::SimulationConfig config;
-  config.background = sim::BackgroundKind::Clutter;
-  sim::FrameSimulator simulator(s.model, s.garment, config);
-  HandPose behind = HandModel::neutralPose();
-  behind[dof::kTz] = -500.0f;  // behind the camera: nothing of the glove is rendered
-  const sim::SimulatedFrame frame = simulator.renderPose(behind, 3);
-  Frame f;
-  f.image = frame.image.view();
-  f.sequence = 42;
-  const TrackedPose pose = s.tracker->track(f);
-  EXPECT_FALSE(pose.found);
-  EXPECT_EQ(pose.frame, 42u);
-  EXPECT_EQ(pose.confidence, 0.0f);
-  EXPECT_TRUE(pose.pose.isZero());
+  for (const char* name : {"rigid", "medley"}) {
+    s.tracker->reset();
+    const eval::SequenceRun desk = runSequence(s, name, sim::SimulationConfig{});
+    sim::SimulationConfig clutter;
+    clutter.background = sim::BackgroundKind::Colourful;
+    clutter.distractors = true;
+    s.tracker->reset();
+    const eval::SequenceRun run = runSequence(s, name, clutter);
+    std::printf("%s in clutter: %.1f mm (desk %.1f mm), %.1f px, box %.3f\n", name,
+                run.metrics.jointErrorMm, desk.metrics.jointErrorMm, run.metrics.keypointErrorPx,
+                boxHoldsHand(run));
+    EXPECT_EQ(run.metrics.found, run.metrics.frames) << name;
+    EXPECT_GE(boxHoldsHand(run), 0.99) << name;
+    EXPECT_LT(run.metrics.jointErrorMm, 1.5 * desk.metrics.jointErrorMm + 2.0) << name;
+    EXPECT_LT(run.metrics.keypointErrorPx, 8.0) << name;
+  }
 }
 
 // A frame without the glove is neutral in every output a user reads: the JSON line, the vendor
@@ -165,6 +197,32 @@ TEST_F(TrackerEndToEnd, NoGloveFrameIsNeutralInEveryOutput) {
     if (frame.id == can::kDefaultBaseId + can::kPosition) continue;  // status: counters
     for (std::size_t b = 0; b < frame.length; ++b) EXPECT_EQ(frame.data[b], 0) << frame.id << " byte " << b;
   }
+}
+
+// Tracker::track() as a whole allocates nothing per frame, with every stage on (the parts'
+// own tests check them one by one): tracking, a loss, and the whole-frame search after it.
+TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
+  eval::Session& s = *session_;
+  auto seq = poses::Sequence::make("medley", 12, 5);
+  ASSERT_TRUE(seq);
+  eval::SimulatedFrameSource source(s.model, s.garment, sim::SimulationConfig{}, std::move(seq.value()));
+  std::vector<RgbImage> frames;
+  Frame f;
+  while (source.next(f, 0) == 0) frames.push_back(source.current().image);
+  frames.insert(frames.begin() + 8, RgbImage(frames[0].width(), frames[0].height()));  // a loss
+  s.tracker->reset();
+  for (int i = 0; i < 3; ++i) {  // warm-up: first-use of lazily sized library state
+    f.image = frames[static_cast<std::size_t>(i)].view();
+    s.tracker->track(f);
+  }
+  int found = 0;
+  const long before = testing::allocationCount();
+  for (std::size_t i = 3; i < frames.size(); ++i) {
+    f.image = frames[i].view();
+    found += s.tracker->track(f).found;
+  }
+  EXPECT_EQ(testing::allocationCount() - before, 0);
+  EXPECT_EQ(found, static_cast<int>(frames.size()) - 4);
 }
 
 TEST_F(TrackerEndToEnd, RefusesADatabaseBuiltForAnotherGarment) {
