@@ -12,11 +12,12 @@
 #
 # Inside the guest (see tests/vm/README.md): $CHROMOCAP_VM_OUT is a writable directory that is
 # the same path on the host; `modprobe` loads the VM kernel's modules; every CHROMOCAP_*
-# variable of the caller is passed through; /tmp, /run, /dev/shm are tmpfs.
+# variable of the caller is passed through; /tmp, /run, /dev/shm are tmpfs, but the checkout,
+# build tree and VM cache stay visible at their own paths even when they live there.
 set -euo pipefail
 
-VM_LIB=$(cd "$(dirname "${BASH_SOURCE[0]}")/lib" && pwd)
-REPO=$(cd "$VM_LIB/../../.." && pwd)
+VM_LIB=$(cd "$(dirname "${BASH_SOURCE[0]}")/lib" && pwd -P)
+REPO=$(cd "$VM_LIB/../../.." && pwd -P)
 VM_CACHE=${CHROMOCAP_VM_CACHE:-$REPO/build/vm-cache}
 MEM=${CHROMOCAP_VM_MEM:-1024}
 TIMEOUT=${CHROMOCAP_VM_TIMEOUT:-300}
@@ -45,29 +46,43 @@ if [ "$WITH_VIMC" = 1 ]; then
 fi
 
 mkdir -p "$VM_CACHE/runs"
-RUNDIR=$(mktemp -d "$VM_CACHE/runs/$(basename "$SCRIPT" .sh).XXXXXX")
+RUNDIR=$(realpath "$(mktemp -d "$VM_CACHE/runs/$(basename "$SCRIPT" .sh).XXXXXX")")
 TOKEN=$(basename "$RUNDIR" | tr -c 'A-Za-z0-9_\n-' _)-$$
 mkdir -p "$RUNDIR/bin"
 # A copy, because the guest's /tmp is its own tmpfs (a script in the host's /tmp is not visible).
 cp "$SCRIPT" "$RUNDIR/guest.sh"
-cat > "$RUNDIR/bin/modprobe" <<MOD
-#!/bin/sh
-exec /usr/sbin/modprobe -d "$VM_KROOT" "\$@"
-MOD
+# Every path below is written with printf %q (or one per line), so a checkout in a path with
+# spaces or shell characters works; nothing path-like goes on the kernel command line.
+{ echo '#!/bin/sh'; printf 'exec /usr/sbin/modprobe -d %q "$@"\n' "$VM_KROOT"; } > "$RUNDIR/bin/modprobe"
 chmod +x "$RUNDIR/bin/modprobe"
+SOURCE_DIR=${CHROMOCAP_SOURCE_DIR:-$REPO}
 {
   echo "#!/bin/sh"
-  echo "export PATH=$RUNDIR/bin:/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin"
+  printf 'export PATH=%q\n' "$RUNDIR/bin:/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin"
   echo "export HOME=/tmp LANG=C.UTF-8"
-  echo "export CHROMOCAP_VM_OUT=$RUNDIR CHROMOCAP_VM_KVER=$VM_KVER CHROMOCAP_VM_KROOT=$VM_KROOT"
-  echo "export CHROMOCAP_VM_LIB=$VM_LIB CHROMOCAP_SOURCE_DIR=${CHROMOCAP_SOURCE_DIR:-$REPO}"
+  printf 'export CHROMOCAP_VM_OUT=%q CHROMOCAP_VM_KVER=%q CHROMOCAP_VM_KROOT=%q\n' "$RUNDIR" "$VM_KVER" "$VM_KROOT"
+  printf 'export CHROMOCAP_VM_LIB=%q CHROMOCAP_SOURCE_DIR=%q\n' "$VM_LIB" "$SOURCE_DIR"
   while IFS='=' read -r name _; do
     case $name in CHROMOCAP_VM_*|CHROMOCAP_SOURCE_DIR) ;; CHROMOCAP_*) echo "export $name=$(printf %q "${!name}")";; esac
   done < <(env)
-  echo "cd $RUNDIR"
-  echo "export CHROMOCAP_VM_SCRIPT_DIR=$(dirname "$SCRIPT")"
+  printf 'cd %q\n' "$RUNDIR"
+  printf 'export CHROMOCAP_VM_SCRIPT_DIR=%q\n' "$(dirname "$SCRIPT")"
   printf 'exec /bin/bash %q' "$RUNDIR/guest.sh"; printf ' %q' "$@"; echo
 } > "$RUNDIR/run.sh"
+# vm.paths (read by lib/init.sh): the run directory, then the host paths the guest must see
+# although the guest's tmpfs /tmp, /root, ... cover them: the checkout, the VM cache, the
+# source and build trees, the script's folder and the folder of every absolute argument.
+{
+  echo "$RUNDIR"
+  {
+    for p in "$REPO" "$VM_CACHE" "$SOURCE_DIR" "${CHROMOCAP_BUILD_DIR:-}" "$(dirname "$SCRIPT")"; do
+      if [ -n "$p" ] && [ -d "$p" ]; then realpath "$p"; fi
+    done
+    for a in "$@"; do
+      case $a in /*) if [ -d "$a" ]; then realpath "$a"; elif [ -e "$a" ]; then realpath "$(dirname "$a")"; fi;; esac
+    done
+  } | grep -v '^/$' | sort -u | awk '{ print length($0) "\t" $0 }' | sort -s -n -k1,1 | cut -f2-
+} > "$RUNDIR/vm.paths"
 
 echo "run-vm-test: booting $VM_KVER for $SCRIPT (run dir $RUNDIR)"
 set +e
@@ -75,9 +90,9 @@ timeout --foreground -k 5 "$TIMEOUT" qemu-system-x86_64 \
   -machine pc -cpu max -smp 1 -m "$MEM" -nodefaults -display none -no-reboot \
   -serial stdio -monitor none \
   -kernel "$VM_KERNEL" -initrd "$VM_INITRAMFS" \
-  -append "console=ttyS0 panic=-1 loglevel=4 mitigations=off rdinit=/init chromocap.run=$RUNDIR/run.sh chromocap.out=$RUNDIR chromocap.token=$TOKEN" \
+  -append "console=ttyS0 panic=-1 loglevel=4 mitigations=off rdinit=/init chromocap.token=$TOKEN" \
   -virtfs local,path=/,mount_tag=hostroot,security_model=none,readonly=on,multidevs=remap \
-  -virtfs local,path="$RUNDIR",mount_tag=out,security_model=none,multidevs=remap \
+  -virtfs "local,path=${RUNDIR//,/,,},mount_tag=out,security_model=none,multidevs=remap" \
   </dev/null 2>&1 | tee "$RUNDIR/console.log"
 qemu_rc=${PIPESTATUS[0]}
 set -e

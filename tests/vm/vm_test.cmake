@@ -16,7 +16,7 @@ function(chromocap_add_vm_test)
   endif()
   math(EXPR ctest_timeout "${V_TIMEOUT} + 60")
   add_test(NAME ${V_NAME}
-    COMMAND ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/run-vm-test.sh --timeout ${V_TIMEOUT} ${V_VM_ARGS} ${V_SCRIPT} ${V_ARGS})
+    COMMAND "${CMAKE_CURRENT_FUNCTION_LIST_DIR}/run-vm-test.sh" --timeout ${V_TIMEOUT} ${V_VM_ARGS} "${V_SCRIPT}" ${V_ARGS})
   set_tests_properties(${V_NAME} PROPERTIES
     LABELS vm TIMEOUT ${ctest_timeout}
     ENVIRONMENT "CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR};CHROMOCAP_BUILD_DIR=${CMAKE_BINARY_DIR}")

@@ -3,7 +3,8 @@
 set(CH4_DB ${CMAKE_CURRENT_BINARY_DIR}/ch4-test.chromodb)
 set(CH4_QUERIES ${CMAKE_CURRENT_BINARY_DIR}/ch4-test-queries.chromodb)
 add_test(NAME build_ch4_databases
-  COMMAND sh -c "$<TARGET_FILE:chromocap> db build -q -n 1000 --seed 21 -o ${CH4_DB} && $<TARGET_FILE:chromocap> db build -q -n 40 --seed 22 --code-bits 0 -o ${CH4_QUERIES}")
+  COMMAND sh -c "\"$1\" db build -q -n 1000 --seed 21 -o \"$2\" && \"$1\" db build -q -n 40 --seed 22 --code-bits 0 -o \"$3\""
+    sh $<TARGET_FILE:chromocap> ${CH4_DB} ${CH4_QUERIES})
 set_tests_properties(build_ch4_databases PROPERTIES FIXTURES_SETUP ch4_databases LABELS tools TIMEOUT 900)
 
 chromocap_add_test(NAME chapter4_test SOURCES chapter4_test.cpp

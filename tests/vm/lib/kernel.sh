@@ -29,12 +29,14 @@ vm_build_initramfs() {  # $1 = kernel root, $2 = kver, $3 = output .cpio.gz
   : > "$stage/modules.order"
   local m line
   for m in virtio_pci 9pnet_virtio 9p; do
-    modprobe -d "$kroot" -S "$kver" --show-depends "$m" | while read -r line; do
-      set -- $line
-      [ "$1" = insmod ] || continue
-      local base; base=$(basename "$2")
+    modprobe -d "$kroot" -S "$kver" --show-depends "$m" | while IFS= read -r line; do
+      # "insmod <path> [params]": the path may hold spaces (a checkout in "/tmp/a b"), so
+      # take it up to its .ko suffix rather than splitting the line into words.
+      local ko; ko=$(printf '%s\n' "$line" | sed -n 's/^insmod \(.*\.ko\(\.[a-z]*\)\{0,1\}\)\( .*\)\{0,1\}$/\1/p')
+      [ -n "$ko" ] || continue
+      local base; base=$(basename "$ko")
       grep -qx "$base" "$stage/modules.order" && continue
-      cp "$2" "$stage/modules/$base"
+      cp "$ko" "$stage/modules/$base"
       echo "$base" >> "$stage/modules.order"
     done
   done

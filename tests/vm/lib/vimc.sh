@@ -9,8 +9,10 @@ vm_build_vimc() {
   [ -f "$dir/.vimc-complete" ] && [ -f "$mod" ] && return 0
   command -v make >/dev/null && command -v gcc >/dev/null || vm_die "building vimc needs make and gcc"
   echo "run-vm-test: building vimc for $VM_KVER (once)" >&2
-  local work="$dir/vimc-build"
-  rm -rf "$work"; mkdir -p "$work/dl" "$work/root"
+  # Kbuild cannot handle a space in a path (make splits words), and the cache may live in a
+  # checkout at "/tmp/a b": build in a fresh directory of our own and copy the module back.
+  local work; work=$(mktemp -d /var/tmp/chromocap-vimc.XXXXXX) || vm_die "mktemp for the vimc build"
+  mkdir -p "$work/dl" "$work/root"
   local common=${VM_KVER%-amd64}-common
   local kbuild; kbuild=$(apt-cache depends "linux-headers-$VM_KVER" | awk '/Depends: linux-kbuild-/ { print $2; exit }')
   (cd "$work/dl" && apt-get download "linux-headers-$VM_KVER" "linux-headers-$common" "$kbuild" linux-source-6.1 \
@@ -25,10 +27,11 @@ vm_build_vimc() {
       linux-source-6.1/drivers/media/test-drivers/vimc || vm_die "vimc sources not in linux-source-6.1"
   local src="$work/src/drivers/media/test-drivers/vimc"
   make -s -C "$hdr" M="$src" CONFIG_VIDEO_VIMC=m modules >"$work/build.log" 2>&1 ||
-    { tail -20 "$work/build.log" >&2; vm_die "vimc build failed (log: $work/build.log)"; }
+    { tail -20 "$work/build.log" >&2; { cp "$work/build.log" "$dir/vimc-build.log"; vm_die "vimc build failed (log: $dir/vimc-build.log)"; }; }
   mkdir -p "$(dirname "$mod")"
   cp "$src/vimc.ko" "$mod"
   depmod -b "$VM_KROOT" "$VM_KVER" || vm_die "depmod -b after adding vimc failed"
-  rm -rf "$work/dl" "$work/root/usr/src/linux-source-6.1.tar.xz"
+  cp "$work/build.log" "$dir/vimc-build.log"
+  rm -rf "$work"
   touch "$dir/.vimc-complete"
 }
