@@ -1,6 +1,8 @@
 #include "appliance_config.h"
 
 #include <charconv>
+#include <utility>
+#include <vector>
 
 namespace chromocap::firmware {
 
@@ -32,6 +34,8 @@ bool parseLookupMethod(std::string_view text, LookupMethod& out) {
 
 Status parseApplianceConfig(std::string_view text, std::string_view sourceName, ApplianceConfig& config) {
   int lineNumber = 0;
+  // A key set twice is a mistake (last-wins would hide it): every key but `sink` appears once.
+  std::vector<std::pair<std::string, int>> seen;
   while (!text.empty()) {
     const std::size_t eol = text.find('\n');
     std::string_view line = text.substr(0, eol);
@@ -46,6 +50,13 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
     const std::string_view key = trim(line.substr(0, eq));
     const std::string value(trim(line.substr(eq + 1)));
     if (value.empty()) return Status::error(where + std::string(key) + ": empty value");
+    if (key != "sink") {
+      for (const auto& [name, line0] : seen)
+        if (name == key)
+          return Status::error(where + "duplicate key '" + std::string(key) + "' (first set on line " +
+                               std::to_string(line0) + ")");
+      seen.emplace_back(key, lineNumber);
+    }
     if (key == "database") config.database = value;
     else if (key == "garment") config.garment = value;
     else if (key == "colours") config.colours = value;

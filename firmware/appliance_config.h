@@ -30,7 +30,8 @@ struct ApplianceConfig {
 };
 
 // Parses `text` (from `sourceName`) over `config`, keeping values the text does not set.
-// Syntax: one `key = value` per line, '#' comments; `sink` may repeat.
+// Syntax: one `key = value` per line, '#' comments; `sink` may repeat, any other key set twice
+// is an error naming the file, the line and the key.
 Status parseApplianceConfig(std::string_view text, std::string_view sourceName, ApplianceConfig& config);
 
 // "auto", "hamming" or "brute-force"; false for anything else.

@@ -38,6 +38,11 @@ inline constexpr std::size_t kIndexHeaderBytes = 8;
 inline constexpr std::size_t kTrailerBytes = 32;
 inline constexpr std::uint32_t kMaxSettingsBytes = 1u << 20;
 inline constexpr std::uint32_t kMaxDimension = 16384;
+// width * height: 4096 x 4096 (48 MiB of RGB888). Without it a header could ask for 16384^2
+// pixels (768 MiB) at open, before one frame is read (issue 10 point 9).
+inline constexpr std::uint64_t kMaxFramePixels = std::uint64_t{4096} * 4096;
+// Frame count: the 8N offset bytes of the index go through one zlib crc32 call (uInt length).
+inline constexpr std::uint64_t kMaxFrames = std::uint64_t{1} << 28;
 
 inline void put32(std::uint8_t* p, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));

@@ -35,7 +35,11 @@ Result<std::unique_ptr<RecordingSource>> RecordingSource::open(const std::string
     return bad("version " + std::to_string(ccrec::get32(header + 8)) + " (this build reads 1)");
   const std::uint32_t width = ccrec::get32(header + 12), height = ccrec::get32(header + 16);
   const std::uint32_t codec = ccrec::get32(header + 20), settingsBytes = ccrec::get32(header + 24);
-  if (!width || !height || width > ccrec::kMaxDimension || height > ccrec::kMaxDimension) return bad("frame size");
+  if (!width || !height || width > ccrec::kMaxDimension || height > ccrec::kMaxDimension ||
+      std::uint64_t{width} * height > ccrec::kMaxFramePixels)
+    return bad("frame size " + std::to_string(width) + "x" + std::to_string(height) + " (at most " +
+               std::to_string(ccrec::kMaxDimension) + " a side and " + std::to_string(ccrec::kMaxFramePixels) +
+               " pixels)");
   if (codec > 1) return bad("unknown codec " + std::to_string(codec));
   if (settingsBytes > ccrec::kMaxSettingsBytes || ccrec::kHeaderBytes + settingsBytes > r->fileSize_)
     return bad("settings length");
@@ -54,6 +58,8 @@ Result<std::unique_ptr<RecordingSource>> RecordingSource::open(const std::string
   if (indexOffset < firstFrame || indexOffset > framesEnd || (framesEnd - indexOffset) / 8 != count ||
       (framesEnd - indexOffset) % 8 != 0)
     return bad("index does not fit the file");
+  if (count > ccrec::kMaxFrames) return bad(std::to_string(count) + " frames (at most " +
+                                            std::to_string(ccrec::kMaxFrames) + ")");
   std::vector<std::uint8_t> index(ccrec::kIndexHeaderBytes + 8 * count);
   if (!readAt(r->file_, indexOffset, index.data(), index.size())) return bad("index unreadable");
   if (std::memcmp(index.data(), ccrec::kIndexTag, 4) != 0) return bad("index tag");
@@ -63,7 +69,8 @@ Result<std::unique_ptr<RecordingSource>> RecordingSource::open(const std::string
   std::uint64_t previous = 0;
   for (std::uint64_t i = 0; i < count; ++i) {
     const std::uint64_t o = ccrec::get64(index.data() + 8 + 8 * i);
-    if (o < firstFrame || o + ccrec::kFrameHeaderBytes > indexOffset || (i && o <= previous))
+    // indexOffset - o, not o + header: an offset near 2^64 must not wrap into range.
+    if (o < firstFrame || o > indexOffset || indexOffset - o < ccrec::kFrameHeaderBytes || (i && o <= previous))
       return bad("frame offset " + std::to_string(i) + " out of range");
     r->offsets_[i] = previous = o;
   }
@@ -101,7 +108,8 @@ int RecordingSource::next(Frame& out, int) {
     return kErrInvalid;
   }
   const std::uint32_t bytes = ccrec::get32(header + 4);
-  if (offset + ccrec::kFrameHeaderBytes + bytes > end || bytes > payload_.capacity()) {
+  if (end - offset < ccrec::kFrameHeaderBytes || bytes > end - offset - ccrec::kFrameHeaderBytes ||
+      bytes > payload_.capacity()) {
     error_ = where + ": payload overruns the record";
     return kErrInvalid;
   }

@@ -83,5 +83,22 @@ TEST(ApplianceConfig, ErrorsNameTheFileTheLineAndTheKey) {
   }
 }
 
+// Last-wins would silently hide the first value; `sink` is the one key meant to repeat.
+TEST(ApplianceConfig, ADuplicateKeyIsAnErrorNamingFileLineAndKey) {
+  for (const char* key : {"database", "garment", "colours", "source", "sequence", "strip", "frames", "neighbours",
+                          "lookup", "rerank"}) {
+    const std::string value = std::string(key) == "lookup" ? "auto" : "3";
+    const std::string text = std::string(key) + " = " + value + "\n# comment\n\n" + key + " = " + value + "\n";
+    ApplianceConfig config;
+    const Status s = parseApplianceConfig(text, "dup.conf", config);
+    ASSERT_FALSE(s) << text;
+    EXPECT_NE(s.message().find("dup.conf:4: duplicate key '" + std::string(key) + "' (first set on line 1)"),
+              std::string::npos) << s.message();
+  }
+  ApplianceConfig config;
+  ASSERT_TRUE(parseApplianceConfig("sink = json:a.jsonl\nsink = can:vcan0\n", "sinks.conf", config));
+  EXPECT_EQ(config.sinks.size(), 2u);
+}
+
 }  // namespace
 }  // namespace chromocap::firmware

@@ -2,6 +2,7 @@
 
 #include "database/byte_io.h"
 
+#include <cmath>
 #include <string>
 
 namespace chromocap::detail {
@@ -32,10 +33,45 @@ Status readString(std::span<const std::byte> bytes, std::size_t& at, const char*
   return Status::ok();
 }
 
+constexpr int kMaxImageSide = 16384;       // px, the render camera's width and height
+constexpr double kMaxDistortion = 1e3;     // |k1..k3, p1, p2|; real lenses stay far below
+
+// The CRC only proves the bytes are the ones written; a builder bug or a hand-edited file can
+// still seal a NaN or an absurd value that the tracker would divide by (§4.1.2 scales the
+// depth by referenceDepthMm; the IK's bones by handLengthMm). Generous physical bounds, so
+// no real camera or glove is refused.
+Status checkRange(const char* field, double value, double lo, double hi) {
+  if (std::isfinite(value) && value >= lo && value <= hi) return Status::ok();
+  return Status::error(std::string("metadata: ") + field + " is " + std::to_string(value) +
+                       ", it must be a finite number within " + std::to_string(lo) + ".." + std::to_string(hi));
+}
+
+Status checkMetadata(const DatabaseMetadata& m) {
+  const CameraIntrinsics& c = m.renderCamera;
+  if (c.width < 1 || c.width > kMaxImageSide || c.height < 1 || c.height > kMaxImageSide)
+    return Status::error("metadata: render camera size " + std::to_string(c.width) + "x" + std::to_string(c.height) +
+                         " is outside 1.." + std::to_string(kMaxImageSide));
+  const double w = c.width, h = c.height;
+  for (Status s : {checkRange("hand length (mm)", m.handLengthMm, 50, 500),
+                   checkRange("reference depth (mm)", m.referenceDepthMm, 50, 20000),
+                   checkRange("render camera fx (px)", c.fx, 1e-3, 1e6),
+                   checkRange("render camera fy (px)", c.fy, 1e-3, 1e6),
+                   checkRange("render camera cx (px)", c.cx, -w, 2 * w),
+                   checkRange("render camera cy (px)", c.cy, -h, 2 * h)})
+    if (!s) return s;
+  for (std::size_t k = 0; k < 5; ++k)
+    if (Status s = checkRange(("render camera distortion[" + std::to_string(k) + "]").c_str(), c.distortion[k],
+                              -kMaxDistortion, kMaxDistortion);
+        !s)
+      return s;
+  return Status::ok();
+}
+
 }  // namespace
 
 Status encodeMetadata(const DatabaseMetadata& m, std::vector<std::byte>& out) {
   out.clear();
+  if (Status s = checkMetadata(m); !s) return s;
   std::byte* p = grow(out, meta::kStrings);
   putU32(p + meta::kTinySize, m.tinySize);
   putU32(p + meta::kWidth, static_cast<std::uint32_t>(m.renderCamera.width));
@@ -74,6 +110,7 @@ Status decodeMetadata(std::span<const std::byte> bytes, DatabaseMetadata& m) {
   for (std::size_t k = 0; k < 5; ++k) m.renderCamera.distortion[k] = getF64(p + meta::kDistortion + 8 * k);
   m.garmentTableHash = getU64(p + meta::kGarmentHash);
   m.builderSeed = getU64(p + meta::kSeed);
+  if (Status s = checkMetadata(m); !s) return s;
   std::size_t at = meta::kStrings;
   if (Status s = readString(bytes, at, "garment name", m.garmentName); !s) return s;
   if (Status s = readString(bytes, at, "builder version", m.builderVersion); !s) return s;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <limits>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -293,6 +295,60 @@ TEST(DatabaseRefusal, DatabaseWithoutCodesSaysSo) {
   EXPECT_FALSE(db.view->hasCodes());
   EXPECT_EQ(db.view->codeBits(), 0u);
   EXPECT_TRUE(db.view->codeRows().empty());
+}
+
+}  // namespace
+}  // namespace chromocap
+
+namespace chromocap {
+namespace {
+
+// Issue 10 point 9: a metadata value that is NaN, infinite or absurd is refused behind a valid
+// checksum, with the field named (the CRC path used to let a NaN hand length through).
+TEST(DatabaseRefusal, MetadataOutOfRangeBehindAValidChecksum) {
+  namespace meta = dbformat::meta;
+  struct Case { std::size_t offset; bool f32; double value; const char* field; };
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for (const Case& c : {Case{meta::kHandLength, true, nan, "hand length (mm) is nan"},
+                        Case{meta::kHandLength, true, -190, "hand length (mm)"},
+                        Case{meta::kHandLength, true, 1e9, "hand length (mm)"},
+                        Case{meta::kReferenceDepth, true, nan, "reference depth (mm) is nan"},
+                        Case{meta::kReferenceDepth, true, 0, "reference depth (mm)"},
+                        Case{meta::kReferenceDepth, true, inf, "reference depth (mm)"},
+                        Case{meta::kFx, false, nan, "render camera fx (px)"},
+                        Case{meta::kFy, false, -1, "render camera fy (px)"},
+                        Case{meta::kCx, false, inf, "render camera cx (px)"},
+                        Case{meta::kCy, false, 1e7, "render camera cy (px)"},
+                        Case{meta::kDistortion + 16, false, nan, "render camera distortion[2]"}}) {
+    SCOPED_TRACE(c.field);
+    auto bytes = goodFile();
+    const std::size_t at = static_cast<std::size_t>(sectionOffset(bytes, SectionId::kMetadata)) + c.offset;
+    if (c.f32) {
+      const auto v = static_cast<float>(c.value);
+      std::memcpy(&bytes[at], &v, 4);  // little-endian hosts and targets only (the format's order)
+    } else {
+      std::memcpy(&bytes[at], &c.value, 8);
+    }
+    resealSection(bytes, SectionId::kMetadata);
+    expectRefused(bytes, std::string("metadata: ") + c.field, Verify::HeaderOnly);
+  }
+  for (std::uint32_t side : {0u, 16385u, 0x8000'0000u}) {
+    auto bytes = goodFile();
+    testing::writeU32(bytes, static_cast<std::size_t>(sectionOffset(bytes, SectionId::kMetadata)) + meta::kWidth, side);
+    resealSection(bytes, SectionId::kMetadata);
+    expectRefused(bytes, "metadata: render camera size", Verify::HeaderOnly);
+  }
+}
+
+// The writer refuses to seal what the reader would refuse.
+TEST(DatabaseRefusal, WriterRefusesOutOfRangeMetadata) {
+  DatabaseMetadata m = testing::testMetadata();
+  m.handLengthMm = std::numeric_limits<float>::quiet_NaN();
+  DatabaseWriter w(m);
+  ASSERT_TRUE(w.add(testing::syntheticEntry(0)).isOk());
+  const auto bytes = w.serialise();
+  ASSERT_FALSE(bytes.isOk());
+  EXPECT_NE(bytes.message().find("hand length (mm) is nan"), std::string::npos) << bytes.message();
 }
 
 }  // namespace

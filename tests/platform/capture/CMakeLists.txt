@@ -5,7 +5,7 @@ chromocap_add_test(NAME capture_pixel_convert_test SOURCES pixel_convert_test.cp
 chromocap_add_test(NAME capture_uri_test SOURCES capture_uri_test.cpp
   LIBS chromocap::platform LABELS platform)
 chromocap_add_test(NAME capture_recording_test SOURCES recording_test.cpp
-  LIBS chromocap::platform LABELS platform)
+  LIBS chromocap::platform ZLIB::ZLIB LABELS platform)
 chromocap_add_test(NAME capture_pairing_test SOURCES frame_pairing_test.cpp
   LIBS chromocap::platform LABELS platform)
 if(CHROMOCAP_HAVE_LIBJPEG)

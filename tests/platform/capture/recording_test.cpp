@@ -6,7 +6,9 @@
 #include "test_dir.h"
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <random>
@@ -137,6 +139,59 @@ TEST(Recording, TruncatedOrCorruptFilesAreRefused) {
   auto badIndex = bytes;
   badIndex[size - 32 - 8] ^= 0x10;
   EXPECT_FALSE(RecordingSource::open(write("index.ccrec", badIndex)));
+}
+
+// A hand-made .ccrec (recording_format.h): header, settings "{}", the given frame records
+// (offsets only, no payload checked at open), index and trailer with a valid index CRC.
+std::vector<char> craftRecording(std::uint32_t width, std::uint32_t height, const std::vector<std::uint64_t>& offsets,
+                                 std::size_t frameBytes) {
+  std::vector<std::uint8_t> b(32 + 2 + frameBytes, 0);
+  auto put32 = [&](std::size_t at, std::uint32_t v) { for (int i = 0; i < 4; ++i) b[at + i] = std::uint8_t(v >> (8 * i)); };
+  auto put64 = [&](std::size_t at, std::uint64_t v) { for (int i = 0; i < 8; ++i) b[at + i] = std::uint8_t(v >> (8 * i)); };
+  std::memcpy(b.data(), "CCREC\r\n\x1a", 8);
+  put32(8, 1); put32(12, width); put32(16, height); put32(20, 0); put32(24, 2);
+  b[32] = '{'; b[33] = '}';
+  const std::uint64_t indexOffset = b.size();
+  b.resize(b.size() + 8 + 8 * offsets.size() + 32, 0);
+  std::memcpy(&b[indexOffset], "INDX", 4);
+  for (std::size_t i = 0; i < offsets.size(); ++i) put64(indexOffset + 8 + 8 * i, offsets[i]);
+  const std::size_t trailer = b.size() - 32;
+  put64(trailer, indexOffset);
+  put64(trailer + 8, offsets.size());
+  put32(trailer + 16, static_cast<std::uint32_t>(crc32(0, &b[indexOffset + 8], static_cast<uInt>(8 * offsets.size()))));
+  std::memcpy(&b[trailer + 24], "CCRECEND", 8);
+  return {b.begin(), b.end()};
+}
+
+std::string writeBytes(const TestDir& dir, const std::string& name, const std::vector<char>& b) {
+  std::ofstream(dir.file(name), std::ios::binary).write(b.data(), static_cast<std::streamsize>(b.size()));
+  return dir.file(name);
+}
+
+// Issue 10 point 9: 16384 x 16384 passed the per-side limit and made open() allocate 768 MiB
+// (the frame image and the payload reserve) before reading one frame.
+TEST(Recording, AHugeFrameSizeIsRefusedAtOpen) {
+  TestDir dir;
+  for (auto [w, h] : {std::pair{16384u, 16384u}, std::pair{8192u, 4096u}, std::pair{4097u, 4096u}}) {
+    auto r = RecordingSource::open(writeBytes(dir, "huge.ccrec", craftRecording(w, h, {}, 0)));
+    ASSERT_FALSE(r) << w << "x" << h;
+    EXPECT_NE(r.message().find("frame size " + std::to_string(w) + "x" + std::to_string(h)), std::string::npos)
+        << r.message();
+  }
+  EXPECT_TRUE(RecordingSource::open(writeBytes(dir, "ok.ccrec", craftRecording(4096, 4096, {}, 0))));
+}
+
+// Issue 10 point 9: a frame offset near 2^64 wrapped `offset + header` into range and was
+// accepted at open.
+TEST(Recording, FrameOffsetsThatWrapAreRefusedAtOpen) {
+  TestDir dir;
+  for (std::uint64_t o : {UINT64_MAX - 15, UINT64_MAX, UINT64_MAX - 31}) {
+    auto r = RecordingSource::open(writeBytes(dir, "wrap.ccrec", craftRecording(4, 4, {34, o}, 64)));
+    ASSERT_FALSE(r) << o;
+    EXPECT_NE(r.message().find("frame offset 1 out of range"), std::string::npos) << r.message();
+  }
+  // The same file with a sane second offset opens (so the refusal above is the offset's).
+  EXPECT_TRUE(RecordingSource::open(writeBytes(dir, "sane.ccrec", craftRecording(4, 4, {34, 66}, 64))));
 }
 
 TEST(Recording, WriterRefusesFramesOfAnotherSize) {

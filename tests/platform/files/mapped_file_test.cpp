@@ -21,6 +21,7 @@ DatabaseWriter smallDatabase(int entries) {
   DatabaseMetadata m;
   m.garmentName = "test glove";
   m.referenceDepthMm = 500.f;
+  m.handLengthMm = 190.f;  // the reader refuses a hand length outside 50..500 mm
   DatabaseWriter w(m);
   for (int i = 0; i < entries; ++i) {
     DatabaseEntry e;

@@ -17,6 +17,12 @@ enum class AccessHint { Normal, Sequential, Random, WillNeed };
 
 // A file mapped PROT_READ, MAP_PRIVATE. Move-only; unmaps on destruction. An empty file is
 // valid and maps to an empty span (mmap cannot map zero bytes).
+//
+// The file may change under the mapping (someone truncates it or writes into it in place):
+// a read past the new end does not kill the process with SIGBUS, it reads zeros (the whole
+// mapping is then zeros; files/sigbus_guard.h explains how and why). check() says whether the
+// bytes can still be trusted; a long-running reader calls it periodically (once a frame costs
+// one fstat) and drops the file when it fails.
 class MappedFile {
  public:
   // Errors name the path and the failing call with strerror, e.g.
@@ -33,15 +39,30 @@ class MappedFile {
   const std::string& path() const { return path_; }
   // A later madvise, e.g. Random after a Full verification scan. Failures are ignored: advice.
   void advise(AccessHint hint) const;
+  // An error naming the path when the mapped bytes are no longer the file's as opened: a read
+  // hit a page past the file's end ("truncated while mapped: the mapping now reads zeros"),
+  // the file is shorter than the mapping, or it was written since it was opened (its size or
+  // mtime moved). A file replaced by rename leaves this mapping intact (it keeps the old
+  // inode): that is not an error here; replacedOnDisk() tells.
+  Status check() const;
+  // Whether `path()` now names another file than the one mapped (e.g. a new database renamed
+  // over it: reopen to use it).
+  bool replacedOnDisk() const;
 
  private:
-  MappedFile(std::string path, const std::byte* data, std::size_t size)
-      : path_(std::move(path)), data_(data), size_(size) {}
+  struct Identity {
+    unsigned long long device = 0, inode = 0;
+    long long mtimeNs = 0;
+  };
+  MappedFile(std::string path, const std::byte* data, std::size_t size, int fd, Identity id);
   void release();
 
   std::string path_;
   const std::byte* data_ = nullptr;
   std::size_t size_ = 0;
+  int fd_ = -1;     // kept open for check()'s fstat
+  int guard_ = -1;  // sigbus_guard slot
+  Identity id_;
 };
 
 // A database file mapped and validated; the view stays valid as long as this object (moving it
