@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The test command: installs what is missing, builds, and runs every test — host (unit,
-# end-to-end, real-kernel-driver VM tests) and the core cross-built for aarch64 and armhf
-# under qemu-user. Exits non-zero if anything fails.
+# end-to-end, real-kernel-driver VM tests), each libFuzzer target briefly, and the core
+# cross-built for aarch64 and armhf under qemu-user.
+# Works from a clone anywhere (under /tmp, /root, in a path with spaces). Exits non-zero if
+# anything fails.
 set -euo pipefail
 cd "$(dirname "$0")"
 tools/install-deps.sh
@@ -11,6 +13,13 @@ echo "== host: configure, build, test"
 cmake --preset host-relwithdebinfo >/dev/null
 cmake --build --preset host-relwithdebinfo -j "$jobs"
 ctest --preset host-relwithdebinfo -j "$jobs"
+
+# Every parser of outside data under libFuzzer, a few seconds each on its checked-in corpus
+# (fuzz/; the long campaign is tools/fuzz/run-fuzzers.sh).
+echo "== fuzz (clang, libFuzzer + ASan + UBSan): build, run each target briefly"
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz -j "$jobs"
+ctest --preset fuzz
 
 for arch in aarch64 armhf; do
   echo "== $arch (qemu-user): configure, build, test"

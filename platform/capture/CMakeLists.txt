@@ -13,6 +13,7 @@ target_sources(chromocap_platform PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/reconnecting_source.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/recording_writer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/recording_source.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/recording_recover.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/opencv_sources.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/frame_pairing.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/libcamera_source.cpp

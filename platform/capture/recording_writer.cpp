@@ -88,6 +88,12 @@ Status RecordingWriter::append(const Frame& frame) {
   const std::uint64_t offset = position_;
   Status s = writeBytes(header, sizeof header);
   if (s) s = writeBytes(payload, payloadBytes);
+  // To the kernel now, so a killed process loses at most the frame being written and
+  // recoverRecording() finds every earlier one (no fsync: that is finish()'s job).
+  if (s && std::fflush(file_) != 0) {
+    failed_ = true;
+    s = Status::error(partial_ + ": write failed: " + errnoText());
+  }
   if (s) offsets_.push_back(offset);
   return s;
 }

@@ -58,6 +58,18 @@ Result<VendorPoseReport> parsePoseReport(std::span<const std::uint8_t> bytes) {
     return Result<VendorPoseReport>::error("pose report: layout version " +
                                            std::to_string(r.version) + " not supported");
   }
+  // The layout's promise (hid_reports.h): a lost glove's report has every pose field zero.
+  // Unpacking one that does not would hand the host a pose marked "not found" (found by
+  // fuzz/pose_report_fuzzer: such a report did not survive pack(unpack(r))).
+  if ((r.flags & kPoseFlagFound) == 0) {
+    bool zero = r.confidence == 0;
+    for (std::int16_t v : r.dofs) zero = zero && v == 0;
+    for (const auto& joint : r.joints)
+      for (std::int16_t v : joint) zero = zero && v == 0;
+    if (!zero)
+      return Result<VendorPoseReport>::error(
+          "pose report: the glove is not found but pose fields are set (a lost glove's report is all zero)");
+  }
   return r;
 }
 

@@ -3,6 +3,7 @@
 #include "database/byte_io.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace chromocap::detail {
@@ -40,10 +41,16 @@ constexpr double kMaxDistortion = 1e3;     // |k1..k3, p1, p2|; real lenses stay
 // still seal a NaN or an absurd value that the tracker would divide by (§4.1.2 scales the
 // depth by referenceDepthMm; the IK's bones by handLengthMm). Generous physical bounds, so
 // no real camera or glove is refused.
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
 Status checkRange(const char* field, double value, double lo, double hi) {
   if (std::isfinite(value) && value >= lo && value <= hi) return Status::ok();
-  return Status::error(std::string("metadata: ") + field + " is " + std::to_string(value) +
-                       ", it must be a finite number within " + std::to_string(lo) + ".." + std::to_string(hi));
+  return Status::error(std::string("metadata: ") + field + " is " + number(value) +
+                       ", it must be a finite number within " + number(lo) + ".." + number(hi));
 }
 
 Status checkMetadata(const DatabaseMetadata& m) {

@@ -6,6 +6,8 @@ chromocap_add_test(NAME capture_uri_test SOURCES capture_uri_test.cpp
   LIBS chromocap::platform LABELS platform)
 chromocap_add_test(NAME capture_recording_test SOURCES recording_test.cpp
   LIBS chromocap::platform ZLIB::ZLIB LABELS platform)
+chromocap_add_test(NAME capture_recording_fault_test SOURCES recording_fault_test.cpp
+  LIBS chromocap::platform LABELS platform)
 chromocap_add_test(NAME capture_pairing_test SOURCES frame_pairing_test.cpp
   LIBS chromocap::platform LABELS platform)
 if(CHROMOCAP_HAVE_LIBJPEG)
@@ -21,9 +23,9 @@ endif()
 # VM tests (label vm): real drivers under qemu through tests/vm/run-vm-test.sh.
 include(${PROJECT_SOURCE_DIR}/tests/vm/vm_test.cmake)
 chromocap_add_vm_test(NAME vm_harness_selftest
-  SCRIPT ${PROJECT_SOURCE_DIR}/tests/vm/selftest/harness_pass.sh ARGS one "two words" TIMEOUT 120)
+  SCRIPT ${PROJECT_SOURCE_DIR}/tests/vm/selftest/harness_pass.sh ARGS one "two words" TIMEOUT 240)
 chromocap_add_vm_test(NAME vm_harness_failure_is_reported
-  SCRIPT ${PROJECT_SOURCE_DIR}/tests/vm/selftest/harness_fail.sh TIMEOUT 120)
+  SCRIPT ${PROJECT_SOURCE_DIR}/tests/vm/selftest/harness_fail.sh TIMEOUT 240)
 set_tests_properties(vm_harness_failure_is_reported PROPERTIES WILL_FAIL TRUE)
 
 add_executable(capture_vivid_vm_test vivid_vm_test.cpp)

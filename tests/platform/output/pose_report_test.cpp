@@ -94,5 +94,22 @@ TEST(PoseReport, ParseRejectsWrongSizeIdAndVersion) {
   EXPECT_FALSE(hid::parsePoseReport(wrongVersion).isOk());
 }
 
+// Found by fuzz/pose_report_fuzzer (regression input fuzz/corpus/pose_report/
+// regression-lost-with-pose): "not found" with pose fields set must not unpack to a pose.
+TEST(PoseReport, ParseRejectsALostGloveReportThatCarriesAPose) {
+  hid::VendorPoseReport r = hid::packPoseReport(test::samplePose(), 5);
+  r.flags = 0;
+  std::vector<std::uint8_t> bytes(sizeof r);
+  std::memcpy(bytes.data(), &r, sizeof r);
+  const auto e = hid::parsePoseReport(bytes);
+  ASSERT_FALSE(e.isOk());
+  EXPECT_NE(e.message().find("not found but pose fields are set"), std::string::npos) << e.message();
+  TrackedPose lost;
+  lost.found = false;
+  const hid::VendorPoseReport neutral = hid::packPoseReport(lost, 6);
+  std::memcpy(bytes.data(), &neutral, sizeof neutral);
+  EXPECT_TRUE(hid::parsePoseReport(bytes).isOk());
+}
+
 }  // namespace
 }  // namespace chromocap

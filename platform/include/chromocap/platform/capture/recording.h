@@ -4,7 +4,9 @@
 //
 // A recording is written to "<path>.partial" and renamed to <path> only by finish(), after
 // the index and trailer are on disk, so a file that reads as a recording is complete. A crash
-// leaves only the .partial file, which the reader refuses.
+// (SIGKILL, SIGTERM without a handler, power loss, a full disk) leaves only the .partial
+// file, which the reader refuses and recoverRecording() turns into a recording of every frame
+// that reached the file (append() flushes each frame to the kernel).
 #pragma once
 
 #include "chromocap/io.h"
@@ -26,6 +28,13 @@ struct RecordingInfo {
   RecordingCodec codec = RecordingCodec::Deflate;
   std::string settings;  // free text, by convention JSON: source name, applied camera settings
 };
+
+// Rebuilds the index and trailer of an unfinished recording (`partialPath`, usually
+// "<path>.partial"): scans the frame records from the start and keeps every one that is
+// complete with a matching CRC, up to the first that is not (a frame cut by the crash), then
+// writes `outPath` atomically. Returns the number of frames kept (0 is an error: nothing to
+// replay). The header is checked as RecordingSource::open checks it.
+Result<std::uint64_t> recoverRecording(const std::string& partialPath, const std::string& outPath);
 
 class RecordingWriter {
  public:
