@@ -48,7 +48,7 @@ for t in "${targets[@]}"; do
   crashes=$(find "$dir/crashes" -type f | wc -l)
   [ "$rc" -eq 0 ] && [ "$crashes" -eq 0 ] || failed=1
   verdict=$([ "$rc" -eq 0 ] && [ "$crashes" -eq 0 ] && echo "none" || echo "**$crashes (exit $rc), see $dir**")
-  rate=$(awk -v e="$execs" -v s="$secs" 'BEGIN { printf "%d", s > 0 ? e / s : 0 }')
+  rate=$(awk -v e="$execs" -v s="$secs" 'BEGIN { printf "%d", (s > 0 ? e / s : 0) }')
   printf '%s: %s execs in %.0f s (%s/s), cov %s, corpus %s, crashes %s\n' "$t" "$execs" "$secs" "$rate" "$cov" "$corpus_n" "$crashes"
   rows+=("| \`${t}_fuzzer\` | $execs | $(printf '%.0f' "$secs") | $rate | $cov | $corpus_n | $verdict |")
 done
