@@ -1,6 +1,7 @@
 #include "appliance_config.h"
 
 #include <charconv>
+#include <cstdlib>
 
 namespace chromocap::firmware {
 
@@ -20,7 +21,20 @@ bool parseInt(std::string_view text, int min, int max, int& out) {
   return true;
 }
 
+bool parseDouble(const std::string& text, double min, double max, double& out) {
+  char* end = nullptr;
+  const double value = text.empty() ? 0 : std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !(value >= min && value <= max)) return false;
+  out = value;
+  return true;
+}
+
 }  // namespace
+
+bool sameSessionSettings(const ApplianceConfig& a, const ApplianceConfig& b) {
+  return a.database == b.database && a.garment == b.garment && a.colours == b.colours &&
+         a.neighbours == b.neighbours && a.lookup == b.lookup && a.rerank == b.rerank;
+}
 
 bool parseLookupMethod(std::string_view text, LookupMethod& out) {
   if (text == "auto") out = LookupMethod::Auto;
@@ -65,10 +79,25 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
     } else if (key == "rerank") {
       if (!parseInt(value, 1, static_cast<int>(kHammingMaxK), config.rerank))
         return Status::error(where + "rerank: '" + value + "' is not within 1.." + std::to_string(kHammingMaxK));
+    } else if (key == "record") {
+      config.record = value;
+    } else if (key == "record_max_mb") {
+      if (!parseInt(value, 0, 1 << 20, config.recordMaxMb))
+        return Status::error(where + "record_max_mb: '" + value + "' is not a size in MiB >= 0");
+    } else if (key == "record_keep") {
+      if (!parseInt(value, 0, 1 << 20, config.recordKeep))
+        return Status::error(where + "record_keep: '" + value + "' is not a count >= 0");
+    } else if (key == "pace") {
+      if (!parseDouble(value, 0.0, 1000.0, config.pace))
+        return Status::error(where + "pace: '" + value + "' is not a frame rate within 0..1000");
+    } else if (key == "stats") {
+      if (!parseInt(value, 0, 86400, config.statsSeconds))
+        return Status::error(where + "stats: '" + value + "' is not a period in seconds within 0..86400");
     } else {
       return Status::error(where + "unknown key '" + std::string(key) +
                            "' (known: database, garment, colours, source, sink, sequence, frames, "
-                           "neighbours, lookup, rerank, strip)");
+                           "neighbours, lookup, rerank, strip, record, record_max_mb, record_keep, "
+                           "pace, stats)");
     }
   }
   return Status::ok();

@@ -27,7 +27,19 @@ struct ApplianceConfig {
   // held-out query at 100k entries (docs/figures/ch4/chapter4.md), at about 60% of K = 300's time.
   int rerank = static_cast<int>(kDefaultRerank);
   std::string strip;                    // synthetic mode: PNG strip of truth vs estimate
+  // Recording (rotating_recorder.h): every captured frame to `record` (empty: off), segments
+  // of at most recordMaxMb MiB (0: no limit), the newest recordKeep kept (0: all).
+  std::string record;
+  int recordMaxMb = 0;
+  int recordKeep = 0;
+  // Releases the frames of a recording or of the sim:NAME sequence in real time at this rate
+  // (paced_source.h); 0: as fast as they come (sim:NAME then runs at its own 30 fps).
+  double pace = 0;
+  int statsSeconds = 0;                 // print a --stats line this often (0: never)
 };
+
+// The keys that need a new tracking session (database, tracker settings) when they change.
+bool sameSessionSettings(const ApplianceConfig& a, const ApplianceConfig& b);
 
 // Parses `text` (from `sourceName`) over `config`, keeping values the text does not set.
 // Syntax: one `key = value` per line, '#' comments; `sink` may repeat.

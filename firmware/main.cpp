@@ -1,7 +1,9 @@
 // chromocapd: the tracker appliance. Frames from a camera (or, with no camera attached, the
 // built-in synthetic glove sequence) go through the tracker; poses go to USB HID, CAN, uinput
 // or JSON lines.
+#include "appliance.h"
 #include "appliance_config.h"
+#include "service_notifier.h"
 
 #include "assets.h"
 #include "sequence_run.h"
@@ -15,8 +17,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -25,9 +25,6 @@
 namespace chromocap::firmware {
 
 namespace {
-
-std::atomic<bool> stopRequested{false};
-void onSignal(int) { stopRequested = true; }
 
 using Sinks = std::vector<std::unique_ptr<PoseSink>>;
 
@@ -78,38 +75,6 @@ int runSynthetic(const ApplianceConfig& config, eval::Session& session, Sinks& s
   return 0;
 }
 
-int runCamera(const ApplianceConfig& config, const std::string& uri, eval::Session& session,
-              Sinks& sinks) {
-  Result<std::unique_ptr<FrameSource>> source = platform::openFrameSource(uri);
-  if (!source) {
-    std::fprintf(stderr, "chromocapd: %s\n", source.message().c_str());
-    return 2;
-  }
-  std::printf("chromocapd: tracking %s\n", (*source)->name().c_str());
-  Frame frame;
-  int frames = 0, lost = 0;
-  while (!stopRequested && (config.frames == 0 || frames < config.frames)) {
-    const int rc = (*source)->next(frame, 500);
-    if (rc == kErrAgain || rc == kErrNoDevice) {
-      // A vanished camera: the reconnecting source reopens it; the outputs show 'no glove'
-      // meanwhile rather than the last pose.
-      if (rc == kErrNoDevice) publish(sinks, TrackedPose{});
-      continue;
-    }
-    if (rc == kErrEndOfStream) break;
-    if (rc < 0) {
-      std::fprintf(stderr, "chromocapd: %s: %s\n", (*source)->name().c_str(), (*source)->lastError().c_str());
-      return 1;
-    }
-    const TrackedPose pose = session.tracker->track(frame);
-    lost += !pose.found;
-    publish(sinks, pose);
-    ++frames;
-  }
-  std::printf("chromocapd: %d frames, glove lost in %d\n", frames, lost);
-  return 0;
-}
-
 std::string chooseSource(const std::string& requested) {
   if (requested != "auto") return requested;
   const auto cameras = platform::enumerateV4l2Devices();
@@ -125,7 +90,7 @@ int run(int argc, char** argv) {
   app.add_option("--db", cli.database, "Pose database file");
   app.add_option("--garment", cli.garment, "Garment file");
   app.add_option("--colours", cli.colours, "Colour model file");
-  app.add_option("--source", cli.source, "auto | sim | v4l2:/dev/videoN | libcamera:N | video:F | folder:D | recording:F");
+  app.add_option("--source", cli.source, "auto | sim (the scored demo) | sim:NAME (the sequence, live) | v4l2:/dev/videoN | libcamera:N | video:F | folder:D | recording:F");
   app.add_option("--sink", sinks, "Pose output (repeatable): hid:..., hidraw:/dev/hidg0, can:can0, uinput:gamepad, json:-");
   app.add_option("--sequence", cli.sequence, "Synthetic sequence when there is no camera");
   app.add_option("--frames", cli.frames, "Stop after this many frames (0: until stopped)");
@@ -136,59 +101,89 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "hamming", "brute-force"}));
   app.add_option("--rerank", cli.rerank, "K of §4.2: Hamming candidates re-ranked exactly")
       ->check(CLI::Range(1, static_cast<int>(kHammingMaxK)));
+  app.add_option("--record", cli.record, "Record every captured frame to this file (.ccrec; replay with --source recording:FILE)");
+  app.add_option("--record-max-mb", cli.recordMaxMb, "Start a new recording segment at this size (MiB; 0: no limit)")
+      ->check(CLI::Range(0, 1 << 20));
+  app.add_option("--record-keep", cli.recordKeep, "Keep only the newest N finished segments (0: all)")
+      ->check(CLI::Range(0, 1 << 20));
+  app.add_option("--pace", cli.pace, "Deliver a recording or sim:NAME in real time at this fps (0: as fast as possible)")
+      ->check(CLI::Range(0.0, 1000.0));
+  bool statsFlag = false;
+  app.add_flag("--stats", statsFlag, "Print fps, drops, capture-to-report latency and stage times every 5 s");
+  app.add_option("--stats-every", cli.statsSeconds, "Seconds between --stats lines")->check(CLI::Range(1, 86400));
   CLI11_PARSE(app, argc, argv);
 
-  ApplianceConfig config;
-  if (!configPath.empty()) {
-    Result<std::string> text = eval::readTextFile(configPath);
-    if (!text) {
-      std::fprintf(stderr, "chromocapd: %s\n", text.message().c_str());
-      return 2;
+  // The configuration: the file (when given), then the command line over it. Read again on
+  // every SIGHUP, so the command line keeps precedence after a reload.
+  auto load = [&]() -> Result<ApplianceConfig> {
+    ApplianceConfig config;
+    if (!configPath.empty()) {
+      Result<std::string> text = eval::readTextFile(configPath);
+      if (!text) return text.status();
+      if (Status s = parseApplianceConfig(*text, configPath, config); !s) return s;
     }
-    if (Status s = parseApplianceConfig(*text, configPath, config); !s) {
-      std::fprintf(stderr, "chromocapd: %s\n", s.message().c_str());
-      return 2;
-    }
-  }
-  // Command-line values override the file.
-  if (app.count("--db")) config.database = cli.database;
-  if (app.count("--garment")) config.garment = cli.garment;
-  if (app.count("--colours")) config.colours = cli.colours;
-  if (app.count("--source")) config.source = cli.source;
-  if (app.count("--sequence")) config.sequence = cli.sequence;
-  if (app.count("--frames")) config.frames = cli.frames;
-  if (app.count("--strip")) config.strip = cli.strip;
-  if (app.count("--neighbours")) config.neighbours = cli.neighbours;
-  if (app.count("--lookup")) parseLookupMethod(lookup, config.lookup);  // checked by IsMember
-  if (app.count("--rerank")) config.rerank = cli.rerank;
-  if (!sinks.empty()) config.sinks = sinks;
-
-  eval::SessionOptions options;
-  options.database = config.database;
-  options.garment = config.garment;
-  options.colours = config.colours;
-  options.tracker.neighbours = config.neighbours;
-  options.tracker.lookup = config.lookup;
-  options.tracker.rerank = config.rerank;
-  Result<std::unique_ptr<eval::Session>> session = eval::openSession(options);
-  if (!session) {
-    std::fprintf(stderr, "chromocapd: %s\n", session.message().c_str());
+    if (app.count("--db")) config.database = cli.database;
+    if (app.count("--garment")) config.garment = cli.garment;
+    if (app.count("--colours")) config.colours = cli.colours;
+    if (app.count("--source")) config.source = cli.source;
+    if (app.count("--sequence")) config.sequence = cli.sequence;
+    if (app.count("--frames")) config.frames = cli.frames;
+    if (app.count("--strip")) config.strip = cli.strip;
+    if (app.count("--neighbours")) config.neighbours = cli.neighbours;
+    if (app.count("--lookup")) parseLookupMethod(lookup, config.lookup);  // checked by IsMember
+    if (app.count("--rerank")) config.rerank = cli.rerank;
+    if (app.count("--record")) config.record = cli.record;
+    if (app.count("--record-max-mb")) config.recordMaxMb = cli.recordMaxMb;
+    if (app.count("--record-keep")) config.recordKeep = cli.recordKeep;
+    if (app.count("--pace")) config.pace = cli.pace;
+    if (app.count("--stats-every")) config.statsSeconds = cli.statsSeconds;
+    else if (statsFlag && config.statsSeconds == 0) config.statsSeconds = 5;
+    if (!sinks.empty()) config.sinks = sinks;
+    return config;
+  };
+  Result<ApplianceConfig> config = load();
+  if (!config) {
+    std::fprintf(stderr, "chromocapd: %s\n", config.message().c_str());
     return 2;
   }
-  Sinks opened;
-  for (const std::string& uri : config.sinks) {
-    Result<std::unique_ptr<PoseSink>> sink = platform::openPoseSink(uri);
-    if (!sink) {
-      std::fprintf(stderr, "chromocapd: sink %s: %s\n", uri.c_str(), sink.message().c_str());
+
+  // The demo: the synthetic sequence scored against its ground truth (./run.sh). The
+  // appliance proper (any other source, sim:NAME among them) runs as a service.
+  if (chooseSource(config->source) == "sim") {
+    eval::SessionOptions options;
+    options.database = config->database;
+    options.garment = config->garment;
+    options.colours = config->colours;
+    options.tracker.neighbours = config->neighbours;
+    options.tracker.lookup = config->lookup;
+    options.tracker.rerank = config->rerank;
+    Result<std::unique_ptr<eval::Session>> session = eval::openSession(options);
+    if (!session) {
+      std::fprintf(stderr, "chromocapd: %s\n", session.message().c_str());
       return 2;
     }
-    opened.push_back(std::move(sink.value()));
+    Sinks opened;
+    for (const std::string& uri : config->sinks) {
+      Result<std::unique_ptr<PoseSink>> sink = platform::openPoseSink(uri);
+      if (!sink) {
+        std::fprintf(stderr, "chromocapd: sink %s: %s\n", uri.c_str(), sink.message().c_str());
+        return 2;
+      }
+      opened.push_back(std::move(sink.value()));
+    }
+    return runSynthetic(*config, **session, opened);
   }
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
-  const std::string source = chooseSource(config.source);
-  if (source == "sim") return runSynthetic(config, **session, opened);
-  return runCamera(config, source, **session, opened);
+
+  // Signals are taken synchronously by Appliance::run(); block them before any thread starts.
+  Appliance::blockServiceSignals();
+  const ServiceNotifier notifier = ServiceNotifier::fromEnvironment();
+  Result<std::unique_ptr<Appliance>> appliance = Appliance::open(*config);
+  if (!appliance) {
+    std::fprintf(stderr, "chromocapd: %s\n", appliance.message().c_str());
+    notifier.notify("STATUS=failed: " + appliance.message());
+    return 2;
+  }
+  return (*appliance)->run(load, notifier);
 }
 
 }  // namespace

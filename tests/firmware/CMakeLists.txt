@@ -1,2 +1,22 @@
 chromocap_add_test(NAME appliance_config_test SOURCES appliance_config_test.cpp
   LIBS chromocap_appliance LABELS firmware)
+
+if(TARGET chromocapd)
+  chromocap_add_test(NAME firmware_pipeline_parts_test SOURCES pipeline_parts_test.cpp
+    LIBS chromocap_daemon chromocap_allocation_counter LABELS firmware)
+endif()
+
+# chromocapd itself, as systemd runs it, on a small database built once per run.
+if(TARGET chromocapd)
+  set(FIRMWARE_TEST_DB ${CMAKE_CURRENT_BINARY_DIR}/firmware-test.chromodb)
+  add_test(NAME build_firmware_test_database
+    COMMAND chromocap db build -q -n 300 --seed 5 -o ${FIRMWARE_TEST_DB})
+  set_tests_properties(build_firmware_test_database PROPERTIES FIXTURES_SETUP firmware_test_database
+    LABELS firmware TIMEOUT 900)
+  chromocap_add_test(NAME chromocapd_service_test SOURCES chromocapd_service_test.cpp
+    LIBS chromocap::platform LABELS firmware)
+  target_compile_definitions(chromocapd_service_test PRIVATE CHROMOCAPD_PATH="$<TARGET_FILE:chromocapd>")
+  add_dependencies(chromocapd_service_test chromocapd)
+  set_tests_properties(chromocapd_service_test PROPERTIES FIXTURES_REQUIRED firmware_test_database
+    ENVIRONMENT "CHROMOCAP_TEST_DB=${FIRMWARE_TEST_DB};CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

@@ -1,0 +1,306 @@
+#include "appliance.h"
+
+#include "paced_source.h"
+#include "session.h"
+#include "sim_source.h"
+
+#include "chromocap/platform/capture/frame_source_factory.h"
+#include "chromocap/platform/capture/v4l2_source.h"
+#include "chromocap/platform/output/pose_sink_factory.h"
+#include "chromocap/platform/steady_clock.h"
+
+#include <pthread.h>
+#include <signal.h>
+
+#include <cerrno>
+#include <cstdio>
+
+namespace chromocap::firmware {
+
+namespace {
+
+const platform::SteadyClock kClock;
+
+using NamedSink = std::pair<std::string, std::unique_ptr<PoseSink>>;
+
+constexpr int kSimulatedFrames = 150;  // sim:NAME loops over this many frames of the sequence
+
+bool startsWith(const std::string& s, std::string_view prefix) { return s.rfind(prefix, 0) == 0; }
+
+// auto: the first V4L2 camera, else the synthetic sequence (in real time).
+std::string resolveSource(const ApplianceConfig& config) {
+  if (config.source != "auto") return config.source;
+  const auto cameras = platform::enumerateV4l2Devices();
+  return cameras.empty() ? "sim:" + config.sequence : "v4l2:" + cameras.front().path;
+}
+
+Result<std::unique_ptr<eval::Session>> openSessionFor(const ApplianceConfig& config) {
+  eval::SessionOptions options;
+  options.database = config.database;
+  options.garment = config.garment;
+  options.colours = config.colours;
+  options.tracker.neighbours = config.neighbours;
+  options.tracker.lookup = config.lookup;
+  options.tracker.rerank = config.rerank;
+  return eval::openSession(options);
+}
+
+Result<std::unique_ptr<FrameSource>> openSource(const std::string& uri, const ApplianceConfig& config,
+                                                eval::Session& session) {
+  if (startsWith(uri, "sim:")) {
+    Result<poses::Sequence> sequence = poses::Sequence::make(uri.substr(4), kSimulatedFrames, 1);
+    if (!sequence) return Status::error("source " + uri + ": " + sequence.message());
+    const double fps = config.pace > 0 ? config.pace : sequence->fps();
+    auto sim = std::make_unique<eval::SimulatedFrameSource>(session.model, session.garment,
+                                                            sim::SimulationConfig{},
+                                                            std::move(sequence.value()), true);
+    return std::unique_ptr<FrameSource>(std::make_unique<PacedSource>(std::move(sim), fps, kClock));
+  }
+  Result<std::unique_ptr<FrameSource>> source = platform::openFrameSource(uri);
+  if (!source) return Status::error("source " + uri + ": " + source.message());
+  if (config.pace > 0)
+    return std::unique_ptr<FrameSource>(std::make_unique<PacedSource>(std::move(source.value()), config.pace, kClock));
+  return source;
+}
+
+std::unique_ptr<RotatingRecorder> makeRecorder(const ApplianceConfig& config, const std::string& uri) {
+  if (config.record.empty()) return nullptr;
+  RecordOptions o;
+  o.path = config.record;
+  o.maxBytes = static_cast<std::uint64_t>(config.recordMaxMb) << 20;
+  o.keep = config.recordKeep;
+  std::string escaped;
+  for (char c : uri) {
+    if (c == '"' || c == '\\') escaped += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) escaped += c;
+  }
+  o.settings = "{\"source\":\"" + escaped + "\",\"recorder\":\"chromocapd\"}";
+  return std::make_unique<RotatingRecorder>(std::move(o));
+}
+
+bool sameRecording(const ApplianceConfig& a, const ApplianceConfig& b) {
+  return a.record == b.record && a.recordMaxMb == b.recordMaxMb && a.recordKeep == b.recordKeep;
+}
+
+void sendNeutral(PoseSink& sink) {
+  const int rc = sink.publish(TrackedPose{});
+  if (rc < 0 && rc != kErrAgain)
+    std::fprintf(stderr, "chromocapd: %s: neutral report: %s\n", sink.name().c_str(), sink.lastError().c_str());
+}
+
+void finishRecording(std::unique_ptr<RotatingRecorder>& recorder) {
+  if (!recorder) return;
+  if (Status s = recorder->finish(); !s)
+    std::fprintf(stderr, "chromocapd: recording: %s\n", s.message().c_str());
+  else if (recorder->frames() > 0)
+    std::printf("chromocapd: recording finished: %llu frames in %llu segment(s)\n",
+                static_cast<unsigned long long>(recorder->frames()),
+                static_cast<unsigned long long>(recorder->segments()));
+  recorder.reset();
+}
+
+sigset_t serviceSignals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGHUP);
+  return set;
+}
+
+}  // namespace
+
+struct Appliance::Parts {
+  ApplianceConfig config;
+  std::unique_ptr<eval::Session> session;
+  std::vector<NamedSink> sinks;
+  std::string sourceUri;
+  std::unique_ptr<FrameSource> source;
+  std::unique_ptr<RotatingRecorder> recorder;
+};
+
+Appliance::Appliance() : parts_(std::make_unique<Parts>()) {}
+
+Appliance::~Appliance() { pipeline_.stop(); }
+
+void Appliance::blockServiceSignals() {
+  const sigset_t set = serviceSignals();
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+}
+
+Result<std::unique_ptr<Appliance>> Appliance::open(const ApplianceConfig& config) {
+  std::unique_ptr<Appliance> appliance(new Appliance());
+  std::string why;
+  if (!appliance->apply(config, why)) return Status::error(why);
+  return appliance;
+}
+
+bool Appliance::apply(const ApplianceConfig& next, std::string& why) {
+  Parts& cur = *parts_;
+  // 1. Open what changed, beside what runs; nothing running is touched until all of it opened.
+  std::unique_ptr<eval::Session> session;
+  if (!cur.session || !sameSessionSettings(cur.config, next)) {
+    Result<std::unique_ptr<eval::Session>> opened = openSessionFor(next);
+    if (!opened) {
+      why = opened.message();
+      return false;
+    }
+    session = std::move(opened.value());
+  }
+  eval::Session& active = session ? *session : *cur.session;
+  std::vector<NamedSink> sinks;  // a null sink: reuse the running one of that URI
+  std::vector<bool> reused(cur.sinks.size(), false);
+  for (const std::string& uri : next.sinks) {
+    bool found = false;
+    for (std::size_t i = 0; i < cur.sinks.size() && !found; ++i)
+      if (!reused[i] && cur.sinks[i].first == uri) found = reused[i] = true;
+    if (found) {
+      sinks.emplace_back(uri, nullptr);
+      continue;
+    }
+    Result<std::unique_ptr<PoseSink>> sink = platform::openPoseSink(uri);
+    if (!sink) {
+      why = "sink " + uri + ": " + sink.message();
+      return false;
+    }
+    sinks.emplace_back(uri, std::move(sink.value()));
+  }
+  const std::string uri = resolveSource(next);
+  std::unique_ptr<FrameSource> source;
+  if (!cur.source || uri != cur.sourceUri || next.pace != cur.config.pace ||
+      (session && startsWith(uri, "sim:"))) {  // the simulator renders with the session's model
+    Result<std::unique_ptr<FrameSource>> opened = openSource(uri, next, active);
+    if (!opened) {
+      why = opened.message();
+      return false;
+    }
+    source = std::move(opened.value());
+  }
+
+  // 2. Swap, with the pipeline paused.
+  const bool wasRunning = cur.source != nullptr;
+  pipeline_.stop();
+  if (source) {
+    cur.source = std::move(source);  // before the session: a sim: source borrowed the old one
+    cur.sourceUri = uri;
+  }
+  if (session) cur.session = std::move(session);
+  for (auto& [sinkUri, sink] : sinks) {
+    if (sink) continue;
+    for (std::size_t i = 0; i < cur.sinks.size(); ++i)
+      if (cur.sinks[i].second && cur.sinks[i].first == sinkUri) {
+        sink = std::move(cur.sinks[i].second);
+        break;
+      }
+  }
+  for (auto& [sinkUri, sink] : cur.sinks)
+    if (sink) sendNeutral(*sink);  // a sink leaving the configuration says 'no glove' last
+  cur.sinks = std::move(sinks);
+  if (!cur.recorder || !sameRecording(cur.config, next) || source) {
+    finishRecording(cur.recorder);
+    cur.recorder = makeRecorder(next, cur.sourceUri);
+  }
+  cur.config = next;
+  if (wasRunning) startPipeline();
+  return true;
+}
+
+void Appliance::startPipeline() {
+  Parts& p = *parts_;
+  PipelineParts parts;
+  parts.source = p.source.get();
+  parts.tracker = p.session->tracker.get();
+  for (auto& [uri, sink] : p.sinks) parts.sinks.push_back(sink.get());
+  parts.recorder = p.recorder.get();
+  parts.clock = &kClock;
+  parts.monotonicTimestamps =
+      (startsWith(p.sourceUri, "v4l2:") || startsWith(p.sourceUri, "libcamera:")) && p.config.pace == 0;
+  parts.frameLimit = p.config.frames;
+  pipeline_.start(parts);
+}
+
+void Appliance::reload(const ConfigLoader& loader, const ServiceNotifier& notifier) {
+  notifier.notify("RELOADING=1\nMONOTONIC_USEC=" + std::to_string(kClock.nowNs() / 1000));
+  notifier.notify("WATCHDOG=1");  // opening a new session may take a moment
+  Result<ApplianceConfig> next = loader();
+  std::string why;
+  if (!next) why = next.message();
+  else if (!apply(*next, why)) why = why.empty() ? "a part failed to open" : why;
+  if (!why.empty()) {
+    std::fprintf(stderr, "chromocapd: reload refused, still running the previous configuration: %s\n",
+                 why.c_str());
+    notifier.notify("READY=1\nSTATUS=reload refused: " + why);
+  } else {
+    std::printf("chromocapd: configuration reloaded; tracking %s\n", parts_->source->name().c_str());
+    std::fflush(stdout);
+    notifier.notify("READY=1\nSTATUS=reloaded; tracking " + parts_->source->name());
+  }
+}
+
+int Appliance::run(const ConfigLoader& loader, const ServiceNotifier& notifier) {
+  const sigset_t signals = serviceSignals();
+  Parts& p = *parts_;
+  startPipeline();
+  std::printf("chromocapd: tracking %s%s%s\n", p.source->name().c_str(),
+              p.recorder ? ", recording to " : "", p.config.record.c_str());
+  std::fflush(stdout);
+  notifier.notify("READY=1\nSTATUS=tracking " + p.source->name());
+
+  const std::uint64_t pingEveryNs = notifier.watchdogUsec() * 1000 / 2;
+  std::uint64_t lastPing = kClock.nowNs();
+  std::uint64_t nextStats = lastPing + static_cast<std::uint64_t>(p.config.statsSeconds) * 1'000'000'000ull;
+  std::uint64_t captureBeat = pipeline_.captureHeartbeat(), trackingBeat = pipeline_.trackingHeartbeat();
+  bool stallReported = false;
+  for (;;) {
+    const timespec wait{0, 50'000'000};
+    const int sig = sigtimedwait(&signals, nullptr, &wait);
+    if (sig == SIGTERM || sig == SIGINT) break;
+    if (sig == SIGHUP) reload(loader, notifier);
+    if (pipeline_.finished()) break;
+    const std::uint64_t now = kClock.nowNs();
+    if (pingEveryNs > 0 && now - lastPing >= pingEveryNs) {
+      const std::uint64_t c = pipeline_.captureHeartbeat(), t = pipeline_.trackingHeartbeat();
+      if (c != captureBeat && t != trackingBeat) {
+        notifier.notify("WATCHDOG=1");
+        stallReported = false;
+      } else if (!stallReported) {
+        std::fprintf(stderr, "chromocapd: the %s thread is stuck; not answering the watchdog\n",
+                     c == captureBeat ? "capture" : "tracking");
+        stallReported = true;
+      }
+      captureBeat = c;
+      trackingBeat = t;
+      lastPing = now;
+    }
+    if (p.config.statsSeconds > 0 && now >= nextStats) {
+      const PipelineSnapshot s = pipeline_.snapshot();
+      std::printf("chromocapd: stats: %s\n", s.describe().c_str());
+      std::fflush(stdout);
+      nextStats = now + static_cast<std::uint64_t>(p.config.statsSeconds) * 1'000'000'000ull;
+    }
+  }
+  notifier.notify("STOPPING=1");
+  const std::string failure = pipeline_.failure();
+  shutdown();
+  if (!failure.empty()) {
+    std::fprintf(stderr, "chromocapd: %s\n", failure.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+void Appliance::shutdown() {
+  pipeline_.stop();
+  Parts& p = *parts_;
+  finishRecording(p.recorder);
+  for (auto& [uri, sink] : p.sinks)
+    if (sink) sendNeutral(*sink);
+  const PipelineSnapshot s = pipeline_.snapshot();
+  std::printf("chromocapd: stopped after %llu frames (glove lost in %llu, %llu dropped)\n",
+              static_cast<unsigned long long>(s.total.tracked),
+              static_cast<unsigned long long>(s.total.lost),
+              static_cast<unsigned long long>(s.total.dropped));
+  std::fflush(stdout);
+}
+
+}  // namespace chromocap::firmware

@@ -1,0 +1,43 @@
+#include "pipeline_stats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace chromocap::firmware {
+
+void SampleWindow::add(std::uint64_t ns) {
+  samples_[next_] = ns;
+  next_ = (next_ + 1) % kCapacity;
+  count_ = std::min(count_ + 1, kCapacity);
+}
+
+std::uint64_t SampleWindow::percentile(double p) const {
+  if (count_ == 0) return 0;
+  std::copy_n(samples_.begin(), count_, scratch_.begin());
+  const double clamped = std::clamp(p, 0.0, 1.0);
+  // Nearest rank: the smallest sample with at least p of the samples at or below it.
+  std::size_t rank = static_cast<std::size_t>(std::ceil(clamped * static_cast<double>(count_)));
+  rank = std::clamp<std::size_t>(rank, 1, count_) - 1;
+  std::nth_element(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(rank),
+                   scratch_.begin() + static_cast<std::ptrdiff_t>(count_));
+  return scratch_[rank];
+}
+
+std::string PipelineSnapshot::describe() const {
+  auto ms = [](std::uint64_t ns) { return static_cast<double>(ns) * 1e-6; };
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "%.1f fps, %llu dropped (%llu total, %llu skipped by the source), latency p50 %.2f ms "
+                "p99 %.2f ms max %.2f ms, stages classify %.2f crop %.2f tiny %.2f lookup %.2f "
+                "blend %.2f total %.2f ms, %llu frames tracked",
+                fps, static_cast<unsigned long long>(droppedInWindow),
+                static_cast<unsigned long long>(total.dropped),
+                static_cast<unsigned long long>(total.sourceGaps), ms(latencyP50), ms(latencyP99),
+                ms(latencyMax), ms(medianStages.classify), ms(medianStages.crop),
+                ms(medianStages.normalise), ms(medianStages.lookup), ms(medianStages.blend),
+                ms(medianStages.total), static_cast<unsigned long long>(total.tracked));
+  return line;
+}
+
+}  // namespace chromocap::firmware

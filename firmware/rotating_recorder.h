@@ -1,0 +1,62 @@
+// The appliance's recording (issue 10 point 8; `chromocapd --record FILE`, config key
+// `record`): every captured frame, as the camera delivered it, into chromocap recordings
+// (platform/capture/recording.h) that replay bit for bit with `--source recording:FILE`.
+//
+// Size limit and rotation: when a segment reaches maxBytes it is finished (index, trailer,
+// fsync, renamed into place) and the next one starts. Segment 0 is FILE itself, segment n is
+// FILE with ".n" before its extension (rec.ccrec, rec.1.ccrec, rec.2.ccrec, ...); with keep > 0
+// only the newest `keep` finished segments are kept. finish() (the appliance calls it on
+// SIGTERM) completes the open segment, so a stopped recording is readable to its last frame.
+// A write error (disk full) stops recording and is reported once; tracking goes on.
+#pragma once
+
+#include "chromocap/io.h"
+#include "chromocap/platform/capture/recording.h"
+#include "chromocap/status.h"
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+
+namespace chromocap::firmware {
+
+struct RecordOptions {
+  std::string path;                 // empty: no recording
+  std::uint64_t maxBytes = 0;       // per segment; 0: no limit
+  int keep = 0;                     // finished segments to keep; 0: all
+  platform::RecordingCodec codec = platform::RecordingCodec::Deflate;
+  std::string settings;             // the recording's settings text (source, camera)
+};
+
+// The path of segment `index` of a recording at `path`.
+std::string recordingSegmentPath(const std::string& path, std::uint64_t index);
+
+class RotatingRecorder {
+ public:
+  explicit RotatingRecorder(RecordOptions options);
+  ~RotatingRecorder();  // finishes the open segment
+
+  // Records one frame (the recording is sized by the first). Fails once with the reason
+  // and then refuses every later frame (check failed()).
+  Status append(const Frame& frame);
+  // Completes the open segment; harmless when none is open.
+  Status finish();
+
+  bool failed() const { return failed_; }
+  std::uint64_t frames() const { return frames_; }      // over all segments
+  std::uint64_t segments() const { return segments_; }  // started so far
+
+ private:
+  Status startSegment(const Frame& frame);
+  std::uint64_t openSegmentBytes() const;
+
+  RecordOptions options_;
+  std::unique_ptr<platform::RecordingWriter> writer_;
+  std::string current_;
+  std::deque<std::string> finished_;
+  std::uint64_t frames_ = 0, segments_ = 0;
+  bool failed_ = false;
+};
+
+}  // namespace chromocap::firmware

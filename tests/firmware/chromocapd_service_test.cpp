@@ -1,0 +1,299 @@
+// chromocapd as systemd runs it (issue 10 points 2 and 8): the real program on the synthetic
+// source and on recordings, with a NOTIFY_SOCKET this test listens on. READY=1 after start-up,
+// WATCHDOG=1 at half the watchdog period, SIGHUP reloads (an invalid file is refused and the
+// old configuration keeps running), SIGTERM stops cleanly with a neutral last pose and a
+// finished recording that replays bit for bit.
+#include "chromocap/platform/capture/recording.h"
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace chromocap::firmware {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string env(const char* name) {
+  const char* v = std::getenv(name);
+  return v ? v : "";
+}
+
+struct TempDir {
+  TempDir() {
+    path = fs::temp_directory_path() /
+           ("chromocapd_service_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+  std::string file(const std::string& name) const { return (path / name).string(); }
+  fs::path path;
+};
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+// The service manager's end of the notification socket.
+class NotifySocket {
+ public:
+  explicit NotifySocket(const std::string& path) : path_(path) {
+    fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    sockaddr_un addr{};
+    addr.sun_family = AF_UNIX;
+    std::strncpy(addr.sun_path, path.c_str(), sizeof addr.sun_path - 1);
+    EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0) << std::strerror(errno);
+  }
+  ~NotifySocket() { ::close(fd_); }
+  // The next datagram, or "" after timeoutMs.
+  std::string next(int timeoutMs) {
+    pollfd p{fd_, POLLIN, 0};
+    if (::poll(&p, 1, timeoutMs) <= 0) return "";
+    char buf[4096];
+    const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
+    return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "";
+  }
+  // Waits for a datagram containing `what`; every datagram seen is appended to `seen`.
+  bool waitFor(const std::string& what, int timeoutMs, std::vector<std::string>* seen = nullptr) {
+    const auto until = Clock::now() + std::chrono::milliseconds(timeoutMs);
+    while (Clock::now() < until) {
+      const int left = static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now()).count());
+      const std::string m = next(std::max(left, 1));
+      if (seen && !m.empty()) seen->push_back(m);
+      if (m.find(what) != std::string::npos) return true;
+    }
+    return false;
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+class Daemon {
+ public:
+  Daemon(const std::vector<std::string>& args, const std::string& notifySocket, const std::string& log,
+         int watchdogUsec) {
+    std::vector<std::string> envs;
+    for (char** e = environ; *e; ++e) {
+      const std::string kv = *e;
+      if (kv.rfind("NOTIFY_SOCKET=", 0) != 0 && kv.rfind("WATCHDOG_", 0) != 0) envs.push_back(kv);
+    }
+    envs.push_back("NOTIFY_SOCKET=" + notifySocket);
+    if (watchdogUsec > 0) envs.push_back("WATCHDOG_USEC=" + std::to_string(watchdogUsec));
+    std::vector<std::string> argv = {CHROMOCAPD_PATH};
+    argv.insert(argv.end(), args.begin(), args.end());
+    std::vector<char*> a, e;
+    for (auto& s : argv) a.push_back(s.data());
+    a.push_back(nullptr);
+    for (auto& s : envs) e.push_back(s.data());
+    e.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    EXPECT_EQ(posix_spawn(&pid_, a[0], &actions, nullptr, a.data(), e.data()), 0);
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  ~Daemon() {
+    if (pid_ > 0 && !exited_) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+  }
+  bool alive() {
+    if (exited_) return false;
+    int status = 0;
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+      exited_ = true;
+      status_ = status;
+      return false;
+    }
+    return true;
+  }
+  void signal(int sig) { ::kill(pid_, sig); }
+  // The exit status, or -1 if it did not exit within timeoutMs.
+  int wait(int timeoutMs) {
+    const auto until = Clock::now() + std::chrono::milliseconds(timeoutMs);
+    while (alive() && Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (!exited_) return -1;
+    return WIFEXITED(status_) ? WEXITSTATUS(status_) : 128 + WTERMSIG(status_);
+  }
+
+ private:
+  pid_t pid_ = -1;
+  bool exited_ = false;
+  int status_ = 0;
+};
+
+std::string lastLine(const std::string& text) {
+  std::string t = text;
+  while (!t.empty() && t.back() == '\n') t.pop_back();
+  const std::size_t nl = t.rfind('\n');
+  return nl == std::string::npos ? t : t.substr(nl + 1);
+}
+
+std::string baseConfig(const std::string& sink, int neighbours) {
+  return "database = " + env("CHROMOCAP_TEST_DB") +
+         "\nsource = sim:rigid\npace = 30\nstats = 1\nneighbours = " + std::to_string(neighbours) +
+         "\nsink = json:" + sink + "\n";
+}
+
+constexpr int kStartMs = 120'000;  // opening the session fits the colour model on simulated frames
+
+TEST(ChromocapdService, NotifiesReadyPingsTheWatchdogReloadsOnSighupAndStopsOnSigterm) {
+  ASSERT_FALSE(env("CHROMOCAP_TEST_DB").empty());
+  TempDir dir;
+  NotifySocket notify(dir.file("notify"));
+  const std::string config = dir.file("chromocapd.conf"), log = dir.file("log");
+  const std::string poses = dir.file("poses.jsonl"), poses2 = dir.file("poses2.jsonl");
+  writeText(config, baseConfig(poses, 10));
+  Daemon daemon({"--config", config}, notify.path(), log, 300'000);  // WatchdogSec=0.3
+
+  ASSERT_TRUE(notify.waitFor("READY=1", kStartMs)) << readAll(log);
+  // WATCHDOG=1 every 150 ms: at least three within a second.
+  const auto t0 = Clock::now();
+  int pings = 0;
+  while (Clock::now() - t0 < std::chrono::seconds(1)) pings += notify.next(100).find("WATCHDOG=1") != std::string::npos;
+  EXPECT_GE(pings, 3) << readAll(log);
+
+  // An invalid file: refused with the reason, the old configuration keeps running.
+  writeText(config, baseConfig(poses2, 10) + "neighbours = 99\n");
+  daemon.signal(SIGHUP);
+  std::vector<std::string> seen;
+  ASSERT_TRUE(notify.waitFor("STATUS=reload refused", 10'000, &seen)) << readAll(log);
+  EXPECT_NE(seen.back().find("neighbours"), std::string::npos) << seen.back();
+  EXPECT_TRUE(notify.waitFor("WATCHDOG=1", 2'000));
+  EXPECT_TRUE(daemon.alive());
+  EXPECT_FALSE(fs::exists(poses2));
+  const std::size_t before = readAll(poses).size();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_GT(readAll(poses).size(), before) << "still tracking on the old configuration";
+  EXPECT_NE(readAll(log).find("reload refused"), std::string::npos);
+
+  // A valid one: a second sink opens next to the first, which stays.
+  writeText(config, baseConfig(poses, 5) + "sink = json:" + poses2 + "\n");
+  daemon.signal(SIGHUP);
+  ASSERT_TRUE(notify.waitFor("STATUS=reloaded", kStartMs)) << readAll(log);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_FALSE(readAll(poses2).empty()) << readAll(log);
+
+  // SIGTERM: STOPPING=1, exit 0, and the last pose every sink got is the neutral one.
+  daemon.signal(SIGTERM);
+  EXPECT_TRUE(notify.waitFor("STOPPING=1", 5'000));
+  EXPECT_EQ(daemon.wait(10'000), 0) << readAll(log);
+  for (const std::string& out : {poses, poses2}) {
+    const std::string last = lastLine(readAll(out));
+    EXPECT_NE(last.find("\"found\":false"), std::string::npos) << out << ": " << last;
+  }
+  EXPECT_NE(readAll(log).find("chromocapd: stats:"), std::string::npos) << readAll(log);
+}
+
+std::vector<RgbImage> noiseClip(int n) {
+  std::vector<RgbImage> v;
+  std::mt19937 rng(11);
+  for (int i = 0; i < n; ++i) {
+    RgbImage img(64, 48);
+    for (int k = 0; k < 64 * 48 * 3; ++k) img.data()[k] = static_cast<std::uint8_t>(rng() & (i % 2 ? 0xff : 0x0f));
+    v.push_back(std::move(img));
+  }
+  return v;
+}
+
+struct Replayed {
+  std::vector<std::vector<std::uint8_t>> pixels;
+  std::vector<std::uint64_t> sequences, timestamps;
+};
+
+Replayed replay(const std::string& path) {
+  Replayed r;
+  auto source = platform::RecordingSource::open(path);
+  EXPECT_TRUE(source) << source.message();
+  if (!source) return r;
+  Frame f;
+  while ((*source)->next(f, 0) == 0) {
+    std::vector<std::uint8_t> px;
+    for (int y = 0; y < f.image.height; ++y) px.insert(px.end(), f.image.row(y), f.image.row(y) + 3 * f.image.width);
+    r.pixels.push_back(std::move(px));
+    r.sequences.push_back(f.sequence);
+    r.timestamps.push_back(f.timestampNs);
+  }
+  return r;
+}
+
+TEST(ChromocapdService, SigtermMidRecordingLeavesARecordingThatReplaysBitForBit) {
+  ASSERT_FALSE(env("CHROMOCAP_TEST_DB").empty());
+  TempDir dir;
+  const auto clip = noiseClip(12);
+  {
+    auto writer = platform::RecordingWriter::create(dir.file("camera.ccrec"), {64, 48, platform::RecordingCodec::Raw, "{}"});
+    ASSERT_TRUE(writer);
+    for (std::size_t i = 0; i < clip.size(); ++i)
+      ASSERT_TRUE((*writer)->append(Frame{clip[i].view(), 1000 + 2 * i, 77'000'000 + 33'000'000 * i}));
+    ASSERT_TRUE((*writer)->finish());
+  }
+  // 1. The appliance records a looping "camera" until SIGTERM arrives mid-stream.
+  NotifySocket notify(dir.file("notify"));
+  const std::string recorded = dir.file("appliance.ccrec");
+  {
+    Daemon daemon({"--db", env("CHROMOCAP_TEST_DB"), "--source", "recording:" + dir.file("camera.ccrec") + "?loop=1",
+                   "--record", recorded, "--sink", "json:" + dir.file("poses.jsonl")},
+                  notify.path(), dir.file("log"), 0);
+    ASSERT_TRUE(notify.waitFor("READY=1", kStartMs)) << readAll(dir.file("log"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    daemon.signal(SIGTERM);
+    ASSERT_EQ(daemon.wait(10'000), 0) << readAll(dir.file("log"));
+  }
+  EXPECT_FALSE(fs::exists(recorded + ".partial"));
+  const Replayed first = replay(recorded);
+  ASSERT_GT(first.pixels.size(), clip.size()) << "at least one loop recorded";
+  for (std::size_t i = 0; i < first.pixels.size(); ++i) {
+    const std::size_t k = i % clip.size();
+    EXPECT_EQ(first.sequences[i], 1000 + 2 * k);
+    EXPECT_EQ(first.timestamps[i], 77'000'000 + 33'000'000 * k);
+    ASSERT_EQ(0, std::memcmp(first.pixels[i].data(), clip[k].data(), first.pixels[i].size())) << "frame " << i;
+  }
+  // 2. Replaying that recording through the appliance, recording again: the same frames.
+  const std::string again = dir.file("again.ccrec");
+  {
+    NotifySocket notify2(dir.file("notify2"));
+    Daemon daemon({"--db", env("CHROMOCAP_TEST_DB"), "--source", "recording:" + recorded, "--record", again},
+                  notify2.path(), dir.file("log2"), 0);
+    EXPECT_EQ(daemon.wait(kStartMs), 0) << readAll(dir.file("log2"));
+  }
+  const Replayed second = replay(again);
+  EXPECT_EQ(second.sequences, first.sequences);
+  EXPECT_EQ(second.timestamps, first.timestamps);
+  EXPECT_TRUE(second.pixels == first.pixels);
+}
+
+}  // namespace
+}  // namespace chromocap::firmware
