@@ -70,3 +70,9 @@ target_link_libraries(hamming_bench PRIVATE bench_hamming_peers benchmark::bench
 # query) — see docs/bench-hamming.md.
 add_executable(hamming_count hamming_count.cpp)
 target_link_libraries(hamming_count PRIVATE bench_hamming_peers chromocap::warnings)
+
+# Capture -> report latency of chromocapd's two-thread pipeline, paced at 30 and 60 fps.
+if(TARGET chromocap_daemon)
+  add_executable(latency_pipeline latency_pipeline.cpp)
+  target_link_libraries(latency_pipeline PRIVATE chromocap_daemon CLI11::CLI11 chromocap::warnings)
+endif()
