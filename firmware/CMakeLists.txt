@@ -19,4 +19,8 @@ if(TARGET chromocap::session)
 
   add_executable(chromocapd main.cpp)
   target_link_libraries(chromocapd PRIVATE chromocap_daemon CLI11::CLI11 chromocap::warnings)
+
+  # The root-only half: the USB gadget set-up, run once by chromocap-setup.service.
+  add_executable(chromocap-gadget gadget_main.cpp)
+  target_link_libraries(chromocap-gadget PRIVATE chromocap::platform CLI11::CLI11 chromocap::warnings)
 endif()

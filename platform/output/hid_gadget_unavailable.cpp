@@ -18,5 +18,9 @@ Result<std::unique_ptr<HidGadget>> HidGadget::create(const HidGadgetOptions&) {
 
 std::string HidGadget::devicePath(std::string_view) const { return {}; }
 const std::string& HidGadget::udcName() const { return impl_->udc; }
+void HidGadget::persist() {}
+Status HidGadget::remove(const std::string&, const std::string&) {
+  return Status::error("hid gadget: this build has no libusbgx");
+}
 
 }  // namespace chromocap::platform

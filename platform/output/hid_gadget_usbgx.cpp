@@ -20,11 +20,12 @@ struct HidGadget::Impl {
   usbg_state* state = nullptr;
   usbg_gadget* gadget = nullptr;
   bool enabled = false;
+  bool persist = false;
   std::string udc;
   std::map<std::string, std::string, std::less<>> nodes;
 
   ~Impl() {
-    if (gadget) {
+    if (gadget && !persist) {
       if (enabled) usbg_disable_gadget(gadget);
       usbg_rm_gadget(gadget, USBG_RM_RECURSE);
     }
@@ -158,5 +159,17 @@ std::string HidGadget::devicePath(std::string_view function) const {
 }
 
 const std::string& HidGadget::udcName() const { return impl_->udc; }
+
+void HidGadget::persist() { impl_->persist = true; }
+
+Status HidGadget::remove(const std::string& configfsRoot, const std::string& gadgetName) {
+  usbg_state* state = nullptr;
+  const int rc = usbg_init(configfsRoot.c_str(), &state);
+  if (rc != USBG_SUCCESS) return Status::error(usbgError("configfs at " + configfsRoot, rc));
+  removeStale(state, gadgetName);
+  const bool gone = usbg_get_gadget(state, gadgetName.c_str()) == nullptr;
+  usbg_cleanup(state);
+  return gone ? Status::ok() : Status::error("hid gadget: could not remove " + gadgetName);
+}
 
 }  // namespace chromocap::platform

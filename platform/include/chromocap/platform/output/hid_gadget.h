@@ -43,6 +43,12 @@ class HidGadget {
   // that function was not created.
   std::string devicePath(std::string_view function) const;
   const std::string& udcName() const;
+  // Leaves the gadget bound in configfs when this object is destroyed: the root-only set-up
+  // program (firmware/gadget_main.cpp) creates it and exits; the unprivileged service then
+  // writes to its /dev/hidgN nodes.
+  void persist();
+  // Unbinds and removes a gadget left in configfs (by persist()); ok when there is none.
+  static Status remove(const std::string& configfsRoot, const std::string& gadgetName);
 
   struct Impl;
 
