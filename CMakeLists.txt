@@ -40,3 +40,6 @@ if(CHROMOCAP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(NOT CHROMOCAP_CORE_ONLY)
+  include(ChromocapPackaging)  # install() rules and the CPack .deb packages
+endif()

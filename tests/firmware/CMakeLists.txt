@@ -20,3 +20,12 @@ if(TARGET chromocapd)
   set_tests_properties(chromocapd_service_test PROPERTIES FIXTURES_REQUIRED firmware_test_database
     ENVIRONMENT "CHROMOCAP_TEST_DB=${FIRMWARE_TEST_DB};CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
+
+# The root set-up / unprivileged service split on dummy_hcd (tests/firmware/vm).
+if(TARGET chromocapd AND TARGET chromocap-host AND CHROMOCAP_HAVE_LIBUSBGX)
+  include(${PROJECT_SOURCE_DIR}/tests/vm/vm_test.cmake)
+  chromocap_add_vm_test(NAME vm_firmware_split_service SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/vm/split_service.sh
+    ARGS $<TARGET_FILE:chromocap-gadget> $<TARGET_FILE:chromocapd> $<TARGET_FILE:chromocap-host> ${FIRMWARE_TEST_DB}
+    TIMEOUT 400)
+  set_tests_properties(vm_firmware_split_service PROPERTIES FIXTURES_REQUIRED firmware_test_database)
+endif()

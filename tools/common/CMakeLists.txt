@@ -16,7 +16,10 @@ add_library(chromocap_session STATIC
   sim_source.cpp)
 add_library(chromocap::session ALIAS chromocap_session)
 target_include_directories(chromocap_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Where the garments are looked up by default: the source tree's deploy/ for a build tree,
+# /usr/share/chromocap in the packages (CMakePresets.json's deb-* presets).
+set(CHROMOCAP_DATA_DIR "${PROJECT_SOURCE_DIR}/deploy" CACHE PATH "Default data directory (garments/)")
 target_compile_definitions(chromocap_session PRIVATE
-  CHROMOCAP_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/deploy")
+  CHROMOCAP_SOURCE_DATA_DIR="${CHROMOCAP_DATA_DIR}")
 target_link_libraries(chromocap_session PUBLIC chromocap::core chromocap::sim chromocap::poses chromocap::dbbuild
   chromocap::platform PRIVATE chromocap::warnings)
