@@ -51,7 +51,8 @@ if(CHROMOCAP_POSEDB_FILE)
 elseif(TARGET chromocap AND NOT CMAKE_CROSSCOMPILING)
   add_custom_command(OUTPUT ${_posedb}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/posedb
-    COMMAND chromocap db build -q -n ${CHROMOCAP_POSEDB_ENTRIES} --seed 1 -o ${_posedb}
+    COMMAND ${CMAKE_COMMAND} -E env CHROMOCAP_DATA_DIR=${_deploy}
+            $<TARGET_FILE:chromocap> db build -q -n ${CHROMOCAP_POSEDB_ENTRIES} --seed 1 -o ${_posedb}
     DEPENDS chromocap COMMENT "Building the ${CHROMOCAP_POSEDB_ENTRIES}-entry pose database for chromocap-posedb")
   add_custom_target(posedb DEPENDS ${_posedb})
 endif()
@@ -78,7 +79,7 @@ endforeach()
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME chromocap)
 set(CPACK_PACKAGE_VENDOR "chromocap")
-set(CPACK_PACKAGE_CONTACT "chromocap maintainers <chromocap@localhost>")
+set(CPACK_PACKAGE_CONTACT "chromocap maintainers <maintainers@chromocap.example.org>")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_COMPONENTS_ALL appliance tools host data posedb)
@@ -102,12 +103,13 @@ set(_ver "${PROJECT_VERSION}-1")
 
 set(CPACK_DEBIAN_APPLIANCE_PACKAGE_NAME chromocap)
 set(CPACK_DEBIAN_APPLIANCE_DESCRIPTION "colour-glove hand tracker appliance
- chromocapd tracks a hand wearing a 20-patch colour glove in an ordinary camera's
- frames (after R. Y. Wang, Practical Color-Based Motion Capture, MIT 2011) and
- sends the pose as a USB HID gamepad, mouse and pose report, on CAN or as JSON.
- It runs as an unprivileged, sandboxed systemd service; chromocap-setup.service
- prepares the USB gadget and the CAN link as root.")
-set(CPACK_DEBIAN_APPLIANCE_PACKAGE_DEPENDS "chromocap-data (= ${_ver}), adduser, iproute2, kmod")
+chromocapd tracks a hand wearing a 20-patch colour glove in the frames of an
+ordinary camera (after R. Y. Wang, Practical Color-Based Motion Capture, MIT
+2011) and sends the pose as a USB HID gamepad, mouse and pose report, on CAN or
+as JSON lines.
+It runs as an unprivileged, sandboxed systemd service; chromocap-setup.service
+prepares the USB gadget and the CAN link as root.")
+set(CPACK_DEBIAN_APPLIANCE_PACKAGE_DEPENDS "chromocap-data (= ${_ver}), adduser, iproute2, kmod, init-system-helpers (>= 1.52)")
 set(CPACK_DEBIAN_APPLIANCE_PACKAGE_RECOMMENDS "chromocap-posedb (= ${_ver})")
 set(CPACK_DEBIAN_APPLIANCE_PACKAGE_CONTROL_EXTRA
     ${_deploy}/debian/postinst ${_deploy}/debian/prerm ${_deploy}/debian/postrm ${_deploy}/debian/conffiles)
@@ -115,25 +117,25 @@ set(CPACK_DEBIAN_APPLIANCE_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 
 set(CPACK_DEBIAN_TOOLS_PACKAGE_NAME chromocap-tools)
 set(CPACK_DEBIAN_TOOLS_DESCRIPTION "colour-glove hand tracker - command-line tools
- The chromocap command: builds and inspects pose databases, fits colour models,
- simulates glove sequences, tracks files and cameras and evaluates the tracker.")
+The chromocap command: builds and inspects pose databases, fits colour models,
+simulates glove sequences, tracks files and cameras and evaluates the tracker.")
 set(CPACK_DEBIAN_TOOLS_PACKAGE_DEPENDS "chromocap-data (= ${_ver})")
 
 set(CPACK_DEBIAN_HOST_PACKAGE_NAME chromocap-host)
 set(CPACK_DEBIAN_HOST_DESCRIPTION "colour-glove hand tracker - desktop host client
- chromocap-host reads the full 26-DOF pose report of a chromocap appliance
- attached over USB (libusb); the udev rule lets the seat user open it.")
+chromocap-host reads the full 26-DOF pose report of a chromocap appliance
+attached over USB (libusb); the udev rule lets the seat user open it.")
 
 set(CPACK_DEBIAN_DATA_PACKAGE_NAME chromocap-data)
 set(CPACK_DEBIAN_DATA_PACKAGE_ARCHITECTURE all)
 set(CPACK_DEBIAN_DATA_DESCRIPTION "colour-glove hand tracker - garment files
- The glove definitions (patch layout and colours) chromocap tracks.")
+The glove definitions (patch layout and colours) chromocap tracks.")
 
 set(CPACK_DEBIAN_POSEDB_PACKAGE_NAME chromocap-posedb)
 set(CPACK_DEBIAN_POSEDB_PACKAGE_ARCHITECTURE all)
 set(CPACK_DEBIAN_POSEDB_DESCRIPTION "colour-glove hand tracker - prebuilt pose database
- The ${CHROMOCAP_POSEDB_ENTRIES}-entry database of rendered hand poses with 192-bit
- codes that chromocapd looks frames up in. The file format is little-endian and
- fixed-point, so one file serves every architecture.")
+The ${CHROMOCAP_POSEDB_ENTRIES}-entry database of rendered hand poses with 192-bit
+codes that chromocapd looks frames up in. The file format is little-endian and
+fixed-point, so one file serves every architecture.")
 
 include(CPack)
