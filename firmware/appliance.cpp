@@ -179,6 +179,7 @@ bool Appliance::apply(const ApplianceConfig& next, std::string& why) {
 
   // 2. Swap, with the pipeline paused.
   const bool wasRunning = cur.source != nullptr;
+  const bool newSource = source != nullptr;
   pipeline_.stop();
   if (source) {
     cur.source = std::move(source);  // before the session: a sim: source borrowed the old one
@@ -196,7 +197,7 @@ bool Appliance::apply(const ApplianceConfig& next, std::string& why) {
   for (auto& [sinkUri, sink] : cur.sinks)
     if (sink) sendNeutral(*sink);  // a sink leaving the configuration says 'no glove' last
   cur.sinks = std::move(sinks);
-  if (!cur.recorder || !sameRecording(cur.config, next) || source) {
+  if (!cur.recorder || !sameRecording(cur.config, next) || newSource) {  // a new source: a new file
     finishRecording(cur.recorder);
     cur.recorder = makeRecorder(next, cur.sourceUri);
   }

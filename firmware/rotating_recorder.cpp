@@ -29,7 +29,10 @@ std::uint64_t RotatingRecorder::openSegmentBytes() const {
 }
 
 Status RotatingRecorder::startSegment(const Frame& frame) {
-  current_ = recordingSegmentPath(options_.path, segments_);
+  // Never over an earlier recording (a restart of the service, a reload): the next free index.
+  struct stat st {};
+  while (::stat(recordingSegmentPath(options_.path, nextIndex_).c_str(), &st) == 0) ++nextIndex_;
+  current_ = recordingSegmentPath(options_.path, nextIndex_++);
   platform::RecordingInfo info{frame.image.width, frame.image.height, options_.codec, options_.settings};
   auto created = platform::RecordingWriter::create(current_, info);
   if (!created) return created.status();

@@ -5,7 +5,8 @@
 // Size limit and rotation: when a segment reaches maxBytes it is finished (index, trailer,
 // fsync, renamed into place) and the next one starts. Segment 0 is FILE itself, segment n is
 // FILE with ".n" before its extension (rec.ccrec, rec.1.ccrec, rec.2.ccrec, ...); with keep > 0
-// only the newest `keep` finished segments are kept. finish() (the appliance calls it on
+// only the newest `keep` finished segments of this recorder are kept. A segment path that
+// exists already (an earlier run's) is skipped, never overwritten. finish() (the appliance calls it on
 // SIGTERM) completes the open segment, so a stopped recording is readable to its last frame.
 // A write error (disk full) stops recording and is reported once; tracking goes on.
 #pragma once
@@ -46,6 +47,7 @@ class RotatingRecorder {
   bool failed() const { return failed_; }
   std::uint64_t frames() const { return frames_; }      // over all segments
   std::uint64_t segments() const { return segments_; }  // started so far
+  const std::string& currentPath() const { return current_; }  // the last segment started
 
  private:
   Status startSegment(const Frame& frame);
@@ -56,6 +58,7 @@ class RotatingRecorder {
   std::string current_;
   std::deque<std::string> finished_;
   std::uint64_t frames_ = 0, segments_ = 0;
+  std::uint64_t nextIndex_ = 0;  // of the next segment's path
   bool failed_ = false;
 };
 

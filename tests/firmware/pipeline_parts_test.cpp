@@ -212,6 +212,26 @@ TEST(RotatingRecorder, RotatesAtTheSizeLimitKeepsTheNewestAndReplaysBitForBit) {
   EXPECT_TRUE(std::filesystem::exists(recordingSegmentPath(o.path, last - 1)));
 }
 
+TEST(RotatingRecorder, NeverOverwritesAnEarlierRecording) {
+  TempDir dir;
+  const RgbImage a = noise(8, 8, 1), b = noise(8, 8, 2);
+  RecordOptions o;
+  o.path = dir.file("rec.ccrec");
+  o.codec = platform::RecordingCodec::Raw;
+  for (const RgbImage* img : {&a, &b}) {  // two runs of the service
+    RotatingRecorder recorder(o);
+    ASSERT_TRUE(recorder.append(Frame{img->view(), 0, 0}));
+    ASSERT_TRUE(recorder.finish());
+  }
+  for (auto [seg, img] : {std::pair{0, &a}, std::pair{1, &b}}) {
+    auto source = platform::RecordingSource::open(recordingSegmentPath(o.path, seg));
+    ASSERT_TRUE(source) << source.message();
+    Frame f;
+    ASSERT_EQ((*source)->next(f, 0), 0);
+    EXPECT_TRUE(samePixels(f.image, img->view())) << "segment " << seg;
+  }
+}
+
 TEST(RotatingRecorder, AnUnwritablePathFailsOnceAndNamesTheFile) {
   RecordOptions o;
   o.path = "/nonexistent-dir/rec.ccrec";
