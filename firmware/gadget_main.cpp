@@ -74,12 +74,12 @@ int run(int argc, char** argv) {
   CLI::App* upCommand = app.add_subcommand("up", "Create and bind the gadget");
   upCommand->add_option("--udc", options.udc, "USB device controller (default: the first)");
   upCommand->add_option("--group", group, "Group given the /dev/hidgN nodes (empty: leave them)");
-  upCommand->add_option("--links", links, "Directory for hid-<function> links (empty: none)");
   upCommand->add_flag("--keyboard", options.keyboard, "Add the boot keyboard function");
   CLI::App* downCommand = app.add_subcommand("down", "Unbind and remove the gadget");
   for (CLI::App* c : {upCommand, downCommand}) {
     c->add_option("--name", options.gadgetName, "configfs gadget name");
     c->add_option("--configfs", options.configfsRoot, "configfs mount point");
+    c->add_option("--links", links, "Directory of the hid-<function> links (empty: none)");
   }
   CLI11_PARSE(app, argc, argv);
   if (upCommand->parsed()) return up(options, group, links);

@@ -10,28 +10,30 @@
 source "$CHROMOCAP_VM_LIB/guest.sh"
 gadget=$1 daemon=$2 host=$3 db=$4
 out=$CHROMOCAP_VM_OUT
+# The links where the service finds them (the guest's /run is a tmpfs; the run directory is 0700).
+links=/run/chromocap
 for m in dummy_hcd libcomposite usb_f_hid usbhid hid_generic; do vm_modprobe $m; done
 mountpoint -q /sys/kernel/config || mount -t configfs configfs /sys/kernel/config || vm_fail "mount configfs"
 
 group=video
 gid=$(getent group $group | cut -d: -f3)
 [ -n "$gid" ] || vm_fail "no group $group on this machine"
-"$gadget" up --group $group --links "$out/run" > gadget.log 2>&1 || { cat gadget.log; vm_fail "chromocap-gadget up"; }
+"$gadget" up --group $group --links "$links" > gadget.log 2>&1 || { cat gadget.log; vm_fail "chromocap-gadget up"; }
 cat gadget.log
 for f in gamepad mouse pose; do
-  node=$(readlink "$out/run/hid-$f") || vm_fail "no link hid-$f"
+  node=$(readlink "$links/hid-$f") || vm_fail "no link hid-$f"
   [ "$(stat -c %G:%a "$node")" = "$group:660" ] || vm_fail "$node is $(stat -c %U:%G:%a "$node"), want root:$group 0660"
 done
-vm_log "gadget up, nodes handed to group $group: $(ls -l "$out/run" | tail -n +2 | awk '{print $9 $10 $11}' | tr '\n' ' ')"
+vm_log "gadget up, nodes handed to group $group: $(ls -l "$links" | tail -n +2 | awk '{print $9 $10 $11}' | tr '\n' ' ')"
 
-sinks=(--sink "hidraw:$out/run/hid-gamepad?report=gamepad" --sink "hidraw:$out/run/hid-mouse?report=mouse"
-       --sink "hidraw:$out/run/hid-pose?report=pose")
+sinks=(--sink "hidraw:$links/hid-gamepad?report=gamepad" --sink "hidraw:$links/hid-mouse?report=mouse"
+       --sink "hidraw:$links/hid-pose?report=pose")
 # Unprivileged without the group: refused, naming the node.
 set +e
 setpriv --reuid=65534 --regid=65534 --clear-groups --inh-caps=-all --bounding-set=-all \
   "$daemon" --db "$db" --source sim:rigid "${sinks[@]}" > nogroup.log 2>&1; rc=$?
 set -e
-[ $rc -ne 0 ] && grep -q "hid: open $out/run/hid-gamepad.*ermission denied" nogroup.log ||
+[ $rc -ne 0 ] && grep -q "hid: open $links/hid-gamepad.*ermission denied" nogroup.log ||
   { cat nogroup.log; vm_fail "without the group: rc=$rc"; }
 vm_log "as nobody without group $group: refused: $(grep 'hid: open' nogroup.log | head -1)"
 
@@ -55,7 +57,7 @@ last=$(tail -1 tail.jsonl)
 echo "$last" | grep -q '"found":false' || { cat daemon.log; vm_fail "last report after SIGTERM is not neutral: $last"; }
 vm_log "SIGTERM: exit 0, last report neutral"
 
-"$gadget" down --links "$out/run" || vm_fail "chromocap-gadget down"
+"$gadget" down --links "$links" || vm_fail "chromocap-gadget down"
 [ ! -e /sys/kernel/config/usb_gadget/chromocap ] || vm_fail "gadget still in configfs"
-[ ! -e "$out/run/hid-gamepad" ] || vm_fail "links left behind"
+[ ! -e "$links/hid-gamepad" ] || vm_fail "links left behind"
 vm_log "split_service: PASS"
