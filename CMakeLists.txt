@@ -45,3 +45,6 @@ if(CHROMOCAP_BUILD_FUZZERS)
   enable_testing()
   add_subdirectory(fuzz)
 endif()
+if(NOT CHROMOCAP_CORE_ONLY)
+  include(ChromocapPackaging)  # install() rules and the CPack .deb packages
+endif()
