@@ -9,7 +9,7 @@ tools/install-deps.sh
 cmake --preset host-relwithdebinfo >/dev/null
 cmake --build --preset host-relwithdebinfo --target chromocap chromocapd
 bin=build/host-relwithdebinfo
-entries=${CHROMOCAP_DEMO_ENTRIES:-6000}
+entries=${CHROMOCAP_DEMO_ENTRIES:-20000}
 db=$bin/data/default-$entries.chromodb
 mkdir -p "$bin/data" out
 if ! "$bin/tools/chromocap/chromocap" db info "$db" >/dev/null 2>&1; then
