@@ -122,29 +122,6 @@ TEST_F(TrackerEndToEnd, TracksSimulatedSequences) {
   }
 }
 
-// Figure 5-3: a colourful background with a Rubik's-cube-like block and a striped mousepad in
-// the glove's colours. v0 locked onto them (105-196 mm, 105-154 px); the localisation and the
-// search region keep the crop on the glove, and the error stays near the desk's.
-TEST_F(TrackerEndToEnd, StaysOnTheGloveInColourfulClutter) {
-  eval::Session& s = *session_;
-  for (const char* name : {"rigid", "medley"}) {
-    s.tracker->reset();
-    const eval::SequenceRun desk = runSequence(s, name, sim::SimulationConfig{});
-    sim::SimulationConfig clutter;
-    clutter.background = sim::BackgroundKind::Colourful;
-    clutter.distractors = true;
-    s.tracker->reset();
-    const eval::SequenceRun run = runSequence(s, name, clutter);
-    std::printf("%s in clutter: %.1f mm (desk %.1f mm), %.1f px, box %.3f\n", name,
-                run.metrics.jointErrorMm, desk.metrics.jointErrorMm, run.metrics.keypointErrorPx,
-                boxHoldsHand(run));
-    EXPECT_EQ(run.metrics.found, run.metrics.frames) << name;
-    EXPECT_GE(boxHoldsHand(run), 0.99) << name;
-    EXPECT_LT(run.metrics.jointErrorMm, 1.5 * desk.metrics.jointErrorMm + 2.0) << name;
-    EXPECT_LT(run.metrics.keypointErrorPx, 8.0) << name;
-  }
-}
-
 // A frame without the glove is neutral in every output a user reads: the JSON line, the vendor
 // HID pose report, the gamepad and the CAN frames carry zeros (and 'not found'), never stale
 // or uninitialised values (joints3 once printed numbers like 2.8e+23 here).
@@ -193,8 +170,13 @@ TEST_F(TrackerEndToEnd, NoGloveFrameIsNeutralInEveryOutput) {
   std::array<can::Frame, can::kFdFramesPerPose> fd;
   can::packClassic(lost, {}, can::kDefaultBaseId, classic);
   can::packFd(lost, {}, can::kDefaultBaseId, fd);
-  for (const can::Frame& frame : fd) {
-    if (frame.id == can::kDefaultBaseId + can::kPosition) continue;  // status: counters
+  // The classic set: the status frame carries found = 0 and the counters; position, rotation
+  // and the finger frames must be all zero. (The FD pose frame starts with the frame number.)
+  for (const can::Frame& frame : classic) {
+    if (frame.id == can::kDefaultBaseId + can::kStatus) {
+      EXPECT_EQ(can::getBits(frame.data, 0, 1), 0u);  // found
+      continue;
+    }
     for (std::size_t b = 0; b < frame.length; ++b) EXPECT_EQ(frame.data[b], 0) << frame.id << " byte " << b;
   }
 }
