@@ -108,10 +108,17 @@ cat daemon.log evdev.out host.err
 [ $drc -eq 0 ] || vm_fail "chromocapd exited with $drc"
 [ $rrc -eq 0 ] || vm_fail "the evdev recorder failed ($rrc)"
 [ $hrc -eq 0 ] || vm_fail "chromocap-host exited with $hrc before reading $reads reports"
-[ "$(wc -l < tracker.jsonl)" -eq "$frames" ] || vm_fail "tracker.jsonl has $(wc -l < tracker.jsonl) poses, expected $frames"
+# chromocapd sends every sink one neutral ('no glove') pose when it stops, after the tracked ones.
+[ "$(wc -l < tracker.jsonl)" -eq $((frames + 1)) ] ||
+  vm_fail "tracker.jsonl has $(wc -l < tracker.jsonl) poses, expected $frames tracked and the neutral one sent on stop"
+tail -n 1 tracker.jsonl | grep -q '"found":false' || vm_fail "the last pose on stop is not neutral"
+head -n "$frames" tracker.jsonl > tracked.jsonl
 
-"$tool" check-track tracker.jsonl "$assets/frames/truth.jsonl" 0.8 20 || vm_fail "not a real tracking result"
-/usr/bin/python3 "$decode" "$dbc" can.log tracker.jsonl 0 || vm_fail "CAN frames do not decode to the tracked poses"
+"$tool" check-track tracked.jsonl "$assets/frames/truth.jsonl" 0.8 20 || vm_fail "not a real tracking result"
+# The neutral pose on stop reaches the bus unless the CAN sink drops it (a full socket buffer
+# drops by design rather than block): the log holds the 70 tracked poses, with or without it.
+/usr/bin/python3 "$decode" "$dbc" can.log tracker.jsonl 0 ||
+  /usr/bin/python3 "$decode" "$dbc" can.log tracked.jsonl 0 || vm_fail "CAN frames do not decode to the tracked poses"
 "$tool" check-evdev tracker.jsonl evdev.log $((frames / 7)) || vm_fail "evdev gamepad differs from the tracker"
-"$tool" check-host tracker.jsonl host.jsonl host.err $reads || vm_fail "host-read vendor reports differ from the tracker"
+"$tool" check-host tracked.jsonl host.jsonl host.err $reads || vm_fail "host-read vendor reports differ from the tracker"
 vm_log "end to end: PASS"
