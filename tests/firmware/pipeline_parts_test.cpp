@@ -153,7 +153,10 @@ TEST(PacedSource, ReleasesFramesAtTheRateAndStampsTheReleaseTime) {
     stamps.push_back(f.timestampNs);
   }
   EXPECT_GE(clock.nowNs() - start, 95'000'000u);  // five periods after the first frame
-  for (std::size_t i = 1; i < stamps.size(); ++i) EXPECT_GE(stamps[i] - stamps[i - 1], 15'000'000u);
+  // Pacing keeps to a schedule (a late frame is followed by a shorter gap), so only the
+  // order and the schedule as a whole are asserted, not each gap (a loaded machine delays any).
+  for (std::size_t i = 1; i < stamps.size(); ++i) EXPECT_GT(stamps[i], stamps[i - 1]);
+  EXPECT_GE(stamps.back() - stamps.front(), 90'000'000u);  // five periods of 20 ms, 10% slack
 }
 
 TEST(RotatingRecorder, SegmentNames) {

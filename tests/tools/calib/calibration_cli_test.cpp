@@ -29,7 +29,8 @@ struct CliRun {
 
 CliRun run(const std::string& args) {
   const std::string log = (fs::temp_directory_path() / "chromocap_cli_test.log").string();
-  const int rc = std::system((std::string(CHROMOCAP_CLI) + " " + args + " > " + log + " 2>&1").c_str());
+  // Quoted: the build tree may be in a path with spaces (a clone under "/tmp/a b").
+  const int rc = std::system(("'" + std::string(CHROMOCAP_CLI) + "' " + args + " > '" + log + "' 2>&1").c_str());
   std::ifstream in(log);
   std::stringstream text;
   text << in.rdbuf();

@@ -9,19 +9,22 @@ find_program(NPM_EXECUTABLE npm REQUIRED)
 set(EXPORT_DIR ${CMAKE_CURRENT_BINARY_DIR}/export-out)
 set(NPM_DIR ${CMAKE_CURRENT_BINARY_DIR}/npm)
 add_test(NAME install_gltf_validator
-  COMMAND sh -c "test -f ${NPM_DIR}/node_modules/gltf-validator/package.json || ${NPM_EXECUTABLE} install --prefix ${NPM_DIR} --no-audit --no-fund gltf-validator")
+  COMMAND sh -c "test -f \"$1/node_modules/gltf-validator/package.json\" || \"$2\" install --prefix \"$1\" --no-audit --no-fund gltf-validator"
+    sh ${NPM_DIR} ${NPM_EXECUTABLE})
 set_tests_properties(install_gltf_validator PROPERTIES FIXTURES_SETUP gltf_validator LABELS tools TIMEOUT 600)
 add_test(NAME export_session_setup
-  COMMAND sh -c "mkdir -p ${EXPORT_DIR} && $<TARGET_FILE:chromocap> db build -q -n 300 --seed 5 -o ${EXPORT_DIR}/db.chromodb && $<TARGET_FILE:chromocap> track --db ${EXPORT_DIR}/db.chromodb sim:open-close --frames 10 --sink json:${EXPORT_DIR}/track.jsonl >/dev/null")
+  COMMAND sh -c "mkdir -p \"$2\" && \"$1\" db build -q -n 300 --seed 5 -o \"$2/db.chromodb\" && \"$1\" track --db \"$2/db.chromodb\" sim:open-close --frames 10 --sink \"json:$2/track.jsonl\" >/dev/null"
+    sh $<TARGET_FILE:chromocap> ${EXPORT_DIR})
 set_tests_properties(export_session_setup PROPERTIES FIXTURES_SETUP export_session LABELS tools TIMEOUT 900)
 add_test(NAME export_command
-  COMMAND sh -c "set -e; C=$<TARGET_FILE:chromocap>; D=${EXPORT_DIR}
-    $C export glb --session $D/track.jsonl --frame 3 -o $D/frame.glb
-    $C export glb --poses ${CMAKE_CURRENT_SOURCE_DIR}/poses.txt --line 2 -o $D/pose.glb
-    $C export gltf-anim --session $D/track.jsonl -o $D/session.glb
-    $C export bvh --session $D/track.jsonl -o $D/session.bvh
-    grep -q 'Frames: 10' $D/session.bvh
-    NODE_PATH=${NPM_DIR}/node_modules ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.js $D/frame.glb $D/pose.glb $D/session.glb")
+  COMMAND sh -c "set -e; C=\"$1\"; D=\"$2\"; S=\"$3\"
+    \"$C\" export glb --session \"$D/track.jsonl\" --frame 3 -o \"$D/frame.glb\"
+    \"$C\" export glb --poses \"$S/poses.txt\" --line 2 -o \"$D/pose.glb\"
+    \"$C\" export gltf-anim --session \"$D/track.jsonl\" -o \"$D/session.glb\"
+    \"$C\" export bvh --session \"$D/track.jsonl\" -o \"$D/session.bvh\"
+    grep -q 'Frames: 10' \"$D/session.bvh\"
+    NODE_PATH=\"$4/node_modules\" \"$5\" \"$S/validate_gltf.js\" \"$D/frame.glb\" \"$D/pose.glb\" \"$D/session.glb\""
+    sh $<TARGET_FILE:chromocap> ${EXPORT_DIR} ${CMAKE_CURRENT_SOURCE_DIR} ${NPM_DIR} ${NODE_EXECUTABLE})
 set_tests_properties(export_command PROPERTIES FIXTURES_REQUIRED "export_session;gltf_validator" LABELS tools TIMEOUT 900)
 add_test(NAME export_refuses_bad_pose
   COMMAND chromocap export glb --pose 1,2,3 -o ${CMAKE_CURRENT_BINARY_DIR}/never.glb)

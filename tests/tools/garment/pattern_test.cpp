@@ -29,7 +29,8 @@ class Pattern : public ::testing::Test {
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
   RgbImage rasterise(const std::string& pdf) {
-    const std::string cmd = std::string(CHROMOCAP_PDFTOPPM) + " -r " + std::to_string(kDpi) + " -png -singlefile " + pdf + " " + path("page");
+    const std::string cmd = "'" + std::string(CHROMOCAP_PDFTOPPM) + "' -r " + std::to_string(kDpi) +
+                            " -png -singlefile '" + pdf + "' '" + path("page") + "'";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
     Result<RgbImage> png = platform::readPng(path("page.png"));
     EXPECT_TRUE(png) << png.message();
