@@ -20,6 +20,7 @@ SequenceRunner::SequenceRunner(const HandModel& model, const Garment& garment,
 SequenceRun SequenceRunner::run(Tracker& tracker, SimulatedFrameSource& source,
                                 const RunOptions& options) {
   SequenceRun run;
+  tracker.reset();  // each sequence starts as a new session would: no history, no search region
   const CameraIntrinsics& camera = tracker.camera();
   const int tiles = options.stripTiles;
   if (tiles > 0) run.strip = RgbImage(tiles * camera.width / 2, camera.height);

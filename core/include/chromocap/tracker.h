@@ -81,6 +81,14 @@ struct TrackerConfig {
   float regionMargin = 1.0f;
   int regionMinHalfSize = 48;
   int fullSearchInterval = 30;
+  // A periodic whole-frame search that locates the glove elsewhere than the tracked hand is
+  // taken only when the track is weak (last confidence below keepTrackConfidence): a hand
+  // tracked well is not traded for a colourful object §5.1 rates higher (Figure 5-3). A track
+  // whose confidence stays below lostConfidence for lostAfterFrames frames is dropped, so a
+  // lock on a distractor ends with a whole-frame search.
+  float keepTrackConfidence = 0.2f;
+  float lostConfidence = 0.05f;
+  int lostAfterFrames = 3;
   // Best-match distance (pixels of the tiny image) at which confidence falls to 1/e.
   float confidenceScalePx = 2.0f;
 
@@ -114,6 +122,8 @@ const char* toString(TrackStatus status);
 struct TrackerDiagnostics {
   TrackStatus status = TrackStatus::kOk;
   ImageRegion region;     // where the frame was classified and searched
+  ImageRegion hand;       // the crop's grown box: the hand's glove pixels (frame pixels)
+  ImageRegion refined;    // hand, a little grown: pose-assisted colour, IK, W update
   bool fullFrame = true;  // region is the whole frame (first frame, after a loss, periodic)
   int glovePixels = 0;    // classified glove pixels inside the region
   LocatorResult located;  // §5.1 (when the stage ran)
@@ -147,7 +157,8 @@ class Tracker {
   // the glove, yields found = false with a neutral (zero) pose, joints, box and confidence;
   // diagnostics().status says which.
   TrackedPose track(const Frame& frame);
-  // Forgets earlier frames (search region, history): the next frame is searched from scratch.
+  // Forgets earlier frames (search region, history, the adapted white balance and its cache of
+  // illuminations: back to the set-up W): the next frame is tracked as a new session's first.
   void reset();
 
   // The white balance W for the next frame (a calibration profile's, §5.2); with the
@@ -170,6 +181,7 @@ class Tracker {
   std::uint64_t now() const;
   TrackedPose notFound(const Frame& frame, TrackStatus why);
   bool findGlove(const Frame& frame, std::uint64_t start);
+  bool keepTrack() const;
   HandPose refine(const Frame& frame, const HandPose& prior);
 
   TrackerConfig config_;
@@ -178,6 +190,8 @@ class Tracker {
   CameraIntrinsics camera_;
   const Clock* clock_;
   std::unique_ptr<Pipeline> p_;
+  float lastConfidence_ = 0.0f;  // of the last frame found (0 after a loss)
+  int weakFrames_ = 0;           // consecutive frames below lostConfidence
   TrackerDiagnostics diagnostics_;
 };
 

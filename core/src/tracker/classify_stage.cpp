@@ -32,7 +32,25 @@ void ClassifyStage::clear() {
   written_ = {};
 }
 
+void ClassifyStage::keepOnly(const ImageRegion& keep) {
+  for (int y = written_.y0; y < written_.y1; ++y) {
+    std::uint8_t* row = &ids_.at(0, y);
+    if (y < keep.y0 || y >= keep.y1) {
+      std::fill(row + written_.x0, row + written_.x1, kBackground);
+      continue;
+    }
+    std::fill(row + written_.x0, row + std::clamp(keep.x0, written_.x0, written_.x1), kBackground);
+    std::fill(row + std::clamp(keep.x1, written_.x0, written_.x1), row + written_.x1, kBackground);
+  }
+}
+
+void ClassifyStage::restart() {
+  clear();
+  setWhiteBalance(setUp_);
+}
+
 void ClassifyStage::setWhiteBalance(const Mat3f& w) {
+  setUp_ = w;
   // Set-up path: a new tracker of illuminations whose first reference is w (validated once by
   // create(), so this cannot fail).
   whiteBalance_ = std::move(

@@ -44,6 +44,11 @@ class ClassifyStage {
   const WhiteBalanceQ12& whiteBalanceQ12() const { return whiteBalance_.whiteBalanceQ12(); }
   ConstIdImageView ids() const { return ids_.view(); }
   void clear();
+  // Clears every glove id of the last region outside `keep` (frame pixels): after the crop,
+  // what is not the hand does not enter the tiny image.
+  void keepOnly(const ImageRegion& keep);
+  // A new session: clear() and back to the set-up W, with its cache of illuminations emptied.
+  void restart();
 
  private:
   ClassifyStage(ColourClassifier classifier, WhiteBalanceTracker whiteBalance,
@@ -52,6 +57,7 @@ class ClassifyStage {
 
   ColourClassifier classifier_;
   WhiteBalanceTracker whiteBalance_;  // holds W (fixed when adaptWhiteBalance is off)
+  Mat3f setUp_ = Mat3f::Identity();   // the set-up W (setWhiteBalance), restart()'s
   const ColourModel& colours_;
   const Garment& garment_;
   ClassifyStageConfig config_;

@@ -13,6 +13,10 @@ ImageRegion SearchRegion::next() {
     return ImageRegion::whole(width_, height_);
   }
   ++sinceFull_;
+  return aroundLast();
+}
+
+ImageRegion SearchRegion::aroundLast() const {
   const float half = std::max((1.0f + params_.margin) * last_.halfSize,
                               static_cast<float>(params_.minHalfSize));
   const ImageRegion r{static_cast<int>(std::floor(last_.centreX - half)),
@@ -20,6 +24,12 @@ ImageRegion SearchRegion::next() {
                       static_cast<int>(std::ceil(last_.centreX + half)) + 1,
                       static_cast<int>(std::ceil(last_.centreY + half)) + 1};
   return r.clippedTo(width_, height_);
+}
+
+ImageRegion handRegion(const ImageRegion& hand, const ImageRegion& classified) {
+  const int m = static_cast<int>(std::ceil(kHandMargin * static_cast<float>(std::max(hand.width(), hand.height()))));
+  return {std::max(hand.x0 - m, classified.x0), std::max(hand.y0 - m, classified.y0),
+          std::min(hand.x1 + m, classified.x1), std::min(hand.y1 + m, classified.y1)};
 }
 
 void SearchRegion::found(const Crop& crop) {

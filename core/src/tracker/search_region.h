@@ -23,6 +23,10 @@ class SearchRegion {
   // The region for the next frame, and whether it is the whole frame.
   ImageRegion next();
   bool fullFrame() const { return full_; }
+  // next() gave the whole frame although the glove is tracked (the periodic search).
+  bool periodic() const { return full_ && tracking_; }
+  // The region around the previous crop (valid while tracking).
+  ImageRegion aroundLast() const;
   // What the frame found: the crop (in frame pixels) or a loss.
   void found(const Crop& crop);
   void lost();
@@ -35,5 +39,13 @@ class SearchRegion {
   int sinceFull_ = 0;
   Crop last_;
 };
+
+// The hand's box (the crop's grown extent) widened by kHandMargin of its longer side on each
+// side, inside `classified`: where the stages after the lookup look for the hand. The box
+// already holds every glove pixel connected to the hand; the margin gives pose-assisted
+// classification room for the fingertip pixels that colour alone missed, and stays small, so
+// that an object beside the hand stays out.
+inline constexpr float kHandMargin = 0.0625f;
+ImageRegion handRegion(const ImageRegion& hand, const ImageRegion& classified);
 
 }  // namespace chromocap::tracking

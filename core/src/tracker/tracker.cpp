@@ -6,6 +6,7 @@
 #include "chromocap/tiny_normalise.h"
 #include "tracker/pipeline.h"
 #include "tracker/place_in_camera.h"
+#include "tracker/search_region.h"
 
 #include <cmath>
 #include <string>
@@ -96,9 +97,11 @@ LookupMethod Tracker::lookupMethod() const {
 
 void Tracker::reset() {
   p_->region.lost();
-  p_->classify.clear();
+  p_->classify.restart();
   p_->expectedPixels = 0;
   if (p_->ik) p_->ik->forget();
+  lastConfidence_ = 0.0f;
+  weakFrames_ = 0;
 }
 
 std::uint64_t Tracker::now() const { return clock_ ? clock_->nowNs() : 0; }
@@ -110,6 +113,8 @@ TrackedPose Tracker::notFound(const Frame& frame, TrackStatus why) {
     p_->region.lost();
     p_->expectedPixels = 0;
     if (p_->ik) p_->ik->forget();
+    lastConfidence_ = 0.0f;
+    weakFrames_ = 0;
   }
   TrackedPose out;
   out.frame = frame.sequence;
@@ -129,6 +134,10 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
     ImageRegion region = search;
     if (p_->locate) {
       const ImageRegion located = p_->locate->locate(frame.image, search, diagnostics_.located);
+      if (keepTrack()) {
+        search = p_->region.aroundLast();
+        continue;
+      }
       if (!located.empty()) region = located;  // nothing colourful: classify the search region
     }
     const std::uint64_t t1 = now();
@@ -139,14 +148,26 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
     const std::uint64_t t2 = now();
     times.classify += t2 - t1;
     Crop crop;
+    const ConstIdImageView ids = subView(p_->classify.ids(), region);
+    const LocatorResult& located = diagnostics_.located;
+    // §5.1 says where the glove is: grow the crop from there. Mean-shift only without it.
+    const Crop seed{located.centreX - static_cast<float>(region.x0),
+                    located.centreY - static_cast<float>(region.y0), 0.5f * located.side};
+    ImageRegion hand;
     const bool found = diagnostics_.glovePixels >= config_.minGlovePixels &&
-                       meanShiftCrop(subView(p_->classify.ids(), region), config_.crop, crop);
+                       (located.found ? seededCrop(ids, seed, config_.crop, crop, &hand)
+                                      : meanShiftCrop(ids, config_.crop, crop, &hand));
     t = now();
     times.crop += t - t2;
     if (found) {
       crop.centreX += static_cast<float>(region.x0);
       crop.centreY += static_cast<float>(region.y0);
       diagnostics_.crop = crop;
+      diagnostics_.hand = {hand.x0 + region.x0, hand.y0 + region.y0, hand.x1 + region.x0,
+                           hand.y1 + region.y0};
+      // The crop's square may take in the edge of an object beside the hand; the database's
+      // renders hold nothing but the hand, so neither may the query.
+      p_->classify.keepOnly(diagnostics_.hand);
       return true;
     }
     if (diagnostics_.fullFrame) return false;
@@ -154,11 +175,24 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
   }
 }
 
+// A periodic whole-frame search found the most colourful window away from a hand that is
+// tracked well: keep the track (TrackerConfig::keepTrackConfidence).
+bool Tracker::keepTrack() const {
+  const LocatorResult& l = diagnostics_.located;
+  if (!p_->region.periodic() || !diagnostics_.fullFrame || !l.found) return false;
+  if (lastConfidence_ < config_.keepTrackConfidence) return false;
+  const ImageRegion tracked = p_->region.aroundLast();
+  return !tracked.contains(static_cast<int>(l.centreX), static_cast<int>(l.centreY));
+}
+
 // §5.3.3-§5.3.5 after the lookup: rasterize the prior, re-classify with it, IK, and W for the
 // next frame from the final pose. Returns the final pose.
 HandPose Tracker::refine(const Frame& frame, const HandPose& prior) {
   StageTimes& times = diagnostics_.times;
-  const ImageRegion& region = diagnostics_.region;
+  // Only the hand's square: a glove-coloured object elsewhere in the classified region would
+  // otherwise be labelled with the nearest patch of its colour and pull the IK's centroids.
+  diagnostics_.refined = tracking::handRegion(diagnostics_.hand, diagnostics_.region);
+  const ImageRegion& region = diagnostics_.refined;
   HandPose q = prior;
   std::uint64_t t = now();
   if (p_->ik) {
@@ -197,6 +231,8 @@ TrackedPose Tracker::track(const Frame& frame) {
   diagnostics_.neighbourCount = 0;
   diagnostics_.glovePixels = 0;
   diagnostics_.located = {};
+  diagnostics_.refined = {};
+  diagnostics_.hand = {};
   diagnostics_.constraints.count = 0;
   diagnostics_.ik = {};
   diagnostics_.recoverySearched = false;
@@ -243,6 +279,13 @@ TrackedPose Tracker::track(const Frame& frame) {
   const float bestPx = tinyDistanceToPixels(diagnostics_.neighbours[0].distance);
   out.confidence = std::exp(-bestPx / config_.confidenceScalePx);
   p_->region.found(crop);
+  lastConfidence_ = out.confidence;
+  weakFrames_ = out.confidence < config_.lostConfidence ? weakFrames_ + 1 : 0;
+  if (weakFrames_ >= config_.lostAfterFrames) {  // a lock on something that is not a hand
+    p_->region.lost();
+    if (p_->ik) p_->ik->forget();
+    weakFrames_ = 0;
+  }
   times.total = now() - t0;
   return out;
 }

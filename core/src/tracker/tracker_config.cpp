@@ -22,6 +22,11 @@ Status TrackerConfig::validate() const {
     return Status::error("tracker.region_margin: must be 0..10");
   if (regionMinHalfSize < 8) return Status::error("tracker.region_min_half_size: must be at least 8");
   if (fullSearchInterval < 0) return Status::error("tracker.full_search_interval: must be >= 0");
+  if (!(keepTrackConfidence >= 0.0f && keepTrackConfidence <= 1.0f))
+    return Status::error("tracker.keep_track_confidence: must be 0..1");
+  if (!(lostConfidence >= 0.0f && lostConfidence <= 1.0f))
+    return Status::error("tracker.lost_confidence: must be 0..1");
+  if (lostAfterFrames < 1) return Status::error("tracker.lost_after_frames: must be at least 1");
   if (Status s = validateMeanShiftParams(crop); !s) return s;
   return Status::ok();
 }

@@ -99,11 +99,74 @@ Window connectedBounds(ConstIdImageView ids, const Window& w) {
   return box;
 }
 
+// The ring of pixels within `gap` outside `box`, clipped to `limit`, grows `box` by every
+// connected glove pixel in it. Returns the grown box (== box when nothing was found).
+Window growOnce(ConstIdImageView ids, const Window& box, int gap, const Window& limit) {
+  const Window ring{std::max(box.x0 - gap, limit.x0), std::max(box.y0 - gap, limit.y0),
+                    std::min(box.x1 + gap, limit.x1), std::min(box.y1 + gap, limit.y1)};
+  Window next = box;
+  const auto take = [&](int x, int y) {
+    if (!isConnected(ids, x, y)) return;
+    next.x0 = std::min(next.x0, x);
+    next.x1 = std::max(next.x1, x);
+    next.y0 = std::min(next.y0, y);
+    next.y1 = std::max(next.y1, y);
+  };
+  for (int y = ring.y0; y <= ring.y1; ++y) {
+    if (y < box.y0 || y > box.y1) {
+      for (int x = ring.x0; x <= ring.x1; ++x) take(x, y);
+      continue;
+    }
+    for (int x = ring.x0; x < box.x0; ++x) take(x, y);
+    for (int x = box.x1 + 1; x <= ring.x1; ++x) take(x, y);
+  }
+  return next;
+}
+
+// The glove's extent from a seed box inside it: the box grows across gaps of at most `gap`
+// pixels (the unclassified seams between patches and fingers) until no connected glove pixel
+// borders it, never past `limit`. A glove-coloured object further than `gap` from the hand
+// (a mousepad, a cube on the desk, Figure 5-3) is never reached, however close it is to the
+// window that mean-shift or the locator found. Bounded: each step grows the box or stops.
+Window growAcrossGaps(ConstIdImageView ids, Window box, int gap, const Window& limit) {
+  const int maxSteps = ids.width + ids.height;
+  for (int step = 0; step < maxSteps; ++step) {
+    const Window next = growOnce(ids, box, gap, limit);
+    if (next == box) break;
+    box = next;
+  }
+  return box;
+}
+
+// The gap the growth bridges, from the scale of the window it starts in: seams are a few
+// pixels at any distance, and a tenth of the half-size keeps up with a close hand's wider ones.
+int gapFor(std::int64_t halfSizeQ8, const MeanShiftParams& p) {
+  const std::int64_t g = halfSizeQ8 * toFixed(p.gapScale, kQ) / (kOne * kOne);
+  return static_cast<int>(std::max<std::int64_t>(g, p.minGapPixels));
+}
+
+// The crop of a grown box: centred on it, side = the longer side.
+void cropOf(const Window& box, Crop& out, ImageRegion* extent) {
+  out.centreX = static_cast<float>(box.x0 + box.x1) * 0.5f;
+  out.centreY = static_cast<float>(box.y0 + box.y1) * 0.5f;
+  out.halfSize = static_cast<float>(std::max(box.x1 - box.x0, box.y1 - box.y0) + 1) * 0.5f;
+  if (extent) *extent = {box.x0, box.y0, box.x1 + 1, box.y1 + 1};
+}
+
 }  // namespace
 
 Status validateMeanShiftParams(const MeanShiftParams& p) {
   if (!(p.bandwidthScale > 0.0f && p.bandwidthScale <= 100.0f)) {
     return Status::error("mean-shift bandwidthScale must be in (0, 100], got " + std::to_string(p.bandwidthScale));
+  }
+  if (!(p.gapScale >= 0.0f && p.gapScale <= 1.0f)) {
+    return Status::error("mean-shift gapScale must be in [0, 1], got " + std::to_string(p.gapScale));
+  }
+  if (p.minGapPixels < 1 || p.minGapPixels > 64) {
+    return Status::error("mean-shift minGapPixels must be in [1, 64], got " + std::to_string(p.minGapPixels));
+  }
+  if (!(p.seedReach >= 1.0f && p.seedReach <= 100.0f)) {
+    return Status::error("mean-shift seedReach must be in [1, 100], got " + std::to_string(p.seedReach));
   }
   if (!(p.enclosureScale >= 1.0f && p.enclosureScale <= 100.0f)) {
     return Status::error("mean-shift enclosureScale must be in [1, 100], got " + std::to_string(p.enclosureScale));
@@ -117,7 +180,7 @@ Status validateMeanShiftParams(const MeanShiftParams& p) {
   return Status::ok();
 }
 
-bool meanShiftCrop(ConstIdImageView ids, const MeanShiftParams& params, Crop& out) {
+bool meanShiftCrop(ConstIdImageView ids, const MeanShiftParams& params, Crop& out, ImageRegion* extent) {
   assert(validateMeanShiftParams(params).isOk());
   if (ids.empty()) return false;
   const std::int64_t scaleQ8 = toFixed(params.bandwidthScale, kQ);
@@ -135,11 +198,29 @@ bool meanShiftCrop(ConstIdImageView ids, const MeanShiftParams& params, Crop& ou
   }
   const Centre c = centreOf(m, scaleQ8);
   const std::int64_t reach = c.halfSize * toFixed(params.enclosureScale, kQ) / kOne;
-  const Window box = connectedBounds(ids, windowAround(c.x, c.y, reach, ids.width, ids.height));
+  const Window limit = windowAround(c.x, c.y, reach, ids.width, ids.height);
+  Window box = connectedBounds(ids, windowAround(c.x, c.y, c.halfSize, ids.width, ids.height));
   if (box.x1 < box.x0) return false;
-  out.centreX = static_cast<float>(box.x0 + box.x1) * 0.5f;
-  out.centreY = static_cast<float>(box.y0 + box.y1) * 0.5f;
-  out.halfSize = static_cast<float>(std::max(box.x1 - box.x0, box.y1 - box.y0) + 1) * 0.5f;
+  box = growAcrossGaps(ids, box, gapFor(c.halfSize, params), limit);
+  cropOf(box, out, extent);
+  return true;
+}
+
+bool seededCrop(ConstIdImageView ids, const Crop& seed, const MeanShiftParams& params, Crop& out,
+                ImageRegion* extent) {
+  assert(validateMeanShiftParams(params).isOk());
+  if (ids.empty() || !(seed.halfSize > 0.0f)) return false;
+  const std::int64_t cx = toFixed(seed.centreX, kQ), cy = toFixed(seed.centreY, kQ);
+  const std::int64_t h = toFixed(seed.halfSize, kQ);
+  const Window limit = windowAround(cx, cy, h * toFixed(params.seedReach, kQ) / kOne, ids.width, ids.height);
+  // The seed: the glove pixels around the window's centre (half of it, so that clutter at the
+  // window's edge is not taken in); the whole window when its centre falls between fingers.
+  Window box = connectedBounds(ids, windowAround(cx, cy, h / 2, ids.width, ids.height));
+  if (box.x1 < box.x0) box = connectedBounds(ids, windowAround(cx, cy, h, ids.width, ids.height));
+  if (box.x1 < box.x0) return false;
+  box = growAcrossGaps(ids, box, gapFor(h, params), limit);
+  if (accumulate(ids, box).n < std::max(params.minPixels, 1)) return false;
+  cropOf(box, out, extent);
   return true;
 }
 

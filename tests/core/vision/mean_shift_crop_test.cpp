@@ -114,6 +114,49 @@ TEST(MeanShiftCrop, ReadsAViewWithPaddedRows) {
   EXPECT_LT(crop.centreX + crop.halfSize, 640.0f);
 }
 
+// Figure 5-3: a glove-coloured mousepad a little beside the hand. Seeded by the located window,
+// the crop holds the hand and nothing of the mousepad, however close, and the extent is the
+// hand's own box; the seams between patches (gaps of a few pixels) are bridged.
+TEST(SeededCrop, HoldsTheHandAndNotAnObjectBesideIt) {
+  for (const int clearance : {8, 14, 30}) {
+    Image<std::uint8_t> img(640, 480);
+    drawHand(img, 320.0f, 240.0f, 60.0f, 0.3f);
+    const Box hand = gloveBox(img);
+    fillRect(img, hand.x0 - clearance - 80, hand.y0 - 10, hand.x0 - clearance, hand.y1 + 10, 4);
+    // A 3-pixel seam cut across the hand: still one hand.
+    for (int y = (hand.y0 + hand.y1) / 2; y < (hand.y0 + hand.y1) / 2 + 3; ++y)
+      for (int x = hand.x0; x <= hand.x1; ++x) img.at(x, y) = kBackground;
+    const Crop seed{static_cast<float>(hand.x0 + hand.x1) * 0.5f + 10.0f,
+                    static_cast<float>(hand.y0 + hand.y1) * 0.5f - 6.0f, 55.0f};
+    Crop crop;
+    ImageRegion extent;
+    SCOPED_TRACE(::testing::Message() << "clearance " << clearance);
+    ASSERT_TRUE(seededCrop(std::as_const(img).view(), seed, MeanShiftParams{}, crop, &extent));
+    EXPECT_EQ(extent, (ImageRegion{hand.x0, hand.y0, hand.x1 + 1, hand.y1 + 1}));
+    expectEncloses(crop, hand);
+    EXPECT_FLOAT_EQ(2.0f * crop.halfSize, static_cast<float>(std::max(hand.x1 - hand.x0, hand.y1 - hand.y0) + 1));
+  }
+  // Mean-shift from the whole image is pulled onto the mousepad: what the seed is for.
+  Image<std::uint8_t> img(640, 480);
+  drawHand(img, 320.0f, 240.0f, 60.0f, 0.3f);
+  const Box hand = gloveBox(img);
+  fillRect(img, hand.x0 - 30 - 80, hand.y0 - 10, hand.x0 - 30, hand.y1 + 10, 4);
+  Crop pulled;
+  ASSERT_TRUE(meanShiftCrop(std::as_const(img).view(), MeanShiftParams{}, pulled));
+  EXPECT_LT(pulled.centreX - pulled.halfSize, static_cast<float>(hand.x0 - 30));
+}
+
+TEST(SeededCrop, RefusesAnEmptySeedOrTooFewPixels) {
+  Image<std::uint8_t> img(200, 200);
+  Crop crop;
+  EXPECT_FALSE(seededCrop(std::as_const(img).view(), Crop{100, 100, 40}, MeanShiftParams{}, crop));
+  fillRect(img, 98, 98, 102, 102, 3);  // 16 pixels < minPixels
+  EXPECT_FALSE(seededCrop(std::as_const(img).view(), Crop{100, 100, 40}, MeanShiftParams{}, crop));
+  EXPECT_FALSE(seededCrop(std::as_const(img).view(), Crop{100, 100, 0}, MeanShiftParams{}, crop));
+  fillRect(img, 90, 90, 110, 110, 3);
+  EXPECT_TRUE(seededCrop(std::as_const(img).view(), Crop{100, 100, 40}, MeanShiftParams{}, crop));
+}
+
 TEST(MeanShiftParams, ValidationNamesTheBadField) {
   EXPECT_TRUE(validateMeanShiftParams(MeanShiftParams{}).isOk());
   MeanShiftParams p;
@@ -125,6 +168,15 @@ TEST(MeanShiftParams, ValidationNamesTheBadField) {
   p = {};
   p.maxIterations = 0;
   EXPECT_NE(validateMeanShiftParams(p).message().find("maxIterations"), std::string::npos);
+  p = {};
+  p.gapScale = 2.0f;
+  EXPECT_NE(validateMeanShiftParams(p).message().find("gapScale"), std::string::npos);
+  p = {};
+  p.minGapPixels = 0;
+  EXPECT_NE(validateMeanShiftParams(p).message().find("minGapPixels"), std::string::npos);
+  p = {};
+  p.seedReach = 0.5f;
+  EXPECT_NE(validateMeanShiftParams(p).message().find("seedReach"), std::string::npos);
   p = {};
   p.minPixels = -3;
   EXPECT_NE(validateMeanShiftParams(p).message().find("minPixels"), std::string::npos);

@@ -77,7 +77,7 @@ TEST(VisionGolden, CropAndTinyImagesAreBitIdenticalEverywhere) {
     for (const std::uint8_t id : tiny.ids) hash.add(id, 1);
   }
   EXPECT_GT(found, 50);
-  EXPECT_EQ(hash.value(), 0xea758816e15fee8cull) << std::hex << hash.value();
+  EXPECT_EQ(hash.value(), 0x982be066c69bf37eull) << std::hex << hash.value();
 }
 
 TEST(VisionGolden, DistanceFieldsAndDistancesAreBitIdenticalEverywhere) {

@@ -107,8 +107,8 @@ eval::SequenceRun runSequence(eval::Session& s, const char* name, const sim::Sim
 // numbers and the larger databases; the issue's 0.5x target is not met everywhere).
 TEST_F(TrackerEndToEnd, TracksSimulatedSequences) {
   eval::Session& s = *session_;
-  for (const SequenceBound bound : {SequenceBound{"rigid", 0.8}, SequenceBound{"open-close", 1.0},
-                                    SequenceBound{"alphabet", 0.95}, SequenceBound{"medley", 0.75}}) {
+  for (const SequenceBound bound : {SequenceBound{"rigid", 0.6}, SequenceBound{"open-close", 0.9},
+                                    SequenceBound{"alphabet", 0.8}, SequenceBound{"medley", 0.72}}) {
     const eval::SequenceRun run = runSequence(s, bound.name, sim::SimulationConfig{});
     const eval::SequenceMetrics& m = run.metrics;
     std::printf("%s: %.1f mm (mean pose %.1f mm), %.1f px, jitter %.2f mm (truth %.2f), box %.3f\n",
@@ -119,6 +119,31 @@ TEST_F(TrackerEndToEnd, TracksSimulatedSequences) {
     EXPECT_LT(m.keypointErrorPx, 6.5) << bound.name;  // the hand is ~160 px tall
     EXPECT_LT(m.jitterMm, 2.0 * m.truthJitterMm + 3.0) << bound.name;
     EXPECT_GE(boxHoldsHand(run), 0.99) << bound.name;
+  }
+}
+
+// Figure 5-3: a colourful background with glove-coloured distractors (a striped mousepad and a
+// Rubik's-cube-like block a little beside the hand) must not capture the crop: the box stays on
+// the hand and the error within 1.5x of the plain desk's (issue 8). Before the located window
+// seeded the crop, and before the stages after the lookup kept to the hand's box, alphabet was
+// 7.5x the mean-pose baseline here and the box spanned the mousepad.
+TEST_F(TrackerEndToEnd, ColourfulClutterDoesNotCaptureTheCrop) {
+  eval::Session& s = *session_;
+  sim::SimulationConfig clutter;
+  clutter.background = sim::BackgroundKind::Colourful;
+  clutter.distractors = true;
+  for (const char* name : {"rigid", "jiggle", "alphabet", "medley"}) {
+    const eval::SequenceRun desk = runSequence(s, name, sim::SimulationConfig{});
+    const eval::SequenceRun run = runSequence(s, name, clutter);
+    std::printf("%s: desk %.1f mm %.1f px, colourful + distractors %.1f mm %.1f px, box %.3f\n", name,
+                desk.metrics.jointErrorMm, desk.metrics.keypointErrorPx, run.metrics.jointErrorMm,
+                run.metrics.keypointErrorPx, boxHoldsHand(run));
+    EXPECT_EQ(run.metrics.found, run.metrics.frames) << name;
+    EXPECT_GE(boxHoldsHand(run), 0.99) << name;
+    EXPECT_LE(run.metrics.jointErrorMm, 1.5 * desk.metrics.jointErrorMm) << name;
+    // 2-D: jiggle's desk error is ~2 px here and clutter adds ~1 px on this small database
+    // (1.53x; identical to the desk with 20k entries, docs/RESULTS.md): half a pixel of slack.
+    EXPECT_LE(run.metrics.keypointErrorPx, 1.5 * desk.metrics.keypointErrorPx + 0.5) << name;
   }
 }
 
