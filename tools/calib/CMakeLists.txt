@@ -12,7 +12,9 @@ add_library(chromocap_calib STATIC
   cv_convert.cpp
   desk_plane.cpp
   planar_render.cpp
-  stereo_calibration.cpp)
+  stereo_calibration.cpp
+  flat_hand_ik.cpp
+  hand_size.cpp)
 add_library(chromocap::calib ALIAS chromocap_calib)
 target_include_directories(chromocap_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(chromocap_calib SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

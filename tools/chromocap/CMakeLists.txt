@@ -3,6 +3,7 @@
 add_executable(chromocap
   main.cpp
   calibrate_command.cpp
+  calibrate_hand.cpp
   calibrate_simulate.cpp
   colours_command.cpp
   colours_fit.cpp

@@ -4,6 +4,7 @@
 #include "commands.h"
 
 #include "board.h"
+#include "calibrate_hand.h"
 #include "calibrate_simulate.h"
 #include "camera_calibration.h"
 #include "desk_plane.h"
@@ -189,27 +190,6 @@ int runDesk(const DeskArgs& a) {
   return 0;
 }
 
-struct HandArgs {
-  std::string profile;
-  float lengthMm = 0;
-};
-
-// §6.1.1's automatic path (twelve hand sizes 170-290 mm, each tracked against the desk with its
-// own database, the one resting 1 cm above the desk kept) needs a pose database per size and the
-// IK of §4.3; until those exist the hand length is measured (wrist crease to middle fingertip).
-int runHand(const HandArgs& a) {
-  Result<CalibrationProfile> profile = profileToUpdate(a.profile, true);
-  if (!profile) return fail("hand", profile.message(), 2);
-  if (!(a.lengthMm >= 170.0f && a.lengthMm <= 290.0f)) {
-    return fail("hand", "--length " + std::to_string(a.lengthMm) + ": expected 170..290 mm (§6.1.1's range)", 2);
-  }
-  profile->handLengthMm = a.lengthMm;
-  if (Status s = eval::saveProfile(a.profile, *profile); !s) return fail("hand", s.message(), 1);
-  std::printf("hand length %.1f mm; build the pose database for it: chromocap db build --hand-length %.0f\n", a.lengthMm,
-              a.lengthMm);
-  return 0;
-}
-
 struct PrintArgs {
   std::string board = "chessboard:9x6:25", output, markersOutput;
   int pxPerSquare = 100;
@@ -271,9 +251,18 @@ void addCalibrateCommand(CLI::App& app, int& exitCode) {
   d->callback([dk, &exitCode] { exitCode = runDesk(*dk); });
 
   auto hd = std::make_shared<HandArgs>();
-  CLI::App* h = cal->add_subcommand("hand", "Hand length (wrist crease to middle fingertip), measured");
-  h->add_option("--profile", hd->profile, "Profile to write the hand length into")->required();
-  h->add_option("--length", hd->lengthMm, "Hand length, mm (170..290)")->required();
+  CLI::App* h = cal->add_subcommand("hand", "Hand length (wrist crease to middle fingertip): measured (--length), or\n"
+                                            "found from the hand lying flat on the desk (--auto, §6.1.1)");
+  h->add_option("--profile", hd->profile, "Profile (with camera and desk) to write the hand length into")->required();
+  h->add_option("--length", hd->lengthMm, "Hand length, mm (170..290)");
+  h->add_flag("--auto", hd->automatic, "Try twelve sizes 170..290 mm; keep the one tracked 10 mm above the desk");
+  h->add_option("--db", hd->session.database, "--auto: pose database (any hand length)");
+  h->add_option("--garment", hd->session.garment, "--auto: garment file (default: deploy/garments/glove20.garment)");
+  h->add_option("--colours", hd->session.colours, "--auto: colour model file (default: the profile's)");
+  h->add_option("--ik", hd->session.ikCovariances, "--auto: IK covariances file (default: the shipped one)");
+  h->add_option("--frames", hd->frames, "--auto: frames of the flat hand to track")->capture_default_str();
+  h->add_option("--timeout-ms", hd->timeoutMs, "--auto: a source silent this long has failed")->capture_default_str();
+  h->add_option("source", hd->source, "--auto: folder:<dir>, recording:<file>, video:<file>, v4l2:/dev/videoN, libcamera:<id>");
   h->callback([hd, &exitCode] { exitCode = runHand(*hd); });
 
   auto pr = std::make_shared<PrintArgs>();

@@ -6,6 +6,7 @@
 
 #include "board.h"
 #include "desk_plane.h"
+#include "hand_size.h"
 #include "planar_render.h"
 #include "pose_library.h"
 #include "sim/frame_simulator.h"
@@ -55,6 +56,29 @@ void boardViews(const std::filesystem::path& dir, const CameraIntrinsics& camera
     std::snprintf(name, sizeof name, "view%02d.png", i);
     cv::imwrite((dir / name).string(), renderer.render(pose, [&](double x, double y) { return pattern.albedo(x, y); }, look));
   }
+}
+
+// §6.1.1: four frames of a kFlatHandMm hand lying flat on desk.png's desk, palm down, seen
+// through the same webcam under `config`'s light, for 'calibrate hand --auto'.
+constexpr float kFlatHandMm = 210.0f;
+
+Status flatHandFrames(const std::filesystem::path& dir, const CameraIntrinsics& camera, const DeskPlane& desk,
+                      sim::SimulationConfig config) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return Status::error(dir.string() + ": " + ec.message());
+  config.camera = camera;
+  config.occluders = 0;
+  config.distractors = false;
+  const HandModel model = HandModel::create(kFlatHandMm);
+  sim::FrameSimulator simulator(model, defaultGlove(), config);
+  const HandPose q = calib::flatHandOnDesk(model, desk, Vec2d(150, 40));
+  for (int i = 0; i < 4; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame%02d.png", i);
+    if (Status s = platform::writePng((dir / name).string(), simulator.renderPose(q, i).image.view()); !s) return s;
+  }
+  return Status::ok();
 }
 
 }  // namespace
@@ -125,13 +149,18 @@ int runCalibrateSimulate(const std::string& out) {
   const int bx1 = std::min(ids.width(), x1 + 26), by1 = std::min(ids.height(), y1 + 26);
   const std::string box = std::to_string(bx0) + "," + std::to_string(by0) + "," + std::to_string(bx1 - bx0) + "," +
                           std::to_string(by1 - by0);
+  if (Status s = flatHandFrames(fs::path(out) / "flat-hand", camera, desk, config); !s) {
+    std::fprintf(stderr, "chromocap calibrate simulate: %s\n", s.message().c_str());
+    return 1;
+  }
   std::ofstream truth(fs::path(out) / "truth.txt");
   truth << "camera fx " << camera.fx << " fy " << camera.fy << " cx " << camera.cx << " cy " << camera.cy << " k1 "
         << camera.distortion[0] << " k2 " << camera.distortion[1] << "\n"
         << "desk normal " << desk.normal().transpose() << " distance " << std::abs(desk.offset()) << "\n"
-        << "glove box " << box << "\n";
+        << "glove box " << box << "\n"
+        << "flat hand length " << kFlatHandMm << " palm height 10\n";
   std::printf("wrote %s: boards/ (12 views, chessboard:10x7:28), desk.png (markers 0..3, 60 mm), glove.png, "
-              "glove-labels.png, truth.txt\nglove box %s\n", out.c_str(), box.c_str());
+              "glove-labels.png, flat-hand/ (4 frames, a %.0f mm hand flat on the desk), truth.txt\nglove box %s\n", out.c_str(), static_cast<double>(kFlatHandMm), box.c_str());
   return 0;
 }
 

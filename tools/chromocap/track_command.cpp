@@ -109,6 +109,8 @@ void addSessionOptions(CLI::App& command, eval::SessionOptions& s) {
   command.add_option("-k,--neighbours", s.tracker.neighbours, "Neighbours blended (Eq. 4.1)")->capture_default_str();
   command.add_option("--ik", s.ikCovariances,
                      "IK covariances file (chromocap ik learn; default: the shipped deploy/tracker/ik.covariances)");
+  command.add_flag("--scale-hand", s.scaleHand,
+                   "Track the profile's hand length with a database built for another (depth placement scaled)");
 }
 
 void addTrackCommand(CLI::App& app, int& exitCode) {

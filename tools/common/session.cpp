@@ -22,14 +22,15 @@ Result<std::unique_ptr<Session>> openSession(const SessionOptions& options) {
   if (meta.garmentTableHash != garmentTableHash(garment->patchColour))
     return Status::error(options.database + ": built for garment '" + meta.garmentName +
                          "', whose patch colours differ from " + garmentPath);
-  HandModel model = HandModel::create(meta.handLengthMm);
   Result<std::optional<SessionProfile>> profile = loadSessionProfile(options.profile);
   if (!profile) return profile.status();
   const SessionProfile* p = profile->has_value() ? &**profile : nullptr;
-  if (p && p->handLengthMm && std::abs(*p->handLengthMm - meta.handLengthMm) > kHandLengthToleranceMm)
+  const bool otherHand = p && p->handLengthMm && std::abs(*p->handLengthMm - meta.handLengthMm) > kHandLengthToleranceMm;
+  if (otherHand && !options.scaleHand)
     return Status::error(options.profile + ": hand length " + std::to_string(*p->handLengthMm) + " mm, but " +
                          options.database + " was built for " + std::to_string(meta.handLengthMm) +
-                         " mm (chromocap db build --hand-length)");
+                         " mm (chromocap db build --hand-length, or --scale-hand to track it with this database)");
+  HandModel model = HandModel::create(otherHand ? *p->handLengthMm : meta.handLengthMm);
   Result<ColourModel> colours = !options.colours.empty() ? loadColourModel(options.colours)
                                 : p && p->colours        ? Result<ColourModel>(*p->colours)
                                                          : fitColourModelFromSimulation(model, *garment);

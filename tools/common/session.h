@@ -23,6 +23,11 @@ struct SessionOptions {
   std::string ikCovariances;  // empty: the shipped file if there is one, else the defaults
   TrackerConfig tracker;
   CameraIntrinsics camera;  // replaced by the profile's camera when there is a profile
+  // The hand model takes the profile's hand length even when the database was built for
+  // another: the tracker then scales its depth placement by model / database length
+  // (Tracker::create, §6.1.1). Off, such a profile is refused (more than kHandLengthToleranceMm
+  // apart): a database built for the user's hand is the better match, so scaling is asked for.
+  bool scaleHand = false;
 };
 
 struct Session {

@@ -10,11 +10,12 @@
 namespace chromocap::tracking {
 
 HandPose placeInCamera(const BlendedEstimate& blended, const Crop& crop,
-                       const CameraIntrinsics& camera, float referenceDepthMm) {
+                       const CameraIntrinsics& camera, float referenceDepthMm,
+                       float handScale) {
   const EntryGeometry& g = blended.geometry;
   HandPose q = blended.pose;
   const float centreDepth = referenceDepthMm * g.cropHalfSize / std::max(crop.halfSize, 1.0f);
-  const float wristDepth = centreDepth + g.wristDepthOffsetMm;
+  const float wristDepth = handScale * (centreDepth + g.wristDepthOffsetMm);
   const Vec2f wristPixel = tinyToImage(crop, g.wristTiny);
   const Vec3d wristRay = camera.unproject(wristPixel.cast<double>());
   const Vec3d wrist = wristRay * (wristDepth / wristRay.z());

@@ -14,7 +14,14 @@ namespace chromocap::tracking {
 // through its pixel. The entry's orientation is relative to a hand seen along the optical
 // axis, so it is turned by the rotation that takes the optical axis onto the ray through the
 // crop centre.
+//
+// handScale is the tracked hand model's length over the database's. The tiny images are
+// scale-normalised, so a database rendered for one hand serves any size for the articulation
+// and orientation; only the placement scales: a hand k times larger seen at the same image
+// size is k times farther, so both depths above are multiplied by k (§6.1.1's automatic hand
+// size tracks one database with twelve model sizes).
 HandPose placeInCamera(const BlendedEstimate& blended, const Crop& crop,
-                       const CameraIntrinsics& camera, float referenceDepthMm);
+                       const CameraIntrinsics& camera, float referenceDepthMm,
+                       float handScale = 1.0f);
 
 }  // namespace chromocap::tracking

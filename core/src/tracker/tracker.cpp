@@ -21,11 +21,16 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
                                                  const Clock* clock) {
   if (Status s = config.validate(); !s) return s;
   if (database.size() == 0) return Status::error(database.sourceName() + ": database is empty");
-  if (std::abs(database.metadata().handLengthMm - model.handLengthMm()) > 0.5f)
+  // A model of another length than the database's is tracked with the placement scaled by
+  // their ratio (place_in_camera.h); past a factor of two (§6.1.1's sizes span 170..290 mm)
+  // the database's proportions no longer stand for the hand.
+  const float handScale = model.handLengthMm() / database.metadata().handLengthMm;
+  if (!(handScale >= 0.5f && handScale <= 2.0f))
     return Status::error(database.sourceName() + ": built for a " +
                          std::to_string(database.metadata().handLengthMm) +
                          " mm hand but the hand model is " +
-                         std::to_string(model.handLengthMm()) + " mm");
+                         std::to_string(model.handLengthMm()) +
+                         " mm (more than a factor of 2 apart)");
   if (camera.width <= 0 || camera.height <= 0)
     return Status::error("camera: width and height must be positive");
   if (Status s = validateColourModel(colours); !s) return Status::error("colour model: " + s.message());
@@ -226,7 +231,8 @@ TrackedPose Tracker::track(const Frame& frame) {
   const BlendedEstimate estimate = blendNeighbours(
       database_, std::span<const Neighbour>(diagnostics_.neighbours.data(), blended));
   diagnostics_.prior = model_.clampToLimits(
-      tracking::placeInCamera(estimate, crop, camera_, database_.metadata().referenceDepthMm));
+      tracking::placeInCamera(estimate, crop, camera_, database_.metadata().referenceDepthMm,
+                              model_.handLengthMm() / database_.metadata().handLengthMm));
   times.blend = now() - t4;
 
   TrackedPose out;

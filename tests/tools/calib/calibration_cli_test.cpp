@@ -1,5 +1,6 @@
 // `chromocap calibrate` and `chromocap colours fit` end to end on the simulated inputs of
-// `chromocap calibrate simulate`, and the profile they write read back.
+// `chromocap calibrate simulate`, and the profile they write read back; `calibrate hand --auto`
+// against the end-to-end test database.
 #include "profile_file.h"
 
 #include <gtest/gtest.h>
@@ -60,18 +61,29 @@ TEST_F(CalibrationCli, CameraDeskHandAndColoursLandInOneProfile) {
   ASSERT_EQ(desk.status, 0) << desk.output;
   CliRun hand = run("calibrate hand --profile " + profile + " --length 187");
   ASSERT_EQ(hand.status, 0) << hand.output;
+  Result<CalibrationProfile> measured = eval::loadProfile(profile);
+  ASSERT_TRUE(measured && measured->handLengthMm) << measured.message();
+  EXPECT_EQ(*measured->handLengthMm, 187.0f);
   CliRun colours = run("colours fit --photo " + at("glove.png") + " --box 187,0,241,273 -o " + at("glove.colours") +
                     " --profile " + profile + " --overlay " + at("overlay.png"));
   ASSERT_EQ(colours.status, 0) << colours.output;
   EXPECT_NE(colours.output.find("10 of 10 colours aligned"), std::string::npos) << colours.output;
   EXPECT_TRUE(fs::exists(at("overlay.png")));
 
+  // §6.1.1: the 210 mm hand of flat-hand/ on this desk, through this camera and colour model.
+  const char* db = std::getenv("CHROMOCAP_TEST_DB");
+  ASSERT_NE(db, nullptr);
+  CliRun autoHand = run("calibrate hand --auto --profile " + profile + " --db '" + db + "' folder:" + at("flat-hand"));
+  ASSERT_EQ(autoHand.status, 0) << autoHand.output;
+  EXPECT_NE(autoHand.output.find("<- nearest"), std::string::npos) << autoHand.output;
+
   Result<CalibrationProfile> p = eval::loadProfile(profile);
   ASSERT_TRUE(p) << p.message();
+  ASSERT_TRUE(p->handLengthMm);
+  EXPECT_LE(std::abs(*p->handLengthMm - 210.0f), 120.0f / 11.0f + 0.01f) << autoHand.output;
   EXPECT_LT(std::abs(p->camera.fx / 622.0 - 1), 0.005);
   EXPECT_LT(std::abs(p->camera.fy / 617.5 - 1), 0.005);
-  ASSERT_TRUE(p->desk && p->handLengthMm && p->colours && p->whiteBalance);
-  EXPECT_EQ(*p->handLengthMm, 187.0f);
+  ASSERT_TRUE(p->desk && p->colours && p->whiteBalance);
   // calibrate simulate's desk: targetPose((150, 100), 550, -0.8, 0.1, 0.05).
   const Vec3d trueNormal(-0.0336148, -0.719936, -0.693226);
   EXPECT_GT(p->desk->normal().dot(trueNormal), std::cos(0.5 * M_PI / 180));

@@ -80,6 +80,13 @@ TEST(SessionProfile, TheTrackerUsesTheProfilesCameraColoursAndWhiteBalance) {
   ASSERT_FALSE(wrongSize);
   EXPECT_NE(wrongSize.message().find("hand length 230"), std::string::npos) << wrongSize.message();
   EXPECT_NE(wrongSize.message().find("--hand-length"), std::string::npos);
+  // Asked for, the 190 mm database tracks a 230 mm hand model (placement scaled, §6.1.1).
+  options.scaleHand = true;
+  Result<std::unique_ptr<eval::Session>> scaled = eval::openSession(options);
+  ASSERT_TRUE(scaled) << scaled.message();
+  EXPECT_EQ((*scaled)->model.handLengthMm(), 230.0f);
+  EXPECT_EQ((*scaled)->tracker->model().handLengthMm(), 230.0f);
+  options.scaleHand = false;
   {
     std::ofstream bad(dir / "bad.profile");
     bad << "chromocap-profile 1\ncamera width 640 height 480 fx 600 fy 600 cx 319.5 cy 239.5\nend\n";
