@@ -4,6 +4,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
 add_library(chromocap_calib STATIC
   board.cpp
+  board_capture.cpp
   chroma_histogram.cpp
   colour_fit.cpp
   peak_alignment.cpp

@@ -4,12 +4,15 @@
 #include "commands.h"
 
 #include "board.h"
+#include "board_capture.h"
 #include "calibrate_hand.h"
 #include "calibrate_simulate.h"
 #include "camera_calibration.h"
 #include "desk_plane.h"
 #include "profile_file.h"
 #include "stereo_calibration.h"
+
+#include "chromocap/platform/capture/frame_source_factory.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -81,14 +84,32 @@ Result<std::vector<Vec2d>> parsePoints(const std::string& option, const std::str
 }
 
 struct CameraArgs {
-  std::string images, board = "chessboard:9x6:25", profile, corners;
+  std::string images, source, board = "chessboard:9x6:25", profile, corners;
+  calib::BoardCaptureOptions capture;
 };
+
+// The board views: every image of --images, or distinct views grabbed from --source.
+Result<std::vector<calib::NamedImage>> cameraViews(const CameraArgs& a, const calib::BoardSpec& board) {
+  if (a.images.empty() == a.source.empty())
+    return Result<std::vector<calib::NamedImage>>::error("give either --images DIR or --source URI");
+  if (!a.images.empty()) return readFolder(a.images);
+  Result<std::unique_ptr<FrameSource>> source = platform::openFrameSource(a.source);
+  if (!source) return source.status();
+  std::printf("grabbing up to %d distinct views of the board from %s (%.0f s at most)\n", a.capture.boards,
+              (*source)->name().c_str(), a.capture.timeoutSeconds);
+  Result<calib::BoardCapture> captured = calib::captureBoards(
+      **source, board, a.capture, [](const std::string& line) { std::printf("  %s\n", line.c_str()), std::fflush(stdout); });
+  if (!captured) return captured.status();
+  std::printf("%zu views from %d frames (%d near-duplicates skipped, %d without the board)%s\n", captured->views.size(),
+              captured->frames, captured->duplicates, captured->withoutBoard, captured->timedOut ? "; time is up" : "");
+  return std::move(captured->views);
+}
 
 int runCamera(const CameraArgs& a) {
   Result<calib::BoardSpec> board = calib::parseBoardSpec(a.board);
   if (!board) return fail("camera", board.message(), 2);
-  Result<std::vector<calib::NamedImage>> images = readFolder(a.images);
-  if (!images) return fail("camera", images.message(), 2);
+  Result<std::vector<calib::NamedImage>> images = cameraViews(a, *board);
+  if (!images) return fail("camera", images.message(), a.source.empty() ? 2 : 1);
   Result<calib::CameraCalibration> cal = calib::calibrateCamera(*images, *board);
   if (!cal) return fail("camera", cal.message(), 1);
   for (std::size_t i = 0; i < cal->used.size(); ++i) std::printf("  %s: %.3f px\n", cal->used[i].c_str(), cal->viewRms[i]);
@@ -222,8 +243,16 @@ void addCalibrateCommand(CLI::App& app, int& exitCode) {
   cal->require_subcommand(1);
 
   auto cam = std::make_shared<CameraArgs>();
-  CLI::App* c = cal->add_subcommand("camera", "Intrinsics and distortion from a folder of board images (OpenCV)");
-  c->add_option("--images", cam->images, "Folder of PNG/JPEG images of the board")->required();
+  CLI::App* c = cal->add_subcommand("camera", "Intrinsics and distortion from board images: a folder, or a camera\n"
+                                              "or any other source (OpenCV)");
+  c->add_option("--images", cam->images, "Folder of PNG/JPEG images of the board (every one is used)");
+  c->add_option("--source", cam->source,
+                "Frames to grab distinct board views from: v4l2:/dev/videoN, libcamera:<id>, folder:, recording:, video:");
+  c->add_option("--boards", cam->capture.boards, "--source: distinct views to collect")->capture_default_str();
+  c->add_option("--timeout", cam->capture.timeoutSeconds, "--source: seconds at most")->capture_default_str();
+  c->add_option("--min-shift", cam->capture.minShiftPx,
+                "--source: a view whose corners moved less than this (mean, px) from an earlier one is skipped")
+      ->capture_default_str();
   c->add_option("--board", cam->board, "chessboard:<X>x<Y>:<square mm> or charuco:<X>x<Y>:<square mm>:<marker mm> (squares)")
       ->capture_default_str();
   c->add_option("-o,--profile", cam->profile, "Profile to write (updated when it exists)")->required();

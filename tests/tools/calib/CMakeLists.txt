@@ -7,7 +7,7 @@ chromocap_add_test(NAME colour_fit_test SOURCES colour_fit_test.cpp peak_alignme
 # The whole path through the command line: simulate, calibrate camera/desk/hand (--length and
 # --auto against the end-to-end test database), colours fit.
 chromocap_add_test(NAME calibration_cli_test SOURCES calibration_cli_test.cpp
-  LIBS chromocap::session LABELS tools)
+  LIBS chromocap::session chromocap::calib LABELS tools)
 target_compile_definitions(calibration_cli_test PRIVATE CHROMOCAP_CLI="$<TARGET_FILE:chromocap>")
 add_dependencies(calibration_cli_test chromocap)
 set_tests_properties(calibration_cli_test PROPERTIES FIXTURES_REQUIRED test_database

@@ -3,10 +3,16 @@
 // against the end-to-end test database.
 #include "profile_file.h"
 
+#include "chromocap/platform/capture/recording.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +20,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -116,6 +123,77 @@ TEST_F(CalibrationCli, ScribblesAndBadInputsNameTheFile) {
   EXPECT_NE(emptyFolder.status, 0);
   EXPECT_NE(emptyFolder.output.find("nothing: not a folder"), std::string::npos) << emptyFolder.output;
   EXPECT_FALSE(fs::exists(at("n.profile")));
+}
+
+// calibrate camera --source: the path a camera takes (platform FrameSource), fed by folders
+// and a recording of the rendered boards.
+TEST_F(CalibrationCli, CameraFromASourceKeepsDistinctViewsAndStops) {
+  // Looping over the 12 views: every repeat is a near-duplicate; the timeout ends it.
+  const CliRun looped = run("calibrate camera --source 'folder:" + at("boards") + "?loop=1' --boards 20 --timeout 4" +
+                            " --board chessboard:10x7:28 -o " + at("live.profile"));
+  ASSERT_EQ(looped.status, 0) << looped.output;
+  EXPECT_NE(looped.output.find("board 1/20"), std::string::npos) << looped.output;
+  EXPECT_NE(looped.output.find("near-duplicates skipped"), std::string::npos) << looped.output;
+  EXPECT_NE(looped.output.find("time is up"), std::string::npos) << looped.output;
+  EXPECT_EQ(looped.output.find("board 13/20"), std::string::npos) << looped.output;  // only 12 distinct
+  Result<CalibrationProfile> p = eval::loadProfile(at("live.profile"));
+  ASSERT_TRUE(p) << p.message();
+  EXPECT_LT(std::abs(p->camera.fx / 622.0 - 1), 0.005);
+  EXPECT_LT(std::abs(p->camera.fy / 617.5 - 1), 0.005);
+  // Enough views: it stops there.
+  const CliRun counted = run("calibrate camera --source folder:" + at("boards") +
+                             " --boards 5 --board chessboard:10x7:28 -o " + at("five.profile"));
+  ASSERT_EQ(counted.status, 0) << counted.output;
+  EXPECT_NE(counted.output.find("board 5/5"), std::string::npos) << counted.output;
+  EXPECT_NE(counted.output.find("5 views from 5 frames"), std::string::npos) << counted.output;
+}
+
+TEST_F(CalibrationCli, CameraFromASourceThatFailsNamesIt) {
+  // No board in time: the desk photograph, looped.
+  fs::create_directories(at("noboard"));
+  fs::copy_file(at("desk.png"), at("noboard/desk.png"), fs::copy_options::overwrite_existing);
+  const CliRun none = run("calibrate camera --source 'folder:" + at("noboard") + "?loop=1' --timeout 1" +
+                          " --board chessboard:10x7:28 -o " + at("none.profile"));
+  EXPECT_EQ(none.status, 1);
+  EXPECT_NE(none.output.find(at("noboard") + ": no board found in 1 s"), std::string::npos) << none.output;
+  EXPECT_FALSE(fs::exists(at("none.profile")));
+  // A camera that is not there.
+  const CliRun missing = run("calibrate camera --source v4l2:/dev/video-not-here -o " + at("none.profile"));
+  EXPECT_NE(missing.status, 0);
+  EXPECT_NE(missing.output.find("/dev/video-not-here"), std::string::npos) << missing.output;
+  // A source that fails mid-stream: a recording of the boards with a frame damaged after its
+  // index was written (the reader checks each frame's CRC as it replays it).
+  const std::string rec = at("boards.ccrec");
+  {
+    platform::RecordingInfo info;
+    info.width = 640;
+    info.height = 480;
+    info.codec = platform::RecordingCodec::Raw;
+    Result<std::unique_ptr<platform::RecordingWriter>> w = platform::RecordingWriter::create(rec, info);
+    ASSERT_TRUE(w) << w.message();
+    std::vector<fs::path> views;
+    for (const auto& e : fs::directory_iterator(at("boards"))) views.push_back(e.path());
+    std::sort(views.begin(), views.end());
+    for (std::size_t i = 0; i < views.size(); ++i) {
+      cv::Mat rgb;
+      cv::cvtColor(cv::imread(views[i].string(), cv::IMREAD_COLOR), rgb, cv::COLOR_BGR2RGB);
+      const Frame f{RgbImageView{rgb.data, rgb.cols, rgb.rows, static_cast<int>(rgb.step)}, i, 1000 * i};
+      ASSERT_TRUE((*w)->append(f));
+    }
+    ASSERT_TRUE((*w)->finish());
+  }
+  {
+    std::fstream f(rec, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(fs::file_size(rec) * 2 / 3));
+    const char junk[64] = {};
+    f.write(junk, sizeof junk);
+  }
+  const CliRun damaged = run("calibrate camera --source recording:" + rec + " --boards 20 --board chessboard:10x7:28 -o " +
+                             at("none.profile"));
+  EXPECT_EQ(damaged.status, 1);
+  EXPECT_NE(damaged.output.find(rec + ": "), std::string::npos) << damaged.output;
+  EXPECT_NE(damaged.output.find("distinct board views)"), std::string::npos) << damaged.output;
+  EXPECT_FALSE(fs::exists(at("none.profile")));
 }
 
 }  // namespace
