@@ -1,6 +1,8 @@
-// The versioned text form of IkCovariances (format in ik_covariances.h), in the manner of
-// vision/colour_model_text.cpp.
+// The versioned text form of IkCovariances (format in ik_covariances.h), read with the shared
+// statement reader (text/statement_reader.h).
 #include "chromocap/ik_covariances.h"
+
+#include "text/statement_reader.h"
 
 #include <array>
 #include <charconv>
@@ -13,100 +15,37 @@ namespace {
 constexpr std::string_view kMagic = "chromocap-ik-covariances";
 constexpr int kVersion = 1;
 
-std::vector<std::string_view> tokenize(std::string_view line) {
-  if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
-    line = line.substr(0, hash);
-  }
-  std::vector<std::string_view> tokens;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
-    const std::size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
-    if (i > start) tokens.push_back(line.substr(start, i - start));
-  }
-  return tokens;
-}
-
-template <typename T>
-bool parseNumber(std::string_view token, T& out) {
-  const char* end = token.data() + token.size();
-  const auto [ptr, ec] = std::from_chars(token.data(), end, out);
-  return ec == std::errc() && ptr == end;
-}
-
-struct Where {
-  std::string_view source;
-  int line = 0;
-  std::string operator()(std::string_view field) const {
-    return std::string(source) + ":" + std::to_string(line) + ": field '" + std::string(field) +
-           "': ";
-  }
-};
-
-// Reads tokens[first .. first + count) as numbers into out.
-std::string numbers(const std::vector<std::string_view>& tokens, std::size_t first,
-                    std::size_t count, const std::string& where, double* out) {
-  if (tokens.size() != first + count) {
-    return where + "expected " + std::to_string(count) + " numbers, found " +
-           std::to_string(tokens.size() > first ? tokens.size() - first : 0);
-  }
-  for (std::size_t k = 0; k < count; ++k) {
-    if (!parseNumber(tokens[first + k], out[k])) {
-      return where + "'" + std::string(tokens[first + k]) + "' is not a number";
-    }
-  }
-  return {};
-}
-
 struct Parsed {
   IkCovariances value;
   bool haveConstraint = false;
   std::array<bool, kDofCount> priorRows{}, temporalRows{};
 };
 
-std::string parseRow(const std::vector<std::string_view>& tokens, const Where& where,
-                     PoseCovariance& m, std::array<bool, kDofCount>& seen) {
-  const std::string field(tokens[0]);
+std::string parseRow(text::StatementReader& r, PoseCovariance& m, std::array<bool, kDofCount>& seen) {
+  const std::string field(r.keyword());
   int row = -1;
-  if (tokens.size() < 2 || !parseNumber(tokens[1], row) || row < 0 || row >= kDofCount)
-    return where(field) + "expected a row 0.." + std::to_string(kDofCount - 1);
+  if (std::string e = r.index(field, "a row", 0, kDofCount - 1, row); !e.empty()) return e;
   const std::string rowField = field + " row " + std::to_string(row);
-  if (seen[static_cast<std::size_t>(row)]) return where(rowField) + "appears twice";
+  if (seen[static_cast<std::size_t>(row)]) return r.where(rowField) + "appears twice";
   std::array<double, kDofCount> v{};
-  if (std::string e = numbers(tokens, 2, kDofCount, where(rowField), v.data()); !e.empty())
-    return e;
+  if (std::string e = r.rest(rowField, std::span(v)); !e.empty()) return e;
   for (int c = 0; c < kDofCount; ++c) m(row, c) = v[static_cast<std::size_t>(c)];
   seen[static_cast<std::size_t>(row)] = true;
   return {};
 }
 
-std::string parseLine(const std::vector<std::string_view>& tokens, const Where& where,
-                      Parsed& p) {
-  if (tokens[0] == "constraint") {
-    if (p.haveConstraint) return where("constraint") + "appears twice";
+std::string parseLine(text::StatementReader& r, Parsed& p) {
+  if (r.keyword() == "constraint") {
+    if (p.haveConstraint) return r.where("constraint") + "appears twice";
     std::array<double, 3> v{};
-    if (std::string e = numbers(tokens, 1, 3, where("constraint"), v.data()); !e.empty()) return e;
+    if (std::string e = r.rest("constraint", std::span(v)); !e.empty()) return e;
     p.value.constraint << v[0], v[1], v[1], v[2];
     p.haveConstraint = true;
     return {};
   }
-  if (tokens[0] == "prior") return parseRow(tokens, where, p.value.prior, p.priorRows);
-  if (tokens[0] == "temporal") return parseRow(tokens, where, p.value.temporal, p.temporalRows);
-  return where(tokens[0]) + "unknown keyword (expected 'constraint', 'prior' or 'temporal')";
-}
-
-std::string header(const std::vector<std::string_view>& tokens, const Where& where) {
-  int version = 0;
-  if (tokens.size() != 2 || tokens[0] != kMagic || !parseNumber(tokens[1], version)) {
-    return where("header") + "expected '" + std::string(kMagic) + " " +
-           std::to_string(kVersion) + "'";
-  }
-  if (version != kVersion) {
-    return where("header") + "unsupported version " + std::to_string(version) +
-           " (this build reads version " + std::to_string(kVersion) + ")";
-  }
-  return {};
+  if (r.keyword() == "prior") return parseRow(r, p.value.prior, p.priorRows);
+  if (r.keyword() == "temporal") return parseRow(r, p.value.temporal, p.temporalRows);
+  return r.where(r.keyword()) + "unknown keyword (expected 'constraint', 'prior' or 'temporal')";
 }
 
 std::string missingRow(const std::array<bool, kDofCount>& seen, std::string_view field) {
@@ -128,29 +67,11 @@ void put(std::string& out, double v) {
 
 Result<IkCovariances> parseIkCovariances(std::string_view text, std::string_view sourceName) {
   Parsed p;
-  bool haveHeader = false;
-  int lineNumber = 0;
-  while (!text.empty()) {
-    const std::size_t nl = text.find('\n');
-    const std::string_view line = text.substr(0, nl);
-    text = nl == std::string_view::npos ? std::string_view() : text.substr(nl + 1);
-    ++lineNumber;
-    const std::vector<std::string_view> tokens = tokenize(line);
-    if (tokens.empty()) continue;
-    const Where where{sourceName, lineNumber};
-    std::string error;
-    if (!haveHeader) {
-      error = header(tokens, where);
-      haveHeader = error.empty();
-    } else {
-      error = parseLine(tokens, where, p);
-    }
-    if (!error.empty()) return Result<IkCovariances>::error(error);
-  }
+  if (std::string e = text::readStatements(text, sourceName, kMagic, kVersion,
+                                           [&p](text::StatementReader& r) { return parseLine(r, p); });
+      !e.empty())
+    return Result<IkCovariances>::error(e);
   const std::string source(sourceName);
-  if (!haveHeader)
-    return Result<IkCovariances>::error(source + ": empty, expected '" + std::string(kMagic) +
-                                        " " + std::to_string(kVersion) + "'");
   if (!p.haveConstraint)
     return Result<IkCovariances>::error(source + ": field 'constraint': missing");
   for (const auto& [seen, field] : {std::pair{&p.priorRows, "prior"},

@@ -2,5 +2,4 @@
 target_sources(chromocap_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/profile_parse.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/profile_format.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/profile_validate.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/statement_reader.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/profile_validate.cpp)

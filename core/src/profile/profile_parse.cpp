@@ -1,7 +1,8 @@
 // parseProfile: the text format of profile.h, statement by statement.
 #include "chromocap/profile.h"
 
-#include "statement_reader.h"
+#include "text/statement_reader.h"
+#include "vision/colour_statement.h"
 
 #include <Eigen/LU>
 
@@ -12,13 +13,13 @@
 namespace chromocap {
 namespace {
 
-using profile_detail::StatementReader;
+using text::StatementReader;
 
 std::string readCamera(StatementReader& r, CameraIntrinsics& c) {
   std::array<double, 6> v{};
   static constexpr std::array<std::string_view, 6> kFields{"width", "height", "fx", "fy", "cx", "cy"};
   for (std::size_t i = 0; i < kFields.size(); ++i) {
-    if (std::string e = r.named(kFields[i], std::span(&v[i], 1)); !e.empty()) return e;
+    if (std::string e = r.named(kFields[i], std::span<double>(&v[i], 1)); !e.empty()) return e;
   }
   for (std::size_t i = 0; i < 2; ++i) {
     if (v[i] != std::floor(v[i]) || v[i] < 1 || v[i] > 65535) {
@@ -40,14 +41,14 @@ std::string readCamera(StatementReader& r, CameraIntrinsics& c) {
 std::string readDistortion(StatementReader& r, CameraIntrinsics& c) {
   static constexpr std::array<std::string_view, 5> kFields{"k1", "k2", "p1", "p2", "k3"};
   for (std::size_t i = 0; i < kFields.size(); ++i) {
-    if (std::string e = r.named(kFields[i], std::span(&c.distortion[i], 1)); !e.empty()) return e;
+    if (std::string e = r.named(kFields[i], std::span<double>(&c.distortion[i], 1)); !e.empty()) return e;
   }
   return r.finished("k3");
 }
 
 std::string readRotation(StatementReader& r, Mat3d& rotation) {
   std::array<double, 9> m{};
-  if (std::string e = r.named("rotation", m); !e.empty()) return e;
+  if (std::string e = r.named("rotation", std::span(m)); !e.empty()) return e;
   for (int i = 0; i < 9; ++i) rotation(i / 3, i % 3) = m[static_cast<std::size_t>(i)];
   if ((rotation.transpose() * rotation - Mat3d::Identity()).norm() > 1e-6 || rotation.determinant() < 0) {
     return r.where("rotation") + "not a rotation (orthonormal, determinant +1)";
@@ -57,7 +58,7 @@ std::string readRotation(StatementReader& r, Mat3d& rotation) {
 
 std::string readTranslation(StatementReader& r, Vec3d& t) {
   std::array<double, 3> v{};
-  if (std::string e = r.named("translation", v); !e.empty()) return e;
+  if (std::string e = r.named("translation", std::span(v)); !e.empty()) return e;
   t = Vec3d(v[0], v[1], v[2]);
   return {};
 }
@@ -89,42 +90,9 @@ std::string readScalar(StatementReader& r, std::string_view field, double lo, do
 
 std::string readWhiteBalance(StatementReader& r, Mat3f& w) {
   std::array<double, 9> m{};
-  if (std::string e = r.unnamed("white-balance", m); !e.empty()) return e;
+  if (std::string e = r.unnamed("white-balance", std::span(m)); !e.empty()) return e;
   for (int i = 0; i < 9; ++i) w(i / 3, i % 3) = static_cast<float>(m[static_cast<std::size_t>(i)]);
   return r.finished("white-balance");
-}
-
-std::string readColour(StatementReader& r, ColourModel& model, std::array<bool, kColourCount>& seen) {
-  double id = 0;
-  if (std::string e = r.unnamed("colour", std::span(&id, 1)); !e.empty()) return e;
-  if (id != std::floor(id) || id < 1 || id > kColourCount) {
-    return r.where("colour") + "expected an id 1.." + std::to_string(kColourCount);
-  }
-  const auto k = static_cast<std::size_t>(id - 1);
-  if (seen[k]) return r.where("colour") + "id " + std::to_string(k + 1) + " appears twice";
-  std::array<double, 3> mean{};
-  std::array<double, 6> cov{};
-  if (std::string e = r.named("mean", mean); !e.empty()) return e;
-  if (std::string e = r.named("covariance", cov); !e.empty()) return e;
-  ColourGaussian& g = model.colours[k];
-  g.mean = Vec3f(static_cast<float>(mean[0]), static_cast<float>(mean[1]), static_cast<float>(mean[2]));
-  const auto f = [&cov](std::size_t i) { return static_cast<float>(cov[i]); };
-  g.covariance << f(0), f(1), f(2), f(1), f(3), f(4), f(2), f(4), f(5);
-  if (Status s = validateColourGaussian(g); !s) return r.where("covariance") + s.message();
-  seen[k] = true;
-  return r.finished("covariance");
-}
-
-std::string header(const std::vector<std::string_view>& tokens, const StatementReader& r) {
-  double version = 0;
-  if (tokens.size() != 2 || tokens[0] != kProfileMagic || !profile_detail::parseDouble(tokens[1], version)) {
-    return r.where("header") + "expected '" + std::string(kProfileMagic) + " " + std::to_string(kProfileVersion) + "'";
-  }
-  if (version != kProfileVersion) {
-    return r.where("header") + "unsupported version " + std::string(tokens[1]) + " (this build reads version " +
-           std::to_string(kProfileVersion) + ")";
-  }
-  return {};
 }
 
 // What the statements read so far hold.
@@ -166,7 +134,7 @@ std::string statement(StatementReader& r, ParseState& s) {
   if (key == "white-balance") return readWhiteBalance(r, p.whiteBalance.emplace());
   if (key == "colour") {
     s.anyColour = true;
-    return readColour(r, s.colours, s.colourSeen);
+    return colour_text::readColour(r, s.colours, s.colourSeen);
   }
   if (key == "colour-model") {
     if (r.tokens().size() != 2) return r.where("colour-model") + "expected one path";
@@ -196,11 +164,7 @@ std::string wholeFile(std::string_view source, ParseState& s) {
   }
   if (stereoParts == 3) s.profile.stereo = s.stereo;
   if (s.anyColour) {
-    for (int c = 0; c < kColourCount; ++c) {
-      if (!s.colourSeen[static_cast<std::size_t>(c)]) {
-        return src + ": field 'colour': id " + std::to_string(c + 1) + " is missing";
-      }
-    }
+    if (std::string e = colour_text::missingColour(source, s.colourSeen); !e.empty()) return e;
     s.profile.colours = s.colours;
   }
   if (Status v = validateProfile(s.profile); !v) return src + ": " + v.message();
@@ -211,32 +175,11 @@ std::string wholeFile(std::string_view source, ParseState& s) {
 
 Result<CalibrationProfile> parseProfile(std::string_view text, std::string_view sourceName) {
   ParseState state;
-  bool haveHeader = false;
-  int lineNumber = 0;
-  while (!text.empty()) {
-    const std::size_t nl = text.find('\n');
-    const std::string_view line = text.substr(0, nl);
-    text = nl == std::string_view::npos ? std::string_view() : text.substr(nl + 1);
-    ++lineNumber;
-    std::vector<std::string_view> tokens = profile_detail::tokenize(line);
-    if (tokens.empty()) continue;
-    StatementReader reader(sourceName, lineNumber, std::move(tokens));
-    std::string error;
-    if (state.ended) {
-      error = reader.where(reader.tokens()[0]) + "text after 'end'";
-    } else if (!haveHeader) {
-      error = header(reader.tokens(), reader);
-      haveHeader = error.empty();
-    } else {
-      error = statement(reader, state);
-    }
-    if (!error.empty()) return Result<CalibrationProfile>::error(error);
-  }
-  if (!haveHeader) {
-    return Result<CalibrationProfile>::error(std::string(sourceName) + ": empty, expected '" +
-                                             std::string(kProfileMagic) + " " + std::to_string(kProfileVersion) + "'");
-  }
-  if (std::string e = wholeFile(sourceName, state); !e.empty()) return Result<CalibrationProfile>::error(e);
+  std::string error = text::readStatements(text, sourceName, kProfileMagic, kProfileVersion, [&state](StatementReader& r) {
+    return state.ended ? r.where(r.keyword()) + "text after 'end'" : statement(r, state);
+  });
+  if (error.empty()) error = wholeFile(sourceName, state);
+  if (!error.empty()) return Result<CalibrationProfile>::error(error);
   return state.profile;
 }
 

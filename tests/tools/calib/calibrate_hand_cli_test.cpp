@@ -2,6 +2,7 @@
 // known desk in a folder, a profile with that desk, the 190 mm test database; the length
 // stored must be within one step of 250 mm, and `track` must then ask for --scale-hand.
 #include "flat_hand_scene.h"
+#include "cli_run.h"
 #include "profile_file.h"
 
 #include "chromocap/garment.h"
@@ -26,19 +27,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int status;
-  std::string output;
-};
-
-CliRun run(const std::string& args) {
-  const std::string log = (fs::temp_directory_path() / ("chromocap_hand_cli_" + std::to_string(::getpid()) + ".log")).string();
-  const int rc = std::system(("'" + std::string(CHROMOCAP_CLI) + "' " + args + " > '" + log + "' 2>&1").c_str());
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, text.str()};
-}
+using testing::CliRun;
+CliRun run(const std::string& args) { return testing::runCli(args); }
 
 std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 

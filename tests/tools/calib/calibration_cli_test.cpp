@@ -1,6 +1,7 @@
 // `chromocap calibrate` and `chromocap colours fit` end to end on the simulated inputs of
 // `chromocap calibrate simulate`, and the profile they write read back; `calibrate hand --auto`
 // against the end-to-end test database.
+#include "cli_run.h"
 #include "profile_file.h"
 
 #include "chromocap/platform/capture/recording.h"
@@ -30,20 +31,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int status;
-  std::string output;
-};
-
-CliRun run(const std::string& args) {
-  const std::string log = (fs::temp_directory_path() / "chromocap_cli_test.log").string();
-  // Quoted: the build tree may be in a path with spaces (a clone under "/tmp/a b").
-  const int rc = std::system(("'" + std::string(CHROMOCAP_CLI) + "' " + args + " > '" + log + "' 2>&1").c_str());
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, text.str()};
-}
+using testing::CliRun;
+CliRun run(const std::string& args) { return testing::runCli(args); }
 
 class CalibrationCli : public ::testing::Test {
  protected:
