@@ -4,11 +4,15 @@
 #include "commands.h"
 
 #include "board.h"
+#include "board_capture.h"
+#include "calibrate_hand.h"
 #include "calibrate_simulate.h"
 #include "camera_calibration.h"
 #include "desk_plane.h"
 #include "profile_file.h"
 #include "stereo_calibration.h"
+
+#include "chromocap/platform/capture/frame_source_factory.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -80,14 +84,32 @@ Result<std::vector<Vec2d>> parsePoints(const std::string& option, const std::str
 }
 
 struct CameraArgs {
-  std::string images, board = "chessboard:9x6:25", profile, corners;
+  std::string images, source, board = "chessboard:9x6:25", profile, corners;
+  calib::BoardCaptureOptions capture;
 };
+
+// The board views: every image of --images, or distinct views grabbed from --source.
+Result<std::vector<calib::NamedImage>> cameraViews(const CameraArgs& a, const calib::BoardSpec& board) {
+  if (a.images.empty() == a.source.empty())
+    return Result<std::vector<calib::NamedImage>>::error("give either --images DIR or --source URI");
+  if (!a.images.empty()) return readFolder(a.images);
+  Result<std::unique_ptr<FrameSource>> source = platform::openFrameSource(a.source);
+  if (!source) return source.status();
+  std::printf("grabbing up to %d distinct views of the board from %s (%.0f s at most)\n", a.capture.boards,
+              (*source)->name().c_str(), a.capture.timeoutSeconds);
+  Result<calib::BoardCapture> captured = calib::captureBoards(
+      **source, board, a.capture, [](const std::string& line) { std::printf("  %s\n", line.c_str()), std::fflush(stdout); });
+  if (!captured) return captured.status();
+  std::printf("%zu views from %d frames (%d near-duplicates skipped, %d without the board)%s\n", captured->views.size(),
+              captured->frames, captured->duplicates, captured->withoutBoard, captured->timedOut ? "; time is up" : "");
+  return std::move(captured->views);
+}
 
 int runCamera(const CameraArgs& a) {
   Result<calib::BoardSpec> board = calib::parseBoardSpec(a.board);
   if (!board) return fail("camera", board.message(), 2);
-  Result<std::vector<calib::NamedImage>> images = readFolder(a.images);
-  if (!images) return fail("camera", images.message(), 2);
+  Result<std::vector<calib::NamedImage>> images = cameraViews(a, *board);
+  if (!images) return fail("camera", images.message(), a.source.empty() ? 2 : 1);
   Result<calib::CameraCalibration> cal = calib::calibrateCamera(*images, *board);
   if (!cal) return fail("camera", cal.message(), 1);
   for (std::size_t i = 0; i < cal->used.size(); ++i) std::printf("  %s: %.3f px\n", cal->used[i].c_str(), cal->viewRms[i]);
@@ -189,27 +211,6 @@ int runDesk(const DeskArgs& a) {
   return 0;
 }
 
-struct HandArgs {
-  std::string profile;
-  float lengthMm = 0;
-};
-
-// §6.1.1's automatic path (twelve hand sizes 170-290 mm, each tracked against the desk with its
-// own database, the one resting 1 cm above the desk kept) needs a pose database per size and the
-// IK of §4.3; until those exist the hand length is measured (wrist crease to middle fingertip).
-int runHand(const HandArgs& a) {
-  Result<CalibrationProfile> profile = profileToUpdate(a.profile, true);
-  if (!profile) return fail("hand", profile.message(), 2);
-  if (!(a.lengthMm >= 170.0f && a.lengthMm <= 290.0f)) {
-    return fail("hand", "--length " + std::to_string(a.lengthMm) + ": expected 170..290 mm (§6.1.1's range)", 2);
-  }
-  profile->handLengthMm = a.lengthMm;
-  if (Status s = eval::saveProfile(a.profile, *profile); !s) return fail("hand", s.message(), 1);
-  std::printf("hand length %.1f mm; build the pose database for it: chromocap db build --hand-length %.0f\n", a.lengthMm,
-              a.lengthMm);
-  return 0;
-}
-
 struct PrintArgs {
   std::string board = "chessboard:9x6:25", output, markersOutput;
   int pxPerSquare = 100;
@@ -242,8 +243,16 @@ void addCalibrateCommand(CLI::App& app, int& exitCode) {
   cal->require_subcommand(1);
 
   auto cam = std::make_shared<CameraArgs>();
-  CLI::App* c = cal->add_subcommand("camera", "Intrinsics and distortion from a folder of board images (OpenCV)");
-  c->add_option("--images", cam->images, "Folder of PNG/JPEG images of the board")->required();
+  CLI::App* c = cal->add_subcommand("camera", "Intrinsics and distortion from board images: a folder, or a camera\n"
+                                              "or any other source (OpenCV)");
+  c->add_option("--images", cam->images, "Folder of PNG/JPEG images of the board (every one is used)");
+  c->add_option("--source", cam->source,
+                "Frames to grab distinct board views from: v4l2:/dev/videoN, libcamera:<id>, folder:, recording:, video:");
+  c->add_option("--boards", cam->capture.boards, "--source: distinct views to collect")->capture_default_str();
+  c->add_option("--timeout", cam->capture.timeoutSeconds, "--source: seconds at most")->capture_default_str();
+  c->add_option("--min-shift", cam->capture.minShiftPx,
+                "--source: a view whose corners moved less than this (mean, px) from an earlier one is skipped")
+      ->capture_default_str();
   c->add_option("--board", cam->board, "chessboard:<X>x<Y>:<square mm> or charuco:<X>x<Y>:<square mm>:<marker mm> (squares)")
       ->capture_default_str();
   c->add_option("-o,--profile", cam->profile, "Profile to write (updated when it exists)")->required();
@@ -271,9 +280,18 @@ void addCalibrateCommand(CLI::App& app, int& exitCode) {
   d->callback([dk, &exitCode] { exitCode = runDesk(*dk); });
 
   auto hd = std::make_shared<HandArgs>();
-  CLI::App* h = cal->add_subcommand("hand", "Hand length (wrist crease to middle fingertip), measured");
-  h->add_option("--profile", hd->profile, "Profile to write the hand length into")->required();
-  h->add_option("--length", hd->lengthMm, "Hand length, mm (170..290)")->required();
+  CLI::App* h = cal->add_subcommand("hand", "Hand length (wrist crease to middle fingertip): measured (--length), or\n"
+                                            "found from the hand lying flat on the desk (--auto, §6.1.1)");
+  h->add_option("--profile", hd->profile, "Profile (with camera and desk) to write the hand length into")->required();
+  h->add_option("--length", hd->lengthMm, "Hand length, mm (170..290)");
+  h->add_flag("--auto", hd->automatic, "Try twelve sizes 170..290 mm; keep the one tracked 10 mm above the desk");
+  h->add_option("--db", hd->session.database, "--auto: pose database (any hand length)");
+  h->add_option("--garment", hd->session.garment, "--auto: garment file (default: deploy/garments/glove20.garment)");
+  h->add_option("--colours", hd->session.colours, "--auto: colour model file (default: the profile's)");
+  h->add_option("--ik", hd->session.ikCovariances, "--auto: IK covariances file (default: the shipped one)");
+  h->add_option("--frames", hd->frames, "--auto: frames of the flat hand to track")->capture_default_str();
+  h->add_option("--timeout-ms", hd->timeoutMs, "--auto: a source silent this long has failed")->capture_default_str();
+  h->add_option("source", hd->source, "--auto: folder:<dir>, recording:<file>, video:<file>, v4l2:/dev/videoN, libcamera:<id>");
   h->callback([hd, &exitCode] { exitCode = runHand(*hd); });
 
   auto pr = std::make_shared<PrintArgs>();
