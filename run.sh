@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, makes the default pose database once, and runs
 # the appliance. With no camera attached it tracks the built-in synthetic glove sequence, prints
-# per-frame accuracy and timing, and writes out/demo.png (frames with the true skeleton on top,
-# the tracked hand below). Extra arguments go to chromocapd (see --help).
+# per-frame accuracy and timing, and writes out/demo.png (six frames cropped around the glove:
+# truth | tracked hand | classified colours) and out/demo.mp4 (every frame with the tracked hand;
+# about 0.3 s of the run). Extra arguments go to chromocapd (see --help).
 set -euo pipefail
 cd "$(dirname "$0")"
 tools/install-deps.sh
@@ -16,4 +17,4 @@ if ! "$bin/tools/chromocap/chromocap" db info "$db" >/dev/null 2>&1; then
   echo "== building the default pose database ($entries entries, once)"
   "$bin/tools/chromocap/chromocap" db build -n "$entries" -o "$db"
 fi
-exec "$bin/firmware/chromocapd" --db "$db" --frames "${CHROMOCAP_DEMO_FRAMES:-90}" --strip out/demo.png "$@"
+exec "$bin/firmware/chromocapd" --db "$db" --frames "${CHROMOCAP_DEMO_FRAMES:-90}" --strip out/demo.png --overlay out/demo.mp4 "$@"

@@ -18,7 +18,7 @@ if(TARGET chromocap::session)
     Threads::Threads PRIVATE chromocap::warnings)
 
   add_executable(chromocapd main.cpp)
-  target_link_libraries(chromocapd PRIVATE chromocap_daemon CLI11::CLI11 chromocap::warnings)
+  target_link_libraries(chromocapd PRIVATE chromocap_daemon chromocap::video CLI11::CLI11 chromocap::warnings)
 
   # The root-only half: the USB gadget set-up, run once by chromocap-setup.service.
   add_executable(chromocap-gadget gadget_main.cpp)

@@ -79,6 +79,7 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
     else if (key == "sink") config.sinks.push_back(value);
     else if (key == "sequence") config.sequence = value;
     else if (key == "strip") config.strip = value;
+    else if (key == "overlay") config.overlay = value;
     else if (key == "frames") {
       if (!parseInt(value, 0, 1 << 30, config.frames))
         return Status::error(where + "frames: '" + value + "' is not a count >= 0");
@@ -108,7 +109,7 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
     } else {
       return Status::error(where + "unknown key '" + std::string(key) +
                            "' (known: database, garment, colours, profile, source, sink, sequence, frames, "
-                           "neighbours, lookup, rerank, strip, record, record_max_mb, record_keep, "
+                           "neighbours, lookup, rerank, strip, overlay, record, record_max_mb, record_keep, "
                            "pace, stats)");
     }
   }

@@ -28,6 +28,8 @@ struct ApplianceConfig {
   // held-out query at 100k entries (docs/figures/ch4/chapter4.md), at about 60% of K = 300's time.
   int rerank = static_cast<int>(kDefaultRerank);
   std::string strip;                    // synthetic mode: PNG strip of truth vs estimate
+  bool stripFrames = false;             // strip of whole frames instead of hand crops
+  std::string overlay;                  // synthetic mode: video (.mp4/.avi) of every frame with the estimate
   // Recording (rotating_recorder.h): every captured frame to `record` (empty: off), segments
   // of at most recordMaxMb MiB (0: no limit), the newest recordKeep kept (0: all).
   std::string record;

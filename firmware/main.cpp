@@ -8,6 +8,7 @@
 #include "assets.h"
 #include "sequence_run.h"
 #include "session.h"
+#include "video_file.h"
 
 #include "chromocap/config.h"
 #include "chromocap/platform/capture/frame_source_factory.h"
@@ -53,7 +54,21 @@ int runSynthetic(const ApplianceConfig& config, eval::Session& session, Sinks& s
   eval::RunOptions options;
   options.perFrame = &std::cout;
   options.stripTiles = config.strip.empty() ? 0 : 6;
+  options.stripStyle = config.stripFrames ? eval::StripStyle::kWholeFrames : eval::StripStyle::kHandCrops;
   options.onPose = [&](const TrackedPose& pose) { publish(sinks, pose); };
+  // The video is opened before the first frame, so a bad path fails at once.
+  std::unique_ptr<eval::VideoFileWriter> video;
+  if (!config.overlay.empty()) {
+    const CameraIntrinsics& camera = session.tracker->camera();
+    Result<std::unique_ptr<eval::VideoFileWriter>> opened =
+        eval::VideoFileWriter::open(config.overlay, camera.width, camera.height, 30.0);
+    if (!opened) {
+      std::fprintf(stderr, "chromocapd: --overlay: %s\n", opened.message().c_str());
+      return 2;
+    }
+    video = std::move(opened.value());
+    options.overlayFrame = [&](const RgbImage& picture) { return video->write(picture.view()); };
+  }
   const eval::SequenceRun run = runner.run(*session.tracker, source, options);
   const eval::SequenceMetrics& m = run.metrics;
   std::printf("\n%s: tracked %d of %d frames\n  joint error   %.1f mm mean, %.1f mm median "
@@ -71,8 +86,20 @@ int runSynthetic(const ApplianceConfig& config, eval::Session& session, Sinks& s
       std::fprintf(stderr, "chromocapd: %s\n", s.message().c_str());
       return 1;
     }
-    std::printf("  picture       %s (top: frames with the true skeleton; bottom: the tracked hand)\n",
+    std::printf(config.stripFrames
+                    ? "  picture       %s (top: frames with the true skeleton; bottom: the tracked hand)\n"
+                    : "  picture       %s (cropped around the glove: truth | tracked hand | classified colours)\n",
                 config.strip.c_str());
+  }
+  if (video) {
+    Status s = run.overlayStatus;
+    if (s) s = video->close();
+    if (!s) {
+      std::fprintf(stderr, "chromocapd: --overlay: %s\n", s.message().c_str());
+      return 1;
+    }
+    std::printf("  video         %s (%d frames with the tracked hand)\n", config.overlay.c_str(),
+                video->framesWritten());
   }
   return 0;
 }
@@ -97,7 +124,11 @@ int run(int argc, char** argv) {
   app.add_option("--sink", sinks, "Pose output (repeatable): hid:..., hidraw:/dev/hidg0, can:can0, uinput:gamepad, json:-");
   app.add_option("--sequence", cli.sequence, "Synthetic sequence when there is no camera");
   app.add_option("--frames", cli.frames, "Stop after this many frames (0: until stopped)");
-  app.add_option("--strip", cli.strip, "Synthetic mode: write a PNG of truth vs estimate");
+  app.add_option("--strip", cli.strip,
+                 "Synthetic mode: write a PNG of six frames cropped around the glove (truth, estimate,\n"
+                 "classified colours)");
+  app.add_flag("--strip-frames", cli.stripFrames, "The --strip picture of whole frames instead (truth above, estimate below)");
+  app.add_option("--overlay", cli.overlay, "Synthetic mode: write a video (.mp4 or .avi) of every frame with the tracked hand");
   app.add_option("--neighbours", cli.neighbours, "k of the Eq. 4.1 blend")->check(CLI::Range(1, 32));
   std::string lookup;
   app.add_option("--lookup", lookup, "auto | hamming | brute-force")
@@ -133,6 +164,8 @@ int run(int argc, char** argv) {
     if (app.count("--sequence")) config.sequence = cli.sequence;
     if (app.count("--frames")) config.frames = cli.frames;
     if (app.count("--strip")) config.strip = cli.strip;
+    if (app.count("--strip-frames")) config.stripFrames = cli.stripFrames;
+    if (app.count("--overlay")) config.overlay = cli.overlay;
     if (app.count("--neighbours")) config.neighbours = cli.neighbours;
     if (app.count("--lookup")) parseLookupMethod(lookup, config.lookup);  // checked by IsMember
     if (app.count("--rerank")) config.rerank = cli.rerank;

@@ -87,7 +87,7 @@ TEST(ApplianceConfig, ErrorsNameTheFileTheLineAndTheKey) {
 
 // Last-wins would silently hide the first value; `sink` is the one key meant to repeat.
 TEST(ApplianceConfig, ADuplicateKeyIsAnErrorNamingFileLineAndKey) {
-  for (const char* key : {"database", "garment", "colours", "source", "sequence", "strip", "frames", "neighbours",
+  for (const char* key : {"database", "garment", "colours", "source", "sequence", "strip", "overlay", "frames", "neighbours",
                           "lookup", "rerank"}) {
     const std::string value = std::string(key) == "lookup" ? "auto" : "3";
     const std::string text = std::string(key) + " = " + value + "\n# comment\n\n" + key + " = " + value + "\n";

@@ -34,14 +34,21 @@ int runBuild(const BuildArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   std::string lastStage;
   int lastPercent = -1;
+  // One bar per stage, redrawn in place every 2%, with the time since the build started:
+  //   rendering entries        [##########..........]  50%   10000 / 20000    31 s
   dbbuild::Progress progress = [&](const char* stage, std::size_t done, std::size_t total) {
     if (a.quiet) return;
     const int percent = total ? static_cast<int>(100 * done / total) : 100;
-    if (stage == lastStage && percent / 5 == lastPercent / 5) return;  // a line every 5%
+    if (stage == lastStage && percent / 2 == lastPercent / 2) return;
     if (stage != lastStage && !lastStage.empty()) std::fputc('\n', stderr);
     lastStage = stage;
     lastPercent = percent;
-    std::fprintf(stderr, "\r%-26s %8zu / %zu (%3d%%)", stage, done, total, percent);
+    constexpr int kBar = 20;
+    char bar[kBar + 1];
+    for (int i = 0; i < kBar; ++i) bar[i] = i < percent * kBar / 100 ? '#' : '.';
+    bar[kBar] = '\0';
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "\r%-24s [%s] %3d%% %8zu / %-8zu %5.0f s", stage, bar, percent, done, total, elapsed);
   };
   Result<DatabaseWriter> writer = dbbuild::buildDatabase(model, *garment, a.options, progress);
   if (!a.quiet) std::fputc('\n', stderr);

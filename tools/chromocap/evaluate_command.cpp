@@ -5,6 +5,7 @@
 #include "assets.h"
 #include "sequence_run.h"
 #include "session.h"
+#include "video_file.h"
 
 #include "chromocap/platform/png_file.h"
 
@@ -24,6 +25,8 @@ struct EvaluateArgs {
   SimOptions sim;
   bool perFrame = false;
   std::string strip;     // PNG path prefix: <prefix>-<sequence>.png
+  bool stripFrames = false;
+  std::string overlay;   // video path prefix: <prefix>-<sequence>.mp4
   std::string markdown;  // table file
   bool ablation = false;
 };
@@ -161,8 +164,29 @@ int runEvaluate(EvaluateArgs& a) {
     eval::RunOptions options;
     options.perFrame = a.perFrame ? &std::cout : nullptr;
     options.stripTiles = a.strip.empty() ? 0 : 6;
+    options.stripStyle = a.stripFrames ? eval::StripStyle::kWholeFrames : eval::StripStyle::kHandCrops;
+    std::unique_ptr<eval::VideoFileWriter> video;
+    if (!a.overlay.empty()) {
+      Result<std::unique_ptr<eval::VideoFileWriter>> opened = eval::VideoFileWriter::open(
+          a.overlay + "-" + shortName + ".mp4", s.tracker->camera().width, s.tracker->camera().height, 30.0);
+      if (!opened) {
+        std::cerr << "chromocap evaluate: --overlay: " << opened.message() << "\n";
+        return 1;
+      }
+      video = std::move(opened.value());
+      options.overlayFrame = [&](const RgbImage& picture) { return video->write(picture.view()); };
+    }
     eval::SequenceRun run = runner.run(*s.tracker, source, options);
     all.push_back(run.metrics);
+    if (video) {
+      Status st = run.overlayStatus;
+      if (st) st = video->close();
+      if (!st) {
+        std::cerr << "chromocap evaluate: --overlay: " << st.message() << "\n";
+        return 1;
+      }
+      std::cerr << "wrote " << video->path() << "\n";
+    }
     if (!a.strip.empty()) {
       const std::string path = a.strip + "-" + shortName + ".png";
       if (Status st = platform::writePng(path, run.strip.view()); !st) {
@@ -194,7 +218,11 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   addSessionOptions(*cmd, args->session);
   cmd->add_option("--sequence", args->sequences, "Sequences (default: all of rigid, open-close, jiggle, alphabet, medley)");
   cmd->add_flag("--per-frame", args->perFrame, "Print one line per frame");
-  cmd->add_option("--strip", args->strip, "Write <prefix>-<sequence>.png: frames with truth and estimate");
+  cmd->add_option("--strip", args->strip,
+                  "Write <prefix>-<sequence>.png: six frames cropped around the glove (truth, estimate,\n"
+                  "classified colours)");
+  cmd->add_flag("--strip-frames", args->stripFrames, "The --strip pictures of whole frames instead");
+  cmd->add_option("--overlay", args->overlay, "Write <prefix>-<sequence>.mp4: every frame with the tracked hand");
   cmd->add_option("--markdown", args->markdown, "Write the results table (Markdown) to this file");
   cmd->add_flag("--ablation", args->ablation,
                 "Figures 6-7/6-10: run each sequence with NN only, + blending, + IK, + temporal,\n"

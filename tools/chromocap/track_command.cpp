@@ -5,11 +5,14 @@
 #include "assets.h"
 #include "sequence_run.h"
 #include "session.h"
+#include "video_file.h"
 
 #include "chromocap/platform/capture/frame_source_factory.h"
 #include "chromocap/platform/output/pose_sink_factory.h"
 #include "chromocap/platform/png_file.h"
 
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <vector>
@@ -17,6 +20,31 @@
 namespace chromocap::cli {
 
 namespace {
+
+bool isVideoName(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  return ext == ".mp4" || ext == ".MP4" || ext == ".avi" || ext == ".AVI";
+}
+
+RgbImage copyOf(const RgbImageView& view) {
+  RgbImage image(view.width, view.height);
+  for (int y = 0; y < view.height; ++y)
+    std::memcpy(image.pixel(0, y), view.row(y), static_cast<std::size_t>(3 * view.width));
+  return image;
+}
+
+// One frame of the --overlay video: the tracked hand in the glove's colours and its skeleton.
+Status writeOverlayFrame(eval::VideoFileWriter& video, eval::HandOverlay& overlay,
+                         const RgbImageView& frame, const TrackedPose& pose) {
+  RgbImage picture = copyOf(frame);
+  if (pose.found) {
+    overlay.draw(picture, pose.pose);
+    eval::drawSkeleton(picture, pose.joints2, {40, 255, 60});
+  } else {
+    eval::drawLabel(picture, 8, 8, "NO GLOVE", {255, 60, 40}, 2);
+  }
+  return video.write(picture.view());
+}
 
 struct TrackArgs {
   eval::SessionOptions session;
@@ -62,6 +90,9 @@ int runTrack(TrackArgs& a) {
     }
     source = std::move(opened.value());
   }
+  const bool overlayVideo = isVideoName(a.overlay);
+  std::unique_ptr<eval::VideoFileWriter> video;
+  std::unique_ptr<eval::HandOverlay> videoOverlay;
   eval::HandOverlay overlay(s.model, s.garment, s.tracker->camera());
   Frame frame;
   int count = 0, lost = 0;
@@ -78,13 +109,28 @@ int runTrack(TrackArgs& a) {
       std::cerr << "chromocap track: " << st.message() << "\n";
       return 1;
     }
+    if (overlayVideo && !video) {  // opened at the first frame: its size is the video's
+      Result<std::unique_ptr<eval::VideoFileWriter>> opened =
+          eval::VideoFileWriter::open(a.overlay, frame.image.width, frame.image.height, 30.0);
+      if (!opened) {
+        std::cerr << "chromocap track: --overlay: " << opened.message() << "\n";
+        return 1;
+      }
+      video = std::move(opened.value());
+      videoOverlay = std::make_unique<eval::HandOverlay>(s.model, s.garment, s.tracker->camera());
+    }
     const TrackedPose pose = s.tracker->track(frame);
+    if (video)
+      if (Status st = writeOverlayFrame(*video, *videoOverlay, frame.image, pose); !st) {
+        std::cerr << "chromocap track: --overlay: " << st.message() << "\n";
+        return 1;
+      }
     lost += !pose.found;
     for (auto& sink : sinks)
       if (sink->publish(pose) < 0)
         std::cerr << "chromocap track: " << sink->name() << ": " << sink->lastError() << "\n";
     ++count;
-    if (!a.overlay.empty() && simulated != nullptr && count == 1) {
+    if (!a.overlay.empty() && !overlayVideo && simulated != nullptr && count == 1) {
       RgbImage picture = simulated->current().image;
       if (pose.found) overlay.draw(picture, pose.pose);
       if (Status st = platform::writePng(a.overlay, picture.view()); !st)
@@ -94,6 +140,13 @@ int runTrack(TrackArgs& a) {
   std::cerr << "chromocap track: " << count << " frames from " << source->name()
             << (count == 0 ? " (no frames: an empty folder or video?)" : "") << ", glove lost in "
             << lost << (count > 0 && lost == count ? " (no glove in any frame)" : "") << "\n";
+  if (video) {
+    if (Status st = video->close(); !st) {
+      std::cerr << "chromocap track: --overlay: " << st.message() << "\n";
+      return 1;
+    }
+    std::cerr << "chromocap track: wrote " << video->path() << " (" << video->framesWritten() << " frames)\n";
+  }
   return 0;
 }
 
@@ -123,7 +176,9 @@ void addTrackCommand(CLI::App& app, int& exitCode) {
   track->add_option("--sink", args->sinks, "Pose outputs: json:-, json:<file>, can:<if>, hidraw:<dev>, uinput:gamepad ...")
       ->capture_default_str();
   track->add_option("--max-frames", args->maxFrames, "Stop after this many frames (0: all)");
-  track->add_option("--overlay", args->overlay, "PNG of the first frame with the estimated hand (sim: inputs)");
+  track->add_option("--overlay", args->overlay,
+                    "FILE.mp4 / FILE.avi: a video of every frame with the tracked hand; FILE.png: the\n"
+                    "first frame with it (sim: inputs)");
   args->sim.addTo(*track);
   track->callback([args, &exitCode] { exitCode = runTrack(*args); });
 }

@@ -8,6 +8,7 @@ add_library(chromocap_session STATIC
   ch4_report.cpp
   colour_calibration.cpp
   coverage.cpp
+  hand_tile.cpp
   ik_training.cpp
   metrics.cpp
   overlay.cpp
@@ -25,3 +26,12 @@ target_compile_definitions(chromocap_session PRIVATE
   CHROMOCAP_SOURCE_DATA_DIR="${CHROMOCAP_DATA_DIR}")
 target_link_libraries(chromocap_session PUBLIC chromocap::core chromocap::sim chromocap::poses chromocap::dbbuild
   chromocap::platform PRIVATE chromocap::warnings)
+
+# Video files of the demo's overlay (--overlay FILE.mp4): OpenCV's VideoWriter through FFmpeg,
+# kept out of chromocap_session so that the session stays free of OpenCV.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
+add_library(chromocap_video STATIC video_file.cpp)
+add_library(chromocap::video ALIAS chromocap_video)
+target_include_directories(chromocap_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(chromocap_video SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(chromocap_video PUBLIC chromocap::core PRIVATE ${OpenCV_LIBS} chromocap::warnings)

@@ -3,6 +3,7 @@
 #include "chromocap/pose_math.h"
 
 #include <cstdio>
+#include <optional>
 #include <string>
 
 namespace chromocap::eval {
@@ -11,6 +12,23 @@ namespace {
 constexpr Rgb kTruthColour{255, 255, 255};
 constexpr Rgb kEstimateColour{40, 255, 60};
 constexpr Rgb kLostColour{255, 60, 40};
+
+RgbImage makeStrip(const RunOptions& options, const HandTileRenderer* tiles, const CameraIntrinsics& camera) {
+  const int n = options.stripTiles;
+  if (tiles == nullptr) return RgbImage(n * camera.width / 2, camera.height);
+  const int columns = std::min(n, kStripColumns), rows = (n + kStripColumns - 1) / kStripColumns;
+  return RgbImage(columns * tiles->tileWidth() + (columns - 1) * kStripGap,
+                  rows * tiles->tileHeight() + (rows - 1) * kStripGap);
+}
+
+void placeTile(RgbImage& strip, const RgbImage& tile, int index) {
+  const int x0 = (index % kStripColumns) * (tile.width() + kStripGap);
+  const int y0 = (index / kStripColumns) * (tile.height() + kStripGap);
+  for (int y = 0; y < tile.height() && y0 + y < strip.height(); ++y)
+    for (int x = 0; x < tile.width() && x0 + x < strip.width(); ++x)
+      std::copy_n(tile.view().pixel(x, y), 3, strip.pixel(x0 + x, y0 + y));
+}
+
 }  // namespace
 
 SequenceRunner::SequenceRunner(const HandModel& model, const Garment& garment,
@@ -22,7 +40,11 @@ SequenceRun SequenceRunner::run(Tracker& tracker, SimulatedFrameSource& source,
   SequenceRun run;
   const CameraIntrinsics& camera = tracker.camera();
   const int tiles = options.stripTiles;
-  if (tiles > 0) run.strip = RgbImage(tiles * camera.width / 2, camera.height);
+  std::optional<HandTileRenderer> tileRenderer;
+  if (tiles > 0 && options.stripStyle == StripStyle::kHandCrops)
+    tileRenderer.emplace(model_, garment_, camera, options.panel);
+  if (tiles > 0) run.strip = makeStrip(options, tileRenderer ? &*tileRenderer : nullptr, camera);
+  const int tileEvery = std::max(1, source.frameCount() / std::max(1, tiles));
   const int total = source.frameCount();
   Frame frame;
   for (int i = 0; source.next(frame, 0) == 0; ++i) {
@@ -51,8 +73,23 @@ SequenceRun SequenceRunner::run(Tracker& tracker, SimulatedFrameSource& source,
         std::snprintf(line, sizeof line, "%s frame %4d  no glove\n", source.name().c_str(), i);
       *options.perFrame << line << std::flush;
     }
-    if (tiles > 0 && total > 0 && i % std::max(1, total / tiles) == 0 && i / std::max(1, total / tiles) < tiles)
-      addTile(run, i / std::max(1, total / tiles), simulated, pose, error);
+    if (tiles > 0 && total > 0 && i % tileEvery == 0 && i / tileEvery < tiles) {
+      if (tileRenderer) {
+        TileFrame tf;
+        tf.image = &simulated.image;
+        tf.index = simulated.index;
+        tf.truth = &simulated.truth.joints2;
+        tf.pose = &pose;
+        tf.errorMm = error;
+        tf.classified = tracker.classified();
+        tf.region = tracker.diagnostics().region;
+        placeTile(run.strip, tileRenderer->render(tf), i / tileEvery);
+      } else {
+        addFrameTile(run, i / tileEvery, simulated, pose, error);
+      }
+    }
+    if (options.overlayFrame && run.overlayStatus)
+      run.overlayStatus = options.overlayFrame(overlayFrame(simulated, pose, error));
     run.records.push_back(r);
     run.poses.push_back(pose);
   }
@@ -66,7 +103,25 @@ SequenceRun SequenceRunner::run(Tracker& tracker, SimulatedFrameSource& source,
   return run;
 }
 
-void SequenceRunner::addTile(SequenceRun& run, int tile, const sim::SimulatedFrame& frame,
+RgbImage SequenceRunner::overlayFrame(const sim::SimulatedFrame& frame, const TrackedPose& pose,
+                                      float errorMm) {
+  RgbImage picture = frame.image;
+  char label[64];
+  if (pose.found) {
+    overlay_.draw(picture, pose.pose);
+    drawSkeleton(picture, frame.truth.joints2, kTruthColour);
+    drawSkeleton(picture, pose.joints2, kEstimateColour);
+    std::snprintf(label, sizeof label, "FRAME %d  EST %.1f MM", frame.index, static_cast<double>(errorMm));
+    drawLabel(picture, 8, 8, label, kEstimateColour, 2);
+  } else {
+    drawSkeleton(picture, frame.truth.joints2, kTruthColour);
+    std::snprintf(label, sizeof label, "FRAME %d  NO GLOVE", frame.index);
+    drawLabel(picture, 8, 8, label, kLostColour, 2);
+  }
+  return picture;
+}
+
+void SequenceRunner::addFrameTile(SequenceRun& run, int tile, const sim::SimulatedFrame& frame,
                              const TrackedPose& pose, float errorMm) {
   RgbImage truth = frame.image;
   drawSkeleton(truth, frame.truth.joints2, kTruthColour);

@@ -9,3 +9,11 @@ chromocap_add_test(NAME tracker_end_to_end_test SOURCES tracker_end_to_end_test.
   LIBS chromocap::session chromocap::dbbuild chromocap_allocation_counter LABELS tools)
 set_tests_properties(tracker_end_to_end_test PROPERTIES FIXTURES_REQUIRED test_database
   ENVIRONMENT "CHROMOCAP_TEST_DB=${TEST_DB};CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
+# The demo's strip of hand tiles and its overlay video, on the same database.
+find_package(OpenCV REQUIRED COMPONENTS core videoio)
+chromocap_add_test(NAME demo_picture_test SOURCES demo_picture_test.cpp
+  LIBS chromocap::session chromocap::video ${OpenCV_LIBS} LABELS tools)
+target_include_directories(demo_picture_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+set_tests_properties(demo_picture_test PROPERTIES FIXTURES_REQUIRED test_database
+  ENVIRONMENT "CHROMOCAP_TEST_DB=${TEST_DB};CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
