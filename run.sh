@@ -10,6 +10,9 @@ tools/install-deps.sh
 cmake --preset host-relwithdebinfo >/dev/null
 cmake --build --preset host-relwithdebinfo --target chromocap chromocapd
 bin=build/host-relwithdebinfo
+# 20,000 entries: the knee of the measured curve (docs/RESULTS.md, tools/bench/db_curve.sh):
+# 5-10k are 2-3 mm worse, 40k and 80k no better than a second 20k sample, at 2.6x / 6.2x the
+# build time.
 entries=${CHROMOCAP_DEMO_ENTRIES:-20000}
 db=$bin/data/default-$entries.chromodb
 mkdir -p "$bin/data" out
