@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The test command: installs what is missing, builds, and runs every test — host (unit,
-# end-to-end, real-kernel-driver VM tests), each libFuzzer target briefly, and the core
-# cross-built for aarch64 and armhf under qemu-user.
+# end-to-end, real-kernel-driver VM tests, the arm64 appliance booted under qemu-system-aarch64),
+# each libFuzzer target briefly, and the core cross-built for aarch64 and armhf under qemu-user.
 # Works from a clone anywhere (under /tmp, /root, in a path with spaces). Exits non-zero if
 # anything fails.
 set -euo pipefail
@@ -12,6 +12,9 @@ jobs=$(nproc)
 echo "== host: configure, build, test"
 cmake --preset host-relwithdebinfo >/dev/null
 cmake --build --preset host-relwithdebinfo -j "$jobs"
+# The arm64 .debs that the arm64 appliance VM test (vm_arm64_appliance) boots.
+echo "== arm64 packages (deb-arm64 preset): cross-build, cpack"
+tests/vm/arm64/build-debs.sh
 ctest --preset host-relwithdebinfo -j "$jobs"
 
 # Every parser of outside data under libFuzzer, a few seconds each on its checked-in corpus

@@ -93,8 +93,9 @@ int main(int argc, char** argv) {
   if (cmd == "record-gamepad" && argc == 4) return recordGamepad(argv[2], argv[3]);
   if (cmd == "check-host" && argc == 6) return checkHostReads(argv[2], argv[3], argv[4], std::atoi(argv[5]));
   if (cmd == "check-evdev" && argc == 5) return checkEvdev(argv[2], argv[3], std::atoi(argv[4]));
+  if (cmd == "check-hidraw" && argc == 5) return checkHidrawGamepad(argv[2], argv[3], std::atoi(argv[4]));
   if (cmd == "check-track" && argc == 6)
     return checkTracking(argv[2], argv[3], std::atof(argv[4]), std::atof(argv[5]));
-  std::fprintf(stderr, "usage: e2e_vm_tool loop|play|grab|record-gamepad|check-host|check-evdev|check-track ...\n");
+  std::fprintf(stderr, "usage: e2e_vm_tool loop|play|grab|record-gamepad|check-host|check-evdev|check-hidraw|check-track ...\n");
   return 2;
 }

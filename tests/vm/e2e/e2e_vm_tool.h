@@ -30,6 +30,8 @@ int recordGamepad(const std::string& name, const std::string& outPath);
 int checkHostReads(const std::string& trackerPath, const std::string& hostPath, const std::string& clientLog,
                    int expectedReads);
 int checkEvdev(const std::string& trackerPath, const std::string& evdevPath, int minTracked);
+// Raw gamepad reports read from a hidraw node (the arm64 appliance test, tests/vm/arm64).
+int checkHidrawGamepad(const std::string& trackerPath, const std::string& rawPath, int minReports);
 int checkTracking(const std::string& trackerPath, const std::string& truthPath, double minFoundFraction,
                   double maxWristErrorPx);
 

@@ -13,7 +13,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -172,6 +174,45 @@ int checkTracking(const std::string& trackerPath, const std::string& truthPath, 
   check(near >= 0.9 * found, std::to_string(near) + " of " + std::to_string(found) + " found wrists within " +
                                  std::to_string(static_cast<int>(maxWristErrorPx)) + " px of a true wrist");
   check(distinct.size() >= 3, std::to_string(distinct.size()) + " distinct tracked poses (the picture moves)");
+  return 0;
+}
+
+}  // namespace chromocap::e2e
+
+namespace chromocap::e2e {
+
+// The gamepad's raw reports as a host program reads them from its hidraw node (report ID
+// first, GamepadReport's packed layout): each must be toReport(mapGamepad()) of a tracked
+// pose, in tracker order (the host may miss reports, never reorder or invent them); the file
+// holds whole reports only, at least `minReports` of them. Report ID, buttons and hat must be
+// equal; each axis within one count, because the reference poses come back from JSON text
+// (pose_json.h's printed precision), which can move a value across a rounding boundary.
+int checkHidrawGamepad(const std::string& trackerPath, const std::string& rawPath, int minReports) {
+  std::vector<platform::hid::GamepadReport> mapped;
+  for (const TrackedPose& p : readPoseLines(trackerPath)) mapped.push_back(platform::toReport(platform::mapGamepad(p, {})));
+  std::ifstream in(rawPath, std::ios::binary);
+  if (!in) fail("cannot read " + rawPath);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  constexpr std::size_t kSize = sizeof(platform::hid::GamepadReport);
+  if (bytes.size() % kSize != 0) fail(rawPath + ": " + std::to_string(bytes.size()) + " bytes is no whole number of reports");
+  const auto near = [](const platform::hid::GamepadReport& a, const platform::hid::GamepadReport& b) {
+    for (int i = 0; i < 6; ++i)
+      if (std::abs(a.axes[i] - b.axes[i]) > 1) return false;
+    return a.reportId == b.reportId && a.buttons == b.buttons && a.hat == b.hat;
+  };
+  std::size_t next = 0;
+  int reports = 0, tracked = 0;
+  for (std::size_t off = 0; off < bytes.size(); off += kSize, ++reports) {
+    platform::hid::GamepadReport seen;
+    std::memcpy(&seen, bytes.data() + off, kSize);
+    std::size_t k = next;
+    while (k < mapped.size() && !near(seen, mapped[k])) ++k;
+    if (k == mapped.size()) fail("hidraw gamepad report " + std::to_string(reports) + " is no later tracked pose's report");
+    next = k + 1;
+    tracked += (mapped[k].buttons >> platform::button::kTracked) & 1;
+  }
+  check(reports >= minReports, std::to_string(reports) + " raw hidraw gamepad reports are the reports of tracked poses, in order; " +
+                                   std::to_string(tracked) + " show the glove tracked");
   return 0;
 }
 
