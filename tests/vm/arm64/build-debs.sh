@@ -2,14 +2,17 @@
 # tests/vm/arm64/build-debs.sh: the arm64 packages the arm64 appliance VM test installs,
 # cross-built with the deb-arm64 preset into build/deb-arm64/: chromocap (the appliance),
 # chromocap-data and chromocap-host. Adds the foreign architecture arm64 and the arm64 -dev
-# packages when missing (apt-get, as root). Incremental: a no-op when nothing changed.
+# packages when missing (apt-get; as root or with sudo). Incremental: a no-op when nothing
+# changed.
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo=sudo
 dev="libpng-dev zlib1g-dev libturbojpeg0-dev libusbgx-dev libconfig-dev libusb-1.0-0-dev libstdc++6"
 if ! dpkg --print-foreign-architectures | grep -qx arm64; then
   echo "build-debs: dpkg --add-architecture arm64" >&2
-  dpkg --add-architecture arm64
-  apt-get update -qq
+  $sudo dpkg --add-architecture arm64
+  $sudo apt-get update -qq
 fi
 missing=()
 for p in $dev; do
@@ -17,8 +20,8 @@ for p in $dev; do
 done
 if [ ${#missing[@]} -gt 0 ]; then
   echo "build-debs: apt-get install ${missing[*]}" >&2
-  apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null ||
-    { apt-get update -qq && apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null; } ||
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null ||
+    { $sudo apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null; } ||
     { echo "build-debs: FAIL: apt-get install ${missing[*]}" >&2; exit 1; }
 fi
 cmake --preset deb-arm64 > /dev/null
