@@ -87,7 +87,10 @@ def check(db, log, exp_path, fd):
             for s in frame.signals:
                 want = expected(name, s.name, p, i % 256)
                 got = decoded[s.name]
-                if abs(got - want) > float(s.factor) / 2 + 1e-9:
+                # Half a step, plus the float's own precision: a value a few ULPs from a
+                # rounding boundary may land on either side (the JSON reference is printed
+                # with 8 digits; arm64's compiler contracts a*b+c into one rounding).
+                if abs(got - want) > float(s.factor) / 2 + 1e-9 + 1e-6 * abs(want):
                     sys.exit("pose %d %s.%s: decoded %s, sent %s" % (i, name, s.name, got, want))
                 checked += 1
     print("decode_can: %s: %d poses, %d frames, %d signals match the DBC decoding" % (log, len(poses), frames, checked))

@@ -8,8 +8,8 @@
 set -uo pipefail
 run=/run/chromocap-arm64
 out=/mnt/chromocap-out
-reads=${CHROMOCAP_ARM64_READS:-15}     # vendor reports chromocap-host reads
-poses=${CHROMOCAP_ARM64_POSES:-40}      # poses chromocapd tracks before it is stopped
+reads=15   # vendor reports chromocap-host reads
+poses=40   # poses chromocapd tracks before the test stops it
 token=$(tr ' ' '\n' < /proc/cmdline | sed -n 's/^chromocap.token=//p')
 say() { echo "chromocap-arm64-check: $*"; }
 collect() {
