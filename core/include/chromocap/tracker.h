@@ -3,7 +3,8 @@
 //   locate      §5.1 histogram localisation inside it -> the region to classify
 //   classify    §5.3.1 white balance W + Gaussian classes + denoise, one pass over the region,
 //               with the reference-illuminant recovery when too few pixels classify
-//   crop        mean-shift inside the region (§4.1.2)
+//   crop        grown from the located window across small gaps (seededCrop; mean-shift,
+//               §4.1.2, when nothing was located); ids outside the hand's box cleared
 //   lookup      tiny image -> §4.2 codes (or brute force) -> k nearest
 //   blend       Eq. 4.1, placed in the camera from the crop -> the prior q_p
 //   predict     rasterize q_p (§5.3.2)
