@@ -5,6 +5,9 @@
 # Full lookups for instruction counting (callgrind, qemu): core only, so cross builds have it.
 add_executable(lookup_count lookup_count.cpp)
 target_link_libraries(lookup_count PRIVATE chromocap::core chromocap::warnings)
+# Tracker::track() over the frames tracker_frame wrote, for instructions per frame (qemu, callgrind).
+add_executable(tracker_count tracker_count.cpp)
+target_link_libraries(tracker_count PRIVATE chromocap::core chromocap::warnings)
 if(CHROMOCAP_CORE_ONLY)
   return()
 endif()
@@ -24,7 +27,8 @@ target_link_libraries(lookup_bench PRIVATE chromocap::core chromocap::platform b
 add_executable(lookup_memory lookup_memory.cpp)
 target_link_libraries(lookup_memory PRIVATE chromocap::core chromocap::platform chromocap::warnings)
 
-# The whole Tracker::track() per frame, stage by stage (simulated frames, any database).
+# The whole Tracker::track() per frame, stage by stage: median and p90 over the built-in
+# sequences (simulated frames, any database); writes the frames for tracker_count.
 add_executable(tracker_frame tracker_frame.cpp)
 target_link_libraries(tracker_frame PRIVATE chromocap::session CLI11::CLI11 chromocap::warnings)
 

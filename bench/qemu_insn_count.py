@@ -6,7 +6,9 @@ Method: run qemu with `-d in_asm,exec,nochain`. `in_asm` prints every translatio
 its guest instructions when it is translated; `exec` with `nochain` prints one "Trace" line every
 time a TB runs. Executed instructions = sum over Trace lines of the instruction count of that TB
 (its latest translation). Per-query counts come from the difference of two runs (Q1 and Q2
-queries), so start-up and data generation cancel.
+queries), so start-up and data generation cancel. The log goes through a named pipe and is
+counted as it is written, so a run of a few hundred million instructions (a tracker frame is
+tens of millions; the log would be gigabytes) needs no disk.
 
 usage: qemu_insn_count.py <qemu> [qemu args...] -- <program> [args...] <Q1> <Q2>
   (the program is run twice, with Q1 and with Q2 appended as its last argument)
@@ -24,8 +26,9 @@ INSN = re.compile(r"^0x([0-9a-f]+):")
 def count(qemu, command, queries):
     with tempfile.TemporaryDirectory() as tmp:
         log = os.path.join(tmp, "qemu.log")
-        subprocess.run(qemu + ["-d", "in_asm,exec,nochain", "-D", log] + command + [str(queries)],
-                       check=True, stdout=subprocess.DEVNULL)
+        os.mkfifo(log)
+        run = subprocess.Popen(qemu + ["-d", "in_asm,exec,nochain", "-D", log] + command + [str(queries)],
+                               stdout=subprocess.DEVNULL)
         sizes, total, tb_pc, tb_len = {}, 0, None, 0
         with open(log, errors="replace") as f:
             for line in f:
@@ -42,6 +45,8 @@ def count(qemu, command, queries):
                 m = TRACE.match(line)
                 if m:
                     total += sizes.get(int(m.group(1), 16), 0)
+        if run.wait() != 0:
+            raise subprocess.CalledProcessError(run.returncode, run.args)
         return total
 
 

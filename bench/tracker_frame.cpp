@@ -1,9 +1,19 @@
-// The tracker's frame cost (issue: "<= 4 ms including IK" on one core, 640x480, 100k entries):
-// simulated frames are rendered first, then tracked, and the median of each stage and of the
-// whole track() is printed, with the stages switched as `chromocap evaluate --ablation` does.
-// Only Tracker::track() is timed; the simulator is not.
+// The tracker's frame cost (issue 8: "<= 4 ms including IK" on one core, 640x480, 100k entries):
+// simulated frames of the built-in sequences are rendered first, then tracked, and the median
+// and 90th percentile of each stage and of the whole track() are printed, with the stages
+// switched as `chromocap evaluate --ablation` does. Only Tracker::track() is timed; the simulator
+// is not. Each sequence starts from a reset tracker (a whole-frame search, no history), as a
+// session would. Run it pinned to one core: `taskset -c 1 tracker_frame --db ...`. Stages are
+// timed in the thread's CPU time (--wall: wall clock), so that other processes on a shared
+// machine do not count; the two agree on an idle one.
 //
-//   tracker_frame --db hand.chromodb [--sequence medley] [--frames 150] [--no-ik] [--no-region]
+// --write-frames / --write-colours save the frames and the colour model for tracker_count, the
+// core-only driver that counts instructions per frame under qemu-user (bench/CMakeLists.txt).
+//
+//   tracker_frame --db hand.chromodb [--sequence all|NAME] [--frames 60] [--seed 1] [--no-ik]
+//                 [--no-region] [--no-locate] [--wall] [--write-frames F] [--write-colours F]
+#include "assets.h"
+#include "frame_file.h"
 #include "session.h"
 #include "sequence.h"
 #include "sim_source.h"
@@ -11,30 +21,56 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <vector>
 
 namespace chromocap {
 namespace {
 
-double median(std::vector<double> v) {
+// The tracking thread's CPU time: on a shared machine, wall time also counts the slices other
+// processes run on the same core; this clock does not.
+class ThreadCpuClock final : public Clock {
+ public:
+  std::uint64_t nowNs() const override {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<std::uint64_t>(t.tv_sec) * 1000000000u + static_cast<std::uint64_t>(t.tv_nsec);
+  }
+};
+
+// The value at fraction p of the sorted samples (nearest rank: p = 0.5 the median, 0.9 the p90).
+double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
+  const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size())));
+  const std::size_t i = std::clamp<std::size_t>(rank, 1, v.size()) - 1;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(i), v.end());
+  return v[i];
 }
 
+struct Clip {
+  std::string name;
+  std::size_t first = 0, count = 0;  // frames[first, first + count)
+};
+
 int run(int argc, char** argv) {
-  CLI::App app{"tracker_frame: median time per stage of Tracker::track()"};
+  CLI::App app{"tracker_frame: median and p90 time per stage of Tracker::track()"};
   eval::SessionOptions options;
-  std::string sequence = "medley";
-  int frames = 150;
-  bool noIk = false, noRegion = false, noLocate = false;
+  std::string sequence = "all", framesOut, coloursOut;
+  int frames = 60;
+  std::uint64_t seed = 1;
+  bool noIk = false, noRegion = false, noLocate = false, wall = false;
   app.add_option("--db", options.database, "Pose database")->required();
-  app.add_option("--sequence", sequence, "Simulated sequence");
-  app.add_option("--frames", frames, "Frames");
+  app.add_option("--sequence", sequence, "Simulated sequence, or all of them in turn");
+  app.add_option("--frames", frames, "Frames per sequence")->check(CLI::PositiveNumber);
+  app.add_option("--seed", seed, "Sequence seed");
   app.add_flag("--no-ik", noIk, "Without IK, pose-assisted colour and white balance");
   app.add_flag("--no-region", noRegion, "Classify the whole frame every frame");
   app.add_flag("--no-locate", noLocate, "Without the §5.1 localisation");
+  app.add_flag("--wall", wall, "Time with the wall clock instead of the thread's CPU time");
+  app.add_option("--write-frames", framesOut, "Also write the frames (for tracker_count)");
+  app.add_option("--write-colours", coloursOut, "Also write the session's colour model (for tracker_count)");
   CLI11_PARSE(app, argc, argv);
   if (noIk) options.tracker.stages.ik = options.tracker.stages.whiteBalance = false;
   options.tracker.stages.region = !noRegion;
@@ -45,30 +81,69 @@ int run(int argc, char** argv) {
     return 2;
   }
   eval::Session& s = **session;
-  Result<poses::Sequence> seq = poses::Sequence::make(sequence, frames, 1);
-  if (!seq) {
-    std::fprintf(stderr, "tracker_frame: %s\n", seq.message().c_str());
-    return 2;
+  const ThreadCpuClock cpuClock;
+  if (!wall) {
+    Result<std::unique_ptr<Tracker>> t = Tracker::create(s.tracker->config(), s.database.view(), s.model,
+                                                         s.colours, s.garment, s.tracker->camera(), &cpuClock);
+    if (!t) {
+      std::fprintf(stderr, "tracker_frame: %s\n", t.message().c_str());
+      return 2;
+    }
+    s.tracker = std::move(t.value());
+    if (s.whiteBalance) s.tracker->setWhiteBalance(*s.whiteBalance);
   }
-  eval::SimulatedFrameSource source(s.model, s.garment, sim::SimulationConfig{}, std::move(seq.value()));
+
+  const std::vector<std::string> names =
+      sequence == "all" ? poses::Sequence::names() : std::vector<std::string>{sequence};
   std::vector<RgbImage> images;
-  Frame f;
-  while (source.next(f, 0) == 0) images.push_back(source.current().image);
+  std::vector<Clip> clips;
+  for (const std::string& name : names) {
+    Result<poses::Sequence> seq = poses::Sequence::make(name, frames, seed);
+    if (!seq) {
+      std::fprintf(stderr, "tracker_frame: --sequence: %s\n", seq.message().c_str());
+      return 2;
+    }
+    eval::SimulatedFrameSource source(s.model, s.garment, sim::SimulationConfig{}, std::move(seq.value()));
+    clips.push_back({name, images.size(), 0});
+    Frame f;
+    while (source.next(f, 0) == 0) images.push_back(source.current().image);
+    clips.back().count = images.size() - clips.back().first;
+  }
+  if (!framesOut.empty() && !bench::writeFrameFile(framesOut, images)) return 1;
+  if (!coloursOut.empty()) {
+    if (Status st = eval::writeTextFile(coloursOut, formatColourModel(s.colours)); !st) {
+      std::fprintf(stderr, "tracker_frame: --write-colours: %s\n", st.message().c_str());
+      return 1;
+    }
+  }
+
   std::vector<std::vector<double>> stage(kStageTimeFields.size());
   int found = 0;
-  for (std::size_t i = 0; i < images.size(); ++i) {
-    Frame frame;
-    frame.image = images[i].view();
-    frame.sequence = i;
-    found += s.tracker->track(frame).found;
-    const StageTimes& t = s.tracker->diagnostics().times;
-    for (std::size_t k = 0; k < kStageTimeFields.size(); ++k)
-      stage[k].push_back(static_cast<double>(t.*kStageTimeFields[k].field) * 1e-6);
+  for (const Clip& clip : clips) {
+    s.tracker->reset();
+    for (std::size_t i = clip.first; i < clip.first + clip.count; ++i) {
+      Frame frame;
+      frame.image = images[i].view();
+      frame.sequence = i - clip.first;
+      found += s.tracker->track(frame).found;
+      const StageTimes& t = s.tracker->diagnostics().times;
+      for (std::size_t k = 0; k < kStageTimeFields.size(); ++k)
+        stage[k].push_back(static_cast<double>(t.*kStageTimeFields[k].field) * 1e-6);
+    }
   }
-  std::printf("%s, %zu entries, %s, %d of %zu frames found; median ms per stage:\n",
-              options.database.c_str(), s.database.view().size(), sequence.c_str(), found, images.size());
-  for (std::size_t k = 0; k < kStageTimeFields.size(); ++k)
-    std::printf("  %-14s %7.3f\n", kStageTimeFields[k].name, median(stage[k]));
+  std::string seqs;
+  for (const Clip& c : clips) seqs += (seqs.empty() ? "" : ", ") + c.name;
+  std::printf("%s, %zu entries, %s (%d frames each, seed %llu), %d of %zu frames found\n",
+              options.database.c_str(), s.database.view().size(), seqs.c_str(), frames,
+              static_cast<unsigned long long>(seed), found, images.size());
+  std::printf("  %-14s %8s %8s %8s  (ms per frame, %s)\n", "stage", "median", "p90", "mean",
+              wall ? "wall clock" : "thread CPU time");
+  for (std::size_t k = 0; k < kStageTimeFields.size(); ++k) {
+    double sum = 0.0;
+    for (double v : stage[k]) sum += v;
+    std::printf("  %-14s %8.3f %8.3f %8.3f\n", kStageTimeFields[k].name, percentile(stage[k], 0.5),
+                percentile(stage[k], 0.9), stage[k].empty() ? 0.0 : sum / static_cast<double>(stage[k].size()));
+  }
   return 0;
 }
 

@@ -21,6 +21,10 @@
 //   1.25 ms for the ten quadratic forms in float; the table's quantisation is the one the plain
 //   classifier already has (the covariance includes it, colour_model.h).
 // - Whole refinement of a 200x200 region: 0.54 ms on one core of the development machine.
+// - Pixels farther than T / C from every predicted pixel (in whole cells, with the rounding
+//   bounded) cannot score below T; they are set to background without being looked at. The
+//   output is the same bits; the cost follows the predicted hand, not the region (§5.3.3's
+//   prior is what makes this exact).
 // - Scores are integers in 1/16 sigma: a colour whose Mahalanobis distance alone reaches the
 //   best score so far is skipped before its prior is looked up; ties keep the lower colour id.
 // No allocation per call; bit-identical on every architecture.
@@ -88,6 +92,7 @@ class PoseAssistedClassifier {
  private:
   PoseAssistedClassifier(const ColourModel& model, const Garment& garment, const PoseAssistedConfig& config);
   void buildSites(const PoseAssistedInput& input, int cell, int gw, int gh);
+  ImageRegion reachable(std::uint64_t gain, int limit, int cell, int width, int height) const;
 
   PoseAssistedConfig config_;
   std::array<std::uint8_t, kPatchCount + 1> patchColour_{};  // patch id -> colour id, [0] = 0
@@ -98,6 +103,7 @@ class PoseAssistedClassifier {
   std::vector<std::uint16_t> squared_;     // kColourCount grids of squared cell distances
   std::vector<std::uint8_t> labels_;       // kColourCount grids of nearest-site patches
   std::array<bool, kColourCount> present_{};
+  ImageRegion siteCells_{0, 0, -1, -1};  // inclusive bounds (cells) of every colour's sites; x1 < 0: none
 };
 
 }  // namespace chromocap

@@ -16,6 +16,12 @@
 //   triangles are a few millimetres across, so this only ever removes slivers at the border.
 // - Back-face culling is off by default: the mesh is closed, but rigid segments interpenetrate
 //   at the joints, and culling would then expose the inside of a neighbouring segment.
+// - A viewport (RenderOptions::viewport) limits the work to a rectangle of the frame: only its
+//   pixels are rasterized, depth-resolved and written, and each of them gets exactly the value
+//   a whole-frame render gives it (the edge functions are exact integers and the 1/z steps are
+//   replayed from the frame's own start column, so no bit differs). Pixels of the targets
+//   outside the viewport are left as they were. The tracker renders its estimates this way,
+//   in the region it classified (§5.3.3), at a fraction of a whole frame's cost.
 // - render() allocates nothing. All buffers are sized by the constructor.
 #pragma once
 
@@ -37,7 +43,8 @@ inline constexpr float kNearPlaneMm = 1.0f;
 inline constexpr std::int32_t kNoTriangle = -1;
 
 // Where render() writes. Each non-empty view must be exactly camera.width x camera.height;
-// empty views are skipped. Every pixel of a non-empty view is written (cleared first).
+// empty views are skipped. Every pixel of a non-empty view inside the viewport (the whole view
+// by default) is written (cleared first); the others are not touched.
 struct RenderTargets {
   IdImageView patchIds{};               // kBackground or mesh.trianglePatch of the visible triangle
   ImageView<std::int32_t> triangles{};  // kNoTriangle or the index of the visible triangle
@@ -46,6 +53,8 @@ struct RenderTargets {
 
 struct RenderOptions {
   bool cullBackFaces = false;  // drop triangles that are clockwise on screen (seen from inside)
+  // Render only these pixels (clipped to the frame); empty (the default): the whole frame.
+  ImageRegion viewport{};
 };
 
 enum class RenderStatus {
@@ -60,7 +69,7 @@ const char* toString(RenderStatus status);
 
 struct RenderStats {
   int trianglesDrawn = 0;   // passed near-plane, field-of-view and culling tests
-  int pixelsCovered = 0;    // pixels with a triangle after depth resolution
+  int pixelsCovered = 0;    // pixels of the viewport with a triangle after depth resolution
 };
 
 class Rasterizer {
@@ -93,12 +102,14 @@ class Rasterizer {
   void projectVertices(const PosedMesh& posed, const CameraIntrinsics& camera);
   void drawTriangle(std::int32_t index, const std::array<std::uint32_t, 3>& triangle,
                     bool cullBackFaces);
+  void markDirty(const Rect& drawn);
   void resolveTargets(const Mesh& mesh, const RenderTargets& targets);
 
   int maxWidth_;
   int maxHeight_;
   int width_ = 0;   // size of the current (last) render; also the stride of the buffers
   int height_ = 0;
+  Rect view_;       // the current render's viewport, inside the frame
   Rect dirty_;      // outside this rectangle invDepth_ and winner_ are empty
   std::vector<float> invDepth_;        // 1/z of the nearest surface so far, 0 = empty
   std::vector<std::int32_t> winner_;   // triangle owning each pixel, kNoTriangle = empty

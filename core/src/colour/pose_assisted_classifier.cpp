@@ -96,6 +96,7 @@ void PoseAssistedClassifier::buildSites(const PoseAssistedInput& in, int cell, i
   const std::size_t n = static_cast<std::size_t>(gw) * static_cast<std::size_t>(gh);
   std::fill(sites_.begin(), sites_.begin() + static_cast<std::ptrdiff_t>(n * kColourCount), std::uint8_t{0});
   present_.fill(false);
+  siteCells_ = {gw, gh, -1, -1};
   for (int r = 0; r < in.region.height(); ++r) {
     const std::uint8_t* row = in.predicted.row(in.region.y0 + r) + in.region.x0;
     const std::size_t cellRow = static_cast<std::size_t>(r / cell) * static_cast<std::size_t>(gw);
@@ -105,6 +106,8 @@ void PoseAssistedClassifier::buildSites(const PoseAssistedInput& in, int cell, i
         const std::size_t k = patchColour_[p] - 1u;
         sites_[k * n + cellRow + static_cast<std::size_t>(cx)] = p;
         present_[k] = true;
+        siteCells_ = {std::min(siteCells_.x0, cx), std::min(siteCells_.y0, r / cell),
+                      std::max(siteCells_.x1, cx), std::max(siteCells_.y1, r / cell)};
       }
       if (--left == 0) {
         left = cell;
@@ -115,6 +118,23 @@ void PoseAssistedClassifier::buildSites(const PoseAssistedInput& in, int cell, i
   for (std::size_t k = 0; k < static_cast<std::size_t>(kColourCount); ++k) {
     if (present_[k]) transform_.compute(sites_.data() + k * n, gw, gh, squared_.data() + k * n, labels_.data() + k * n);
   }
+}
+
+// The pixels (region coordinates) where some colour can still score below T. A pixel whose cell
+// lies more than R cells (in x or y) from every site cell is at least R + 1 cells from each, so
+// its prior is at least floor((R + 1) gain / 256) (sqrtQ8 >= 256 (R + 1)); R = ceil(256 limit
+// / gain) makes that >= limit, and the Mahalanobis term only adds. Without a prior (gain 0)
+// every pixel is reachable.
+ImageRegion PoseAssistedClassifier::reachable(std::uint64_t gain, int limit, int cell, int width,
+                                              int height) const {
+  if (siteCells_.x1 < 0) return {};  // no colour predicted in the region: nothing is classified
+  if (gain == 0) return ImageRegion::whole(width, height);
+  const std::uint64_t cells = (256u * static_cast<std::uint64_t>(limit) + gain - 1) / gain;
+  const int rcells = static_cast<int>(std::min<std::uint64_t>(cells, 1u << 16));
+  const auto px = [&](int c) { return static_cast<int>(std::clamp<std::int64_t>(std::int64_t{c} * cell, 0, 1 << 30)); };
+  return ImageRegion{px(siteCells_.x0 - rcells), px(siteCells_.y0 - rcells), px(siteCells_.x1 + rcells + 1),
+                     px(siteCells_.y1 + rcells + 1)}
+      .clippedTo(width, height);
 }
 
 PoseAssistedStats PoseAssistedClassifier::classify(const PoseAssistedInput& in, const PoseAssistedOutput& out) {
@@ -142,6 +162,7 @@ PoseAssistedStats PoseAssistedClassifier::classify(const PoseAssistedInput& in, 
   const int limit = static_cast<int>(std::lround(config_.threshold * kScoreOne));
   const std::size_t n = static_cast<std::size_t>(gw) * static_cast<std::size_t>(gh);
   const bool masked = !in.foreground.empty();
+  const ImageRegion reach = reachable(gain, limit, cell, region.width(), region.height());
   // Locals: the byte stores below may alias any member.
   const WhiteBalanceKernel balance(in.whiteBalance);
   const std::uint8_t* const lut = distanceLut_.data();
@@ -150,13 +171,20 @@ PoseAssistedStats PoseAssistedClassifier::classify(const PoseAssistedInput& in, 
   const std::uint32_t* const sqrtQ8 = sqrtQ8_.data();
   const std::array<bool, kColourCount> present = present_;
   for (int r = 0; r < region.height(); ++r) {
-    const std::uint8_t* px = in.frame.pixel(region.x0, region.y0 + r);
-    const std::uint8_t* fg = masked ? in.foreground.row(region.y0 + r) + region.x0 : nullptr;
     std::uint8_t* colours = out.colours.row(r);
     std::uint8_t* patches = out.patches.row(r);
+    // Outside `reach` no colour can score below T: background without a look.
+    const bool rowIn = r >= reach.y0 && r < reach.y1;
+    const int xa = rowIn ? reach.x0 : region.width(), xb = rowIn ? reach.x1 : region.width();
+    std::fill(colours, colours + xa, kBackground);
+    std::fill(patches, patches + xa, std::uint8_t{0});
+    std::fill(colours + xb, colours + region.width(), kBackground);
+    std::fill(patches + xb, patches + region.width(), std::uint8_t{0});
+    const std::uint8_t* px = in.frame.pixel(region.x0 + xa, region.y0 + r);
+    const std::uint8_t* fg = masked ? in.foreground.row(region.y0 + r) + region.x0 : nullptr;
     const std::size_t cellRow = static_cast<std::size_t>(r / cell) * static_cast<std::size_t>(gw);
-    std::size_t at = cellRow;
-    for (int x = 0, left = cell; x < region.width(); ++x, px += 3) {
+    std::size_t at = cellRow + static_cast<std::size_t>(xa / cell);
+    for (int x = xa, left = cell - xa % cell; x < xb; ++x, px += 3) {
       if (left == 0) {
         left = cell;
         ++at;

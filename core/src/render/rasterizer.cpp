@@ -106,6 +106,11 @@ RenderStatus Rasterizer::render(const Mesh& mesh, const PosedMesh& posed,
   width_ = camera.width;
   height_ = camera.height;
   stats_ = {};
+  const ImageRegion view = options.viewport.empty()
+                               ? ImageRegion::whole(width_, height_)
+                               : options.viewport.clippedTo(width_, height_);
+  if (view.empty()) return RenderStatus::kOk;  // nothing of the frame asked for: nothing written
+  view_ = {view.x0, view.y0, view.x1 - 1, view.y1 - 1};
   projectVertices(posed, camera);
   const auto count = static_cast<std::int32_t>(mesh.triangles.size());
   for (std::int32_t t = 0; t < count; ++t) {
@@ -167,10 +172,13 @@ void Rasterizer::drawTriangle(std::int32_t index, const std::array<std::uint32_t
     area = -area;
   }
 
-  const std::int64_t x0 = std::max<std::int64_t>(ceilToPixel(std::min({a.x, b.x, c.x})), 0);
-  const std::int64_t y0 = std::max<std::int64_t>(ceilToPixel(std::min({a.y, b.y, c.y})), 0);
-  const std::int64_t x1 = std::min<std::int64_t>(floorToPixel(std::max({a.x, b.x, c.x})), width_ - 1);
-  const std::int64_t y1 = std::min<std::int64_t>(floorToPixel(std::max({a.y, b.y, c.y})), height_ - 1);
+  // The bounding box clipped to the frame (where a whole-frame render starts each row's 1/z
+  // steps), then to the viewport.
+  const std::int64_t frameX0 = std::max<std::int64_t>(ceilToPixel(std::min({a.x, b.x, c.x})), 0);
+  const std::int64_t x0 = std::max<std::int64_t>(frameX0, view_.x0);
+  const std::int64_t y0 = std::max<std::int64_t>(ceilToPixel(std::min({a.y, b.y, c.y})), view_.y0);
+  const std::int64_t x1 = std::min<std::int64_t>(floorToPixel(std::max({a.x, b.x, c.x})), view_.x1);
+  const std::int64_t y1 = std::min<std::int64_t>(floorToPixel(std::max({a.y, b.y, c.y})), view_.y1);
   ++stats_.trianglesDrawn;
   if (x0 > x1 || y0 > y1) return;
 
@@ -191,11 +199,16 @@ void Rasterizer::drawTriangle(std::int32_t index, const std::array<std::uint32_t
   };
   // Stepped in double: float steps drift by ~1e-7 relative per pixel across wide triangles.
   const double zdx = db * static_cast<double>(w1dx) + dc * static_cast<double>(w2dx);
+  // A viewport that cuts the triangle's left side: each row's 1/z still starts at the frame's
+  // first column and takes the skipped steps, so every pixel gets the whole-frame value.
+  const std::int64_t skipped = x0 - frameX0;
+  const std::int64_t w1Skip = skipped * w1dx, w2Skip = skipped * w2dx;
 
   bool any = false;
   for (std::int64_t y = y0; y <= y1; ++y) {
     std::int64_t w0 = w0Row, w1 = w1Row, w2 = w2Row;
-    double z = zAt(w1Row - fillBias(c, a), w2Row - fillBias(a, b));
+    double z = zAt(w1Row - w1Skip - fillBias(c, a), w2Row - w2Skip - fillBias(a, b));
+    for (std::int64_t k = 0; k < skipped; ++k) z += zdx;
     const std::size_t row = static_cast<std::size_t>(y) * width_;
     for (std::int64_t x = x0; x <= x1; ++x) {
       if ((w0 | w1 | w2) >= 0) {
@@ -216,25 +229,32 @@ void Rasterizer::drawTriangle(std::int32_t index, const std::array<std::uint32_t
     w1Row += w1dy;
     w2Row += w2dy;
   }
-  if (!any) return;
-  if (dirty_.x1 < dirty_.x0) {
-    dirty_ = {static_cast<int>(x0), static_cast<int>(y0), static_cast<int>(x1), static_cast<int>(y1)};
-  } else {
-    dirty_.x0 = std::min(dirty_.x0, static_cast<int>(x0));
-    dirty_.y0 = std::min(dirty_.y0, static_cast<int>(y0));
-    dirty_.x1 = std::max(dirty_.x1, static_cast<int>(x1));
-    dirty_.y1 = std::max(dirty_.y1, static_cast<int>(y1));
+  if (any) {
+    markDirty({static_cast<int>(x0), static_cast<int>(y0), static_cast<int>(x1), static_cast<int>(y1)});
   }
 }
 
+void Rasterizer::markDirty(const Rect& drawn) {
+  if (dirty_.x1 < dirty_.x0) {
+    dirty_ = drawn;
+    return;
+  }
+  dirty_.x0 = std::min(dirty_.x0, drawn.x0);
+  dirty_.y0 = std::min(dirty_.y0, drawn.y0);
+  dirty_.x1 = std::max(dirty_.x1, drawn.x1);
+  dirty_.y1 = std::max(dirty_.y1, drawn.y1);
+}
+
 void Rasterizer::resolveTargets(const Mesh& mesh, const RenderTargets& targets) {
-  for (int y = 0; y < height_; ++y) {
+  // Every drawn pixel lies in the viewport, so the dirty rectangle does too.
+  const int x0 = view_.x0, n = view_.x1 - view_.x0 + 1;
+  for (int y = view_.y0; y <= view_.y1; ++y) {
     std::uint8_t* ids = targets.patchIds.empty() ? nullptr : targets.patchIds.row(y);
     std::int32_t* tris = targets.triangles.empty() ? nullptr : targets.triangles.row(y);
     float* depth = targets.depth.empty() ? nullptr : targets.depth.row(y);
-    if (ids) std::fill(ids, ids + width_, kBackground);
-    if (tris) std::fill(tris, tris + width_, kNoTriangle);
-    if (depth) std::fill(depth, depth + width_, 0.0f);
+    if (ids) std::fill_n(ids + x0, n, kBackground);
+    if (tris) std::fill_n(tris + x0, n, kNoTriangle);
+    if (depth) std::fill_n(depth + x0, n, 0.0f);
     if (y < dirty_.y0 || y > dirty_.y1) continue;
     const std::size_t row = static_cast<std::size_t>(y) * width_;
     for (int x = dirty_.x0; x <= dirty_.x1; ++x) {

@@ -162,7 +162,7 @@ HandPose Tracker::refine(const Frame& frame, const HandPose& prior) {
   HandPose q = prior;
   std::uint64_t t = now();
   if (p_->ik) {
-    const int rendered = p_->render->render(prior);
+    const int rendered = p_->render->render(prior, region);
     const std::uint64_t t1 = now();
     times.predict = t1 - t;
     if (rendered > 0) {
@@ -182,7 +182,7 @@ HandPose Tracker::refine(const Frame& frame, const HandPose& prior) {
     }
   }
   if (config_.stages.whiteBalance) {
-    p_->expectedPixels = p_->render->render(q);
+    p_->expectedPixels = p_->render->render(q, region, tracking::RenderMaps::kPatchIds);
     p_->classify.updateWhiteBalance(frame.image, region, p_->render->patchIds(),
                                     p_->refine ? p_->refine->regionColours() : ConstIdImageView{});
     times.whiteBalance = now() - t;

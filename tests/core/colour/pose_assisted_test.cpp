@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <vector>
@@ -243,6 +245,48 @@ TEST(PoseAssistedClassifier, NeverChoosesAnUnpredictedColourAndHonoursTheMask) {
   }
   EXPECT_EQ(colour1, 15 * 30);  // the unmasked part of patch 1
   EXPECT_EQ(stats.classified, colour1);
+}
+
+// A region much larger than the prior's reach T / C: pixels of a perfect colour-1 match are
+// classified out to about T s / C from the one predicted patch and no farther. The classifier
+// does not look at pixels beyond its bound on that reach; this checks the bound cuts nothing
+// the score would have kept (the farthest classified pixel is where T / C puts it).
+TEST(PoseAssistedClassifier, ClassifiesOutToThePriorsReachAndNoFarther) {
+  const ColourModel model = testing::paletteModel(5.0f);
+  const Garment g = splitGarment();
+  const int size = 360;
+  Image<std::uint8_t> truth(size, size, 1), predicted(size, size);
+  testing::fillRect(predicted, 175, 175, 184, 184, 1);  // inclusive: 10 x 10 in the middle
+  RgbImage frame(size, size);
+  testing::renderFrame(truth, g, model, Mat3f::Identity(), 0.0f, {0, 0, 0}, 1, frame);
+  Image<std::uint8_t> colours(size, size), patches(size, size);
+  colours.fill(77);
+  patches.fill(77);
+  Result<PoseAssistedClassifier> pac = PoseAssistedClassifier::create(model, g);
+  ASSERT_TRUE(pac.isOk());
+  const float s = 60.0f;  // C = 6 / 60: T / C = 50 pixels
+  const PoseAssistedInput input{frame.view(), ImageRegion::whole(size, size), WhiteBalanceQ12{},
+                                std::as_const(predicted).view(), s, {}};
+  const PoseAssistedStats stats = pac->classify(input, {colours.view(), patches.view()});
+  ASSERT_EQ(stats.cellSize, 6);
+  float farthest = 0.0f;
+  int classified = 0;
+  for (int y = 0; y < size; ++y) {
+    for (int x = 0; x < size; ++x) {
+      const std::uint8_t c = colours.at(x, y);
+      ASSERT_TRUE(c == kBackground || c == 1) << x << "," << y;
+      ASSERT_EQ(patches.at(x, y), c == 1 ? 1 : 0) << x << "," << y;
+      if (c != 1) continue;
+      ++classified;
+      const float dx = static_cast<float>(std::max({175 - x, x - 184, 0}));
+      const float dy = static_cast<float>(std::max({175 - y, y - 184, 0}));
+      farthest = std::max(farthest, std::sqrt(dx * dx + dy * dy));
+    }
+  }
+  EXPECT_EQ(stats.classified, classified);
+  // Distances are whole cells of 6 pixels: the edge lies within about two cells of 50 pixels.
+  EXPECT_GT(farthest, 50.0f - 12.0f);
+  EXPECT_LT(farthest, 50.0f + 12.0f);
 }
 
 }  // namespace

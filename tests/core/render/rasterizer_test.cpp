@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdlib>
+#include <cstring>
 #include <utility>
 #include <vector>
 
@@ -360,6 +361,88 @@ TEST(Rasterizer, RenderDoesNotAllocate) {
   const long after = testing::allocationCount();
   ASSERT_EQ(status, RenderStatus::kOk);
   EXPECT_EQ(after, before);
+}
+
+// Viewport renders against a whole-frame render of the same scene: inside the viewport every
+// pixel of every map is the same bits; outside it nothing is written.
+void expectViewportMatchesWholeFrame(const Scene& s, const CameraIntrinsics& cam,
+                                     const ImageRegion& viewport) {
+  Rasterizer r(cam.width, cam.height);
+  Maps whole(cam);
+  ASSERT_EQ(r.render(s.mesh, s.posed, cam, whole.targets()), RenderStatus::kOk);
+  const int drawn = r.stats().trianglesDrawn;
+  Maps part(cam);
+  part.ids.fill(0xAB);
+  part.tris.fill(-7);
+  part.depth.fill(-3.0f);
+  ASSERT_EQ(r.render(s.mesh, s.posed, cam, part.targets(), {.viewport = viewport}), RenderStatus::kOk);
+  EXPECT_EQ(r.stats().trianglesDrawn, drawn);
+  const ImageRegion v = viewport.clippedTo(cam.width, cam.height);
+  int covered = 0, differ = 0;
+  for (int y = 0; y < cam.height; ++y) {
+    for (int x = 0; x < cam.width; ++x) {
+      if (v.contains(x, y)) {
+        covered += whole.tris.at(x, y) != kNoTriangle ? 1 : 0;
+        const bool same = part.ids.at(x, y) == whole.ids.at(x, y) &&
+                          part.tris.at(x, y) == whole.tris.at(x, y) &&
+                          std::memcmp(&part.depth.at(x, y), &whole.depth.at(x, y), sizeof(float)) == 0;
+        differ += same ? 0 : 1;
+      } else {
+        differ += part.ids.at(x, y) == 0xAB && part.tris.at(x, y) == -7 && part.depth.at(x, y) == -3.0f ? 0 : 1;
+      }
+    }
+  }
+  EXPECT_EQ(differ, 0) << v.x0 << "," << v.y0 << " " << v.x1 << "," << v.y1;
+  EXPECT_EQ(r.stats().pixelsCovered, covered);
+}
+
+TEST(Rasterizer, ViewportRenderIsTheWholeFrameRenderInsideItAndTouchesNothingElse) {
+  const CameraIntrinsics cam = unitCamera();
+  Scene s;
+  // A tilted plane (1/z varies along x, so a wrong start of the 1/z steps shows in the depth
+  // bits), overlapping rectangles at other depths and a thin sliver.
+  const auto a = s.add(Vec3f(-200, -150, 150)), b = s.add(Vec3f(-180, 160, 400));
+  const auto c = s.add(Vec3f(210, 140, 260)), d = s.add(Vec3f(190, -170, 120));
+  s.triangle(a, b, c, 1);
+  s.triangle(a, c, d, 2);
+  s.rectangle(100, 100, 400, 300, 3, 180.0f);
+  s.rectangle(250, 50, 270, 420, 4, 90.0f);
+  const auto e = s.add(atPixel(10.3f, 470.2f)), f = s.add(atPixel(630.6f, 471.1f));
+  const auto g = s.add(atPixel(631.1f, 473.9f, 120.0f));
+  s.triangle(e, f, g, 5);
+  for (const ImageRegion& v : {ImageRegion{0, 0, 640, 480}, ImageRegion{137, 91, 389, 333},
+                               ImageRegion{255, 0, 256, 480}, ImageRegion{-50, -20, 100, 90},
+                               ImageRegion{600, 400, 700, 500}, ImageRegion{1, 469, 639, 475}}) {
+    expectViewportMatchesWholeFrame(s, cam, v);
+  }
+}
+
+TEST(Rasterizer, EmptyViewportMeansTheWholeFrameAndOneOutsideItDrawsNothing) {
+  const CameraIntrinsics cam = unitCamera();
+  Scene s;
+  s.rectangle(10, 10, 20, 20, 3);
+  Rasterizer r(640, 480);
+  Maps m(cam);
+  ASSERT_EQ(r.render(s.mesh, s.posed, cam, m.targets(), {.viewport = {}}), RenderStatus::kOk);
+  EXPECT_EQ(coverage(m.ids, 3).count, 100);
+  m.ids.fill(9);
+  ASSERT_EQ(r.render(s.mesh, s.posed, cam, m.targets(), {.viewport = {700, 0, 800, 100}}), RenderStatus::kOk);
+  EXPECT_EQ(coverage(m.ids, 9).count, 640 * 480);
+  EXPECT_EQ(r.stats().pixelsCovered, 0);
+}
+
+TEST(Rasterizer, AViewportRenderClearsWhatThePreviousRenderDrewInsideIt) {
+  const CameraIntrinsics cam = unitCamera();
+  Scene first, second;
+  first.rectangle(10, 10, 60, 60, 1, 120.0f);
+  second.rectangle(40, 40, 50, 50, 2, 500.0f);
+  Rasterizer r(640, 480);
+  Maps m(cam);
+  ASSERT_EQ(r.render(first.mesh, first.posed, cam, m.targets()), RenderStatus::kOk);
+  ASSERT_EQ(r.render(second.mesh, second.posed, cam, m.targets(), {.viewport = {30, 0, 640, 480}}),
+            RenderStatus::kOk);
+  EXPECT_EQ(coverage(m.ids, 2).count, 100);
+  EXPECT_EQ(coverage(m.ids, 1).count, 20 * 50);  // x 10..29 was outside the viewport
 }
 
 TEST(IdMaps, CentroidOfARenderedRectangle) {

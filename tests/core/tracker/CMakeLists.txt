@@ -1,1 +1,5 @@
-# tests/core/tracker
+# tests/core/tracker: the tracker's private stages (core/src/tracker), tested through their
+# headers; Tracker::track() end to end is in tests/tools/tracking.
+chromocap_add_test(NAME pose_render_test SOURCES pose_render_test.cpp
+  LIBS chromocap::core chromocap_allocation_counter LABELS core)
+target_include_directories(pose_render_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
