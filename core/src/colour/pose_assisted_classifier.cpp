@@ -96,7 +96,8 @@ void PoseAssistedClassifier::buildSites(const PoseAssistedInput& in, int cell, i
   const std::size_t n = static_cast<std::size_t>(gw) * static_cast<std::size_t>(gh);
   std::fill(sites_.begin(), sites_.begin() + static_cast<std::ptrdiff_t>(n * kColourCount), std::uint8_t{0});
   present_.fill(false);
-  siteCells_ = {gw, gh, -1, -1};
+  // Locals: the byte stores into sites_ may alias a member.
+  int sx0 = gw, sy0 = gh, sx1 = -1, sy1 = -1;
   for (int r = 0; r < in.region.height(); ++r) {
     const std::uint8_t* row = in.predicted.row(in.region.y0 + r) + in.region.x0;
     const std::size_t cellRow = static_cast<std::size_t>(r / cell) * static_cast<std::size_t>(gw);
@@ -106,8 +107,10 @@ void PoseAssistedClassifier::buildSites(const PoseAssistedInput& in, int cell, i
         const std::size_t k = patchColour_[p] - 1u;
         sites_[k * n + cellRow + static_cast<std::size_t>(cx)] = p;
         present_[k] = true;
-        siteCells_ = {std::min(siteCells_.x0, cx), std::min(siteCells_.y0, r / cell),
-                      std::max(siteCells_.x1, cx), std::max(siteCells_.y1, r / cell)};
+        sx0 = std::min(sx0, cx);
+        sx1 = std::max(sx1, cx);
+        sy1 = r / cell;
+        if (sy0 > sy1) sy0 = sy1;
       }
       if (--left == 0) {
         left = cell;
@@ -115,6 +118,7 @@ void PoseAssistedClassifier::buildSites(const PoseAssistedInput& in, int cell, i
       }
     }
   }
+  siteCells_ = {sx0, sy0, sx1, sy1};
   for (std::size_t k = 0; k < static_cast<std::size_t>(kColourCount); ++k) {
     if (present_[k]) transform_.compute(sites_.data() + k * n, gw, gh, squared_.data() + k * n, labels_.data() + k * n);
   }
