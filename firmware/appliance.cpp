@@ -11,6 +11,7 @@
 
 #include <pthread.h>
 #include <signal.h>
+#include <sys/stat.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -100,6 +101,20 @@ void finishRecording(std::unique_ptr<RotatingRecorder>& recorder) {
   recorder.reset();
 }
 
+// What identifies the file at a path, to try reopening a changed database once per change.
+struct FileStamp {
+  unsigned long long device = 0, inode = 0;
+  long long size = -1, mtimeNs = 0;
+  bool operator==(const FileStamp&) const = default;
+};
+
+FileStamp stampOf(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return {};
+  return {static_cast<unsigned long long>(st.st_dev), static_cast<unsigned long long>(st.st_ino),
+          static_cast<long long>(st.st_size), st.st_mtim.tv_sec * 1'000'000'000ll + st.st_mtim.tv_nsec};
+}
+
 sigset_t serviceSignals() {
   sigset_t set;
   sigemptyset(&set);
@@ -118,6 +133,7 @@ struct Appliance::Parts {
   std::string sourceUri;
   std::unique_ptr<FrameSource> source;
   std::unique_ptr<RotatingRecorder> recorder;
+  FileStamp databaseStamp;  // the database file when last opened or tried
 };
 
 Appliance::Appliance() : parts_(std::make_unique<Parts>()) {}
@@ -136,11 +152,12 @@ Result<std::unique_ptr<Appliance>> Appliance::open(const ApplianceConfig& config
   return appliance;
 }
 
-bool Appliance::apply(const ApplianceConfig& next, std::string& why) {
+bool Appliance::apply(const ApplianceConfig& next, std::string& why, bool reopenDatabase) {
   Parts& cur = *parts_;
   // 1. Open what changed, beside what runs; nothing running is touched until all of it opened.
   std::unique_ptr<eval::Session> session;
-  if (!cur.session || !sameSessionSettings(cur.config, next)) {
+  if (!cur.session || !sameSessionSettings(cur.config, next) || reopenDatabase) {
+    cur.databaseStamp = stampOf(next.database);
     Result<std::unique_ptr<eval::Session>> opened = openSessionFor(next);
     if (!opened) {
       why = opened.message();
@@ -227,6 +244,7 @@ void Appliance::startPipeline() {
   parts.monotonicTimestamps =
       (startsWith(p.sourceUri, "v4l2:") || startsWith(p.sourceUri, "libcamera:")) && p.config.pace == 0;
   parts.frameLimit = p.config.frames;
+  parts.database = &p.session->database.file();
   pipeline_.start(parts);
 }
 
@@ -248,6 +266,31 @@ void Appliance::reload(const ConfigLoader& loader, const ServiceNotifier& notifi
   }
 }
 
+void Appliance::watchDatabase(const ServiceNotifier& notifier) {
+  Parts& p = *parts_;
+  const std::string fault = pipeline_.databaseFault();
+  if (fault.empty() && !p.session->database.file().replacedOnDisk()) return;
+  const FileStamp now = stampOf(p.config.database);
+  if (now == p.databaseStamp) return;  // tried this version of the file already
+  notifier.notify("WATCHDOG=1");  // opening and verifying the new database may take a moment
+  std::string why;
+  if (apply(p.config, why, true)) {
+    std::printf("chromocapd: database %s changed on disk; reopened it, tracking again\n", p.config.database.c_str());
+    std::fflush(stdout);
+    notifier.notify("STATUS=database reopened; tracking " + p.source->name());
+    return;
+  }
+  if (fault.empty()) {
+    std::fprintf(stderr, "chromocapd: database %s was replaced but the new file is refused (%s); "
+                 "still tracking on the one opened before\n", p.config.database.c_str(), why.c_str());
+    notifier.notify("STATUS=new database refused: " + why);
+  } else {
+    std::fprintf(stderr, "chromocapd: database %s changed on disk and cannot be reopened yet (%s); "
+                 "sending 'no glove' until a valid one is in place\n", p.config.database.c_str(), why.c_str());
+    notifier.notify("STATUS=not tracking: " + fault);
+  }
+}
+
 int Appliance::run(const ConfigLoader& loader, const ServiceNotifier& notifier) {
   const sigset_t signals = serviceSignals();
   Parts& p = *parts_;
@@ -262,6 +305,7 @@ int Appliance::run(const ConfigLoader& loader, const ServiceNotifier& notifier) 
   std::uint64_t nextStats = lastPing + static_cast<std::uint64_t>(p.config.statsSeconds) * 1'000'000'000ull;
   std::uint64_t captureBeat = pipeline_.captureHeartbeat(), trackingBeat = pipeline_.trackingHeartbeat();
   bool stallReported = false;
+  std::uint64_t nextDatabaseCheck = lastPing + 1'000'000'000ull;
   for (;;) {
     const timespec wait{0, 50'000'000};
     const int sig = sigtimedwait(&signals, nullptr, &wait);
@@ -269,6 +313,10 @@ int Appliance::run(const ConfigLoader& loader, const ServiceNotifier& notifier) 
     if (sig == SIGHUP) reload(loader, notifier);
     if (pipeline_.finished()) break;
     const std::uint64_t now = kClock.nowNs();
+    if (now >= nextDatabaseCheck) {
+      watchDatabase(notifier);
+      nextDatabaseCheck = now + 1'000'000'000ull;
+    }
     if (pingEveryNs > 0 && now - lastPing >= pingEveryNs) {
       const std::uint64_t c = pipeline_.captureHeartbeat(), t = pipeline_.trackingHeartbeat();
       if (c != captureBeat && t != trackingBeat) {
@@ -307,10 +355,13 @@ void Appliance::shutdown() {
   for (auto& [uri, sink] : p.sinks)
     if (sink) sendNeutral(*sink);
   const PipelineSnapshot s = pipeline_.snapshot();
-  std::printf("chromocapd: stopped after %llu frames (glove lost in %llu, %llu dropped)\n",
+  std::printf("chromocapd: stopped after %llu frames (glove lost in %llu, %llu dropped; %llu poses "
+              "dropped by sinks, %llu frames refused on a changed database)\n",
               static_cast<unsigned long long>(s.total.tracked),
               static_cast<unsigned long long>(s.total.lost),
-              static_cast<unsigned long long>(s.total.dropped));
+              static_cast<unsigned long long>(s.total.dropped),
+              static_cast<unsigned long long>(s.total.sinkDropped),
+              static_cast<unsigned long long>(s.total.refused));
   std::fflush(stdout);
 }
 

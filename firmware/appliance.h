@@ -9,6 +9,10 @@
 //     milliseconds). Sinks whose URI is unchanged — the USB gadget among them — stay open. An
 //     invalid file or a part that fails to open leaves the running configuration as it was,
 //     and the reason is logged;
+//   - the database changing on disk (docs/ROBUSTNESS.md): truncated or written in place, it is
+//     no longer tracked on (the pipeline checks it every frame and sends 'no glove'); replaced
+//     (renamed over, or rewritten until it verifies again), it is reopened as SIGHUP would,
+//     tried once a second while the file's identity (inode, size, mtime) keeps changing;
 //   - SIGTERM / SIGINT: stops the threads, finishes the recording, sends every sink a neutral
 //     ('no glove') pose, then exits 0.
 #pragma once
@@ -50,15 +54,17 @@ class Appliance {
   // 1 when the source failed.
   int run(const ConfigLoader& reload, const ServiceNotifier& notifier);
 
-  // Applies `next` as SIGHUP does (the pipeline must be stopped); false, with the reason in
-  // `why` and nothing changed, when a part fails to open.
-  bool apply(const ApplianceConfig& next, std::string& why);
+  // Applies `next` as SIGHUP does; false, with the reason in `why` and nothing changed, when a
+  // part fails to open. `reopenDatabase`: open the session (database) again even when its
+  // settings did not change (the file at the same path did).
+  bool apply(const ApplianceConfig& next, std::string& why, bool reopenDatabase = false);
 
  private:
   struct Parts;
   Appliance();
   void startPipeline();
   void reload(const ConfigLoader& loader, const ServiceNotifier& notifier);
+  void watchDatabase(const ServiceNotifier& notifier);
   void shutdown();
 
   std::unique_ptr<Parts> parts_;

@@ -37,7 +37,12 @@ std::string PipelineSnapshot::describe() const {
                 ms(latencyMax), ms(medianStages.classify), ms(medianStages.crop),
                 ms(medianStages.normalise), ms(medianStages.lookup), ms(medianStages.blend),
                 ms(medianStages.total), static_cast<unsigned long long>(total.tracked));
-  return line;
+  std::string out = line;
+  if (total.sinkDropped > 0)
+    out += ", " + std::to_string(total.sinkDropped) + " poses dropped by a sink (its reader is not reading)";
+  if (total.refused > 0)
+    out += ", " + std::to_string(total.refused) + " refused (the database changed on disk)";
+  return out;
 }
 
 }  // namespace chromocap::firmware

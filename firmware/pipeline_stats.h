@@ -35,6 +35,8 @@ struct PipelineCounters {
   std::uint64_t dropped = 0;     // captured but replaced by a newer one before tracking
   std::uint64_t sourceGaps = 0;  // frames the source itself skipped (sequence-number gaps)
   std::uint64_t lost = 0;        // tracked frames without the glove
+  std::uint64_t sinkDropped = 0; // poses a sink dropped by design (kErrAgain: a USB host not reading)
+  std::uint64_t refused = 0;     // frames not tracked because the database changed under us
 };
 
 // One --stats line's worth, over the window since the previous snapshot.

@@ -49,7 +49,15 @@ Status RotatingRecorder::append(const Frame& frame) {
   if (s) s = writer_->append(frame);
   if (!s) {
     failed_ = true;
-    writer_.reset();  // drops the unfinished .partial; finished segments stay
+    if (writer_) {
+      // A full disk: the segment is kept up to its last complete frame, readable as it is.
+      const std::uint64_t kept = writer_->frames();
+      const Status salvaged = writer_->salvage();
+      writer_.reset();
+      if (salvaged && kept > 0)
+        return Status::error(s.message() + "; " + current_ + " keeps its first " + std::to_string(kept) + " frames");
+      if (!salvaged) return Status::error(s.message() + "; " + salvaged.message());
+    }
     return s;
   }
   ++frames_;

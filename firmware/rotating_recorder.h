@@ -8,7 +8,9 @@
 // only the newest `keep` finished segments of this recorder are kept. A segment path that
 // exists already (an earlier run's) is skipped, never overwritten. finish() (the appliance calls it on
 // SIGTERM) completes the open segment, so a stopped recording is readable to its last frame.
-// A write error (disk full) stops recording and is reported once; tracking goes on.
+// A write error (disk full) stops recording and is reported once; tracking goes on. The
+// segment being written is then cut back to its last complete frame and finished there
+// (RecordingWriter::salvage), so it replays up to that frame.
 #pragma once
 
 #include "chromocap/io.h"

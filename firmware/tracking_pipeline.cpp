@@ -22,6 +22,7 @@ void TrackingPipeline::start(const PipelineParts& parts) {
     windowDropped_ = counters_.dropped;
     haveSequence_ = false;
     failure_.clear();
+    databaseFault_.clear();
   }
   capture_ = std::thread([this] { captureLoop(); });
   tracking_ = std::thread([this] { trackingLoop(); });
@@ -39,13 +40,22 @@ std::string TrackingPipeline::failure() const {
   return failure_;
 }
 
+std::string TrackingPipeline::databaseFault() const {
+  std::lock_guard lock(statsMutex_);
+  return databaseFault_;
+}
+
 void TrackingPipeline::publish(const TrackedPose& pose) {
   for (PoseSink* sink : parts_.sinks) {
     const int rc = sink->publish(pose);
     // kErrAgain: the sink dropped this pose by design (e.g. a USB host not polling one of the
     // HID interfaces) and counted it; only real errors are worth a line.
-    if (rc < 0 && rc != kErrAgain)
+    if (rc == kErrAgain) {
+      std::lock_guard lock(statsMutex_);
+      ++counters_.sinkDropped;
+    } else if (rc < 0) {
       std::fprintf(stderr, "chromocapd: %s: %s\n", sink->name().c_str(), sink->lastError().c_str());
+    }
   }
 }
 
@@ -110,6 +120,20 @@ void TrackingPipeline::trackingLoop() {
         finished_ = true;
         stop_ = true;
         break;
+      }
+    }
+    if (parts_.database) {
+      // One fstat while the file is as opened; the error text is built only when it is not.
+      if (Status s = parts_.database->check(); !s) {
+        publish(TrackedPose{});
+        std::lock_guard lock(statsMutex_);
+        ++counters_.refused;
+        if (databaseFault_.empty()) {
+          databaseFault_ = s.message();
+          std::fprintf(stderr, "chromocapd: database %s; not tracking on it, sending 'no glove'\n",
+                       databaseFault_.c_str());
+        }
+        continue;
       }
     }
     const TrackedPose pose = tracker->track(captured->view());

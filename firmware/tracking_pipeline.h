@@ -15,6 +15,7 @@
 #include "rotating_recorder.h"
 
 #include "chromocap/io.h"
+#include "chromocap/platform/mapped_file.h"
 #include "chromocap/tracker.h"
 
 #include <atomic>
@@ -42,6 +43,10 @@ struct PipelineParts {
   // moment the capture thread received the frame.
   bool monotonicTimestamps = false;
   int frameLimit = 0;  // stop after tracking this many frames (0: until stopped)
+  // Optional: the tracker's mapped database, checked before every frame (one fstat). When it
+  // was truncated or written in place the frame is not tracked: every sink gets the neutral
+  // pose instead, the frame is counted as refused and databaseFault() says why.
+  const platform::MappedFile* database = nullptr;
 };
 
 class TrackingPipeline {
@@ -63,6 +68,8 @@ class TrackingPipeline {
   // Advance while each thread is alive and not stuck (the watchdog pings only while they do).
   std::uint64_t captureHeartbeat() const { return captureBeat_.load(); }
   std::uint64_t trackingHeartbeat() const { return trackingBeat_.load(); }
+  // Non-empty (naming the file) once the database check failed since start().
+  std::string databaseFault() const;
 
  private:
   void captureLoop();
@@ -83,6 +90,7 @@ class TrackingPipeline {
   std::uint64_t lastSequence_ = 0;
   bool haveSequence_ = false;
   std::string failure_;
+  std::string databaseFault_;
   bool recordErrorReported_ = false;
 };
 

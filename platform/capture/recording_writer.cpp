@@ -39,6 +39,7 @@ Result<std::unique_ptr<RecordingWriter>> RecordingWriter::create(const std::stri
   Status s = w->writeBytes(header, sizeof header);
   if (s) s = w->writeBytes(info.settings.data(), info.settings.size());
   if (!s) return s;
+  w->committed_ = w->position_;
   const std::size_t raw = static_cast<std::size_t>(info.width) * info.height * 3;
   w->packed_.resize(raw);
   if (info.codec == RecordingCodec::Deflate) w->compressed_.resize(compressBound(static_cast<uLong>(raw)));
@@ -94,7 +95,55 @@ Status RecordingWriter::append(const Frame& frame) {
     failed_ = true;
     s = Status::error(partial_ + ": write failed: " + errnoText());
   }
-  if (s) offsets_.push_back(offset);
+  if (s) {
+    offsets_.push_back(offset);
+    committed_ = position_;
+  }
+  return s;
+}
+
+namespace {
+
+// The index and trailer of a recording whose frames start at `offsets` and end at `indexOffset`.
+std::vector<std::uint8_t> indexAndTrailer(const std::vector<std::uint64_t>& offsets, std::uint64_t indexOffset) {
+  std::vector<std::uint8_t> out(ccrec::kIndexHeaderBytes + 8 * offsets.size() + ccrec::kTrailerBytes, 0);
+  std::memcpy(out.data(), ccrec::kIndexTag, 4);
+  for (std::size_t i = 0; i < offsets.size(); ++i) ccrec::put64(out.data() + 8 + 8 * i, offsets[i]);
+  std::uint8_t* trailer = out.data() + ccrec::kIndexHeaderBytes + 8 * offsets.size();
+  ccrec::put64(trailer, indexOffset);
+  ccrec::put64(trailer + 8, offsets.size());
+  ccrec::put32(trailer + 16, static_cast<std::uint32_t>(
+      crc32(0, out.data() + 8, static_cast<uInt>(ccrec::kIndexHeaderBytes - 8 + 8 * offsets.size()))));
+  std::memcpy(trailer + 24, ccrec::kEndMagic, 8);
+  return out;
+}
+
+}  // namespace
+
+Status RecordingWriter::salvage() {
+  if (!file_) return Status::error(path_ + ": recording already finished");
+  if (!failed_) return finish();
+  // stdio may still hold bytes of the frame that failed: close it on a duplicate descriptor
+  // (whatever its flush manages to write lies past committed_ and is cut off below).
+  const int fd = ::dup(fileno(file_));
+  std::fclose(file_);
+  file_ = nullptr;
+  const std::string keep = "; " + partial_ + " is kept (chromocap can recover it)";
+  if (fd < 0) return Status::error(partial_ + ": cannot salvage: " + errnoText() + keep);
+  Status s = Status::ok();
+  if (::ftruncate(fd, static_cast<off_t>(committed_)) != 0)
+    s = Status::error(partial_ + ": cannot cut back to the last complete frame: " + errnoText() + keep);
+  if (s) {
+    const std::vector<std::uint8_t> tail = indexAndTrailer(offsets_, committed_);
+    const ssize_t n = ::pwrite(fd, tail.data(), tail.size(), static_cast<off_t>(committed_));
+    if (n != static_cast<ssize_t>(tail.size()))
+      s = Status::error(partial_ + ": cannot write the index after the last complete frame: " +
+                        (n < 0 ? errnoText() : std::string("short write")) + keep);
+  }
+  if (s && ::fsync(fd) != 0) s = Status::error(partial_ + ": flush failed: " + errnoText() + keep);
+  ::close(fd);
+  if (s && std::rename(partial_.c_str(), path_.c_str()) != 0)
+    s = Status::error(path_ + ": cannot rename from " + partial_ + ": " + errnoText() + keep);
   return s;
 }
 

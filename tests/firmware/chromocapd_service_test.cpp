@@ -2,21 +2,27 @@
 // source and on recordings, with a NOTIFY_SOCKET this test listens on. READY=1 after start-up,
 // WATCHDOG=1 at half the watchdog period, SIGHUP reloads (an invalid file is refused and the
 // old configuration keeps running), SIGTERM stops cleanly with a neutral last pose and a
-// finished recording that replays bit for bit.
+// finished recording that replays bit for bit. Faults (issue 10 point 7): the database
+// truncated or replaced while mapped, a full disk while recording.
 #include "chromocap/platform/capture/recording.h"
+#include "chromocap/platform/png_file.h"
 
 #include <gtest/gtest.h>
 
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/un.h>
 #include <sys/wait.h>
 #include <fcntl.h>
 #include <poll.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -190,14 +196,25 @@ TEST(ChromocapdService, NotifiesReadyPingsTheWatchdogReloadsOnSighupAndStopsOnSi
   daemon.signal(SIGHUP);
   std::vector<std::string> seen;
   ASSERT_TRUE(notify.waitFor("STATUS=reload refused", 10'000, &seen)) << readAll(log);
-  EXPECT_NE(seen.back().find("neighbours"), std::string::npos) << seen.back();
+  // The reason names the file, the line and the field (line 7: the second 'neighbours').
+  EXPECT_NE(seen.back().find(config + ":7: duplicate key 'neighbours'"), std::string::npos) << seen.back();
   EXPECT_TRUE(notify.waitFor("WATCHDOG=1", 2'000));
   EXPECT_TRUE(daemon.alive());
   EXPECT_FALSE(fs::exists(poses2));
   const std::size_t before = readAll(poses).size();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   EXPECT_GT(readAll(poses).size(), before) << "still tracking on the old configuration";
-  EXPECT_NE(readAll(log).find("reload refused"), std::string::npos);
+  EXPECT_NE(readAll(log).find("reload refused, still running the previous configuration: " + config + ":7:"),
+            std::string::npos) << readAll(log);
+  // A value out of range: the same, naming the field.
+  writeText(config, baseConfig(poses2, 99));
+  daemon.signal(SIGHUP);
+  seen.clear();
+  ASSERT_TRUE(notify.waitFor("STATUS=reload refused", 10'000, &seen)) << readAll(log);
+  EXPECT_NE(seen.back().find(config + ":5:"), std::string::npos) << seen.back();
+  EXPECT_NE(seen.back().find("neighbours"), std::string::npos) << seen.back();
+  EXPECT_TRUE(daemon.alive());
+  EXPECT_FALSE(fs::exists(poses2));
 
   // A valid one: a second sink opens next to the first, which stays.
   writeText(config, baseConfig(poses, 5) + "sink = json:" + poses2 + "\n");
@@ -293,6 +310,194 @@ TEST(ChromocapdService, SigtermMidRecordingLeavesARecordingThatReplaysBitForBit)
   EXPECT_EQ(second.sequences, first.sequences);
   EXPECT_EQ(second.timestamps, first.timestamps);
   EXPECT_TRUE(second.pixels == first.pixels);
+}
+
+
+// The database truncated in place while chromocapd has it mapped: no crash (the SIGBUS guard),
+// the journal names the file, every report is 'no glove' while it is so, and a new database
+// renamed over the path is reopened as SIGHUP would, and tracking comes back.
+TEST(ChromocapdFaults, ADatabaseTruncatedWhileMappedIsRefusedThenAReplacementIsReopened) {
+  ASSERT_FALSE(env("CHROMOCAP_TEST_DB").empty());
+  TempDir dir;
+  NotifySocket notify(dir.file("notify"));
+  const std::string db = dir.file("live.chromodb"), poses = dir.file("poses.jsonl"), log = dir.file("log");
+  fs::copy_file(env("CHROMOCAP_TEST_DB"), db);
+  Daemon daemon({"--db", db, "--source", "sim:rigid", "--pace", "30", "--sink", "json:" + poses}, notify.path(),
+                log, 300'000);
+  ASSERT_TRUE(notify.waitFor("READY=1", kStartMs)) << readAll(log);
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  ASSERT_NE(readAll(poses).find("\"found\":true"), std::string::npos) << "tracks before the fault";
+
+  fs::resize_file(db, 1000);  // as a `cp` over it or a half-finished write would
+  const auto until = Clock::now() + std::chrono::seconds(10);
+  while (Clock::now() < until && readAll(log).find("not tracking on it") == std::string::npos)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const std::string text = readAll(log);
+  EXPECT_NE(text.find("chromocapd: database " + db + ": truncated while mapped"), std::string::npos) << text;
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // a refused reopen of the cut file too
+  EXPECT_NE(readAll(log).find("cannot be reopened yet"), std::string::npos) << readAll(log);
+  const std::size_t mark = readAll(poses).size();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const std::string during = readAll(poses).substr(mark);
+  EXPECT_FALSE(during.empty()) << "still reporting while the database is unusable";
+  EXPECT_EQ(during.find("\"found\":true"), std::string::npos) << during;
+  EXPECT_TRUE(daemon.alive());
+  EXPECT_TRUE(notify.waitFor("WATCHDOG=1", 2'000)) << "the service is not stuck, only refusing";
+
+  // A valid database renamed over the path: reopened, tracking again.
+  fs::copy_file(env("CHROMOCAP_TEST_DB"), db + ".new");
+  fs::rename(db + ".new", db);
+  ASSERT_TRUE(notify.waitFor("STATUS=database reopened", kStartMs)) << readAll(log);
+  const std::size_t mark2 = readAll(poses).size();
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  EXPECT_NE(readAll(poses).substr(mark2).find("\"found\":true"), std::string::npos) << readAll(log);
+  daemon.signal(SIGTERM);
+  EXPECT_EQ(daemon.wait(10'000), 0) << readAll(log);
+}
+
+// A full disk while recording (RLIMIT_FSIZE, as a small filesystem would refuse the write):
+// the recording stops with a message naming the file, tracking goes on, and the recording is
+// finished at its last complete frame and replays as it is.
+TEST(ChromocapdFaults, ADiskFullWhileRecordingStopsTheRecordingNotTheTracking) {
+  ASSERT_FALSE(env("CHROMOCAP_TEST_DB").empty());
+  TempDir dir;
+  const auto clip = noiseClip(12);
+  {
+    auto writer = platform::RecordingWriter::create(dir.file("camera.ccrec"), {64, 48, platform::RecordingCodec::Raw, "{}"});
+    ASSERT_TRUE(writer);
+    for (std::size_t i = 0; i < clip.size(); ++i)
+      ASSERT_TRUE((*writer)->append(Frame{clip[i].view(), 1000 + 2 * i, 77'000'000 + 33'000'000 * i}));
+    ASSERT_TRUE((*writer)->finish());
+  }
+  NotifySocket notify(dir.file("notify"));
+  const std::string recorded = dir.file("appliance.ccrec"), poses = dir.file("poses.jsonl"), log = dir.file("log");
+  // The limit and SIGXFSZ ignored are inherited by the child; the test restores its own at once.
+  rlimit old{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+  rlimit small = old;
+  small.rlim_cur = 400'000;  // ~43 raw 64x48 frames; the log and the poses stay far below it
+  struct sigaction ignore {}, previous {};
+  ignore.sa_handler = SIG_IGN;
+  ::sigaction(SIGXFSZ, &ignore, &previous);
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  Daemon daemon({"--db", env("CHROMOCAP_TEST_DB"), "--source", "recording:" + dir.file("camera.ccrec") + "?loop=1",
+                 "--pace", "30", "--record", recorded, "--sink", "json:" + poses},
+                notify.path(), log, 0);
+  setrlimit(RLIMIT_FSIZE, &old);
+  ::sigaction(SIGXFSZ, &previous, nullptr);
+  // The raw codec is not the appliance's (deflate), so: how many frames fitted is what we read back.
+  ASSERT_TRUE(notify.waitFor("READY=1", kStartMs)) << readAll(log);
+  const auto until = Clock::now() + std::chrono::seconds(60);
+  while (Clock::now() < until && readAll(log).find("recording stopped") == std::string::npos)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const std::string text = readAll(log);
+  ASSERT_NE(text.find("chromocapd: recording stopped (tracking goes on): " + recorded + ".partial: write failed: File too large"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find(recorded + " keeps its first "), std::string::npos) << text;
+  const std::size_t mark = readAll(poses).size();
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  EXPECT_GT(readAll(poses).size(), mark) << "tracking goes on";
+  EXPECT_TRUE(daemon.alive());
+  daemon.signal(SIGTERM);
+  EXPECT_EQ(daemon.wait(10'000), 0) << readAll(log);
+  EXPECT_FALSE(fs::exists(recorded + ".partial"));
+  const Replayed kept = replay(recorded);
+  ASSERT_GT(kept.pixels.size(), 2u);
+  EXPECT_LE(fs::file_size(recorded), small.rlim_cur);
+  for (std::size_t i = 0; i < kept.pixels.size(); ++i) {
+    const std::size_t k = i % clip.size();
+    EXPECT_EQ(kept.sequences[i], 1000 + 2 * k);
+    ASSERT_EQ(0, std::memcmp(kept.pixels[i].data(), clip[k].data(), kept.pixels[i].size())) << "frame " << i;
+  }
+}
+
+// A USB host that stops reading HID: the gadget node's writes fail with EAGAIN (a FIFO nobody
+// reads, filled beforehand, behaves the same). The tracking thread is not held up: poses keep
+// going to the other sink, the watchdog keeps being answered, and the drops are counted.
+TEST(ChromocapdFaults, AHostThatStopsReadingHidDoesNotStallTracking) {
+  ASSERT_FALSE(env("CHROMOCAP_TEST_DB").empty());
+  TempDir dir;
+  const std::string fifo = dir.file("hidg_pose"), poses = dir.file("poses.jsonl"), log = dir.file("log");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);  // opened, never read
+  ASSERT_GE(reader, 0);
+  ::fcntl(reader, F_SETPIPE_SZ, 4096);
+  {
+    const int filler = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+    ASSERT_GE(filler, 0);
+    const char junk[512] = {};
+    while (::write(filler, junk, sizeof junk) > 0) {
+    }
+    ASSERT_EQ(errno, EAGAIN);
+    ::close(filler);
+  }
+  NotifySocket notify(dir.file("notify"));
+  Daemon daemon({"--db", env("CHROMOCAP_TEST_DB"), "--source", "sim:rigid", "--pace", "30", "--stats-every", "1",
+                 "--sink", "hidraw:" + fifo + "?report=pose", "--sink", "json:" + poses},
+                notify.path(), log, 1'000'000);
+  ASSERT_TRUE(notify.waitFor("READY=1", kStartMs)) << readAll(log);
+  auto lines = [&] {
+    const std::string t = readAll(poses);
+    return std::count(t.begin(), t.end(), '\n');
+  };
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const auto n0 = lines();
+  const auto t0 = Clock::now();
+  int pings = 0;
+  while (Clock::now() - t0 < std::chrono::milliseconds(2600)) pings += notify.next(100).find("WATCHDOG=1") != std::string::npos;
+  const auto n1 = lines();
+  EXPECT_GE(pings, 3) << readAll(log);  // every 0.5 s
+  EXPECT_GE(n1 - n0, 5) << "the tracker kept going while every HID write failed";
+  EXPECT_NE(readAll(log).find("poses dropped by a sink"), std::string::npos) << readAll(log);
+  daemon.signal(SIGTERM);
+  EXPECT_EQ(daemon.wait(10'000), 0) << readAll(log);
+  // Every pose was dropped by the HID sink (the pipe stayed full): as many as were tracked.
+  const std::string text = readAll(log);
+  const std::size_t at = text.find("chromocapd: stopped after ");
+  ASSERT_NE(at, std::string::npos) << text;
+  unsigned long long tracked = 0, lost = 0, dropped = 0, sinkDropped = 0;
+  ASSERT_EQ(std::sscanf(text.c_str() + at, "chromocapd: stopped after %llu frames (glove lost in %llu, %llu dropped; %llu",
+                        &tracked, &lost, &dropped, &sinkDropped), 4) << text.substr(at);
+  EXPECT_GE(sinkDropped, tracked) << text.substr(at);  // + the neutral poses of the shutdown
+  ::close(reader);
+}
+
+// A stuck capture thread (the source blocks in a read that never returns: here an image in a
+// folder that is a FIFO with no writer) stops the WATCHDOG=1 pings, so systemd restarts the
+// service; the journal says which thread.
+TEST(ChromocapdFaults, AStuckCaptureThreadStopsTheWatchdogPings) {
+  ASSERT_FALSE(env("CHROMOCAP_TEST_DB").empty());
+  TempDir dir;
+  const std::string frames = dir.file("frames"), log = dir.file("log");
+  fs::create_directories(frames);
+  const auto clip = noiseClip(1);
+  ASSERT_TRUE(platform::writePng(frames + "/a.png", clip[0].view()));
+  const std::string blocking = frames + "/b.png";
+  ASSERT_EQ(::mkfifo(blocking.c_str(), 0600), 0);
+  NotifySocket notify(dir.file("notify"));
+  Daemon daemon({"--db", env("CHROMOCAP_TEST_DB"), "--source", "folder:" + frames, "--sink",
+                 "json:" + dir.file("poses.jsonl")},
+                notify.path(), log, 300'000);
+  ASSERT_TRUE(notify.waitFor("READY=1", kStartMs)) << readAll(log);
+  const auto until = Clock::now() + std::chrono::seconds(10);
+  while (Clock::now() < until && readAll(log).find("thread is stuck") == std::string::npos)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_NE(readAll(log).find("the capture thread is stuck; not answering the watchdog"), std::string::npos)
+      << readAll(log);
+  // The pings stop: none for 1.5 s (five watchdog periods), within 10 s (a loaded machine may
+  // have been slow to start a thread before, and a ping then resumed).
+  auto lastPing = Clock::now();
+  const auto deadline = Clock::now() + std::chrono::seconds(10);
+  while (Clock::now() - lastPing < std::chrono::milliseconds(1500) && Clock::now() < deadline)
+    if (notify.next(100).find("WATCHDOG=1") != std::string::npos) lastPing = Clock::now();
+  EXPECT_GE(Clock::now() - lastPing, std::chrono::milliseconds(1500)) << "a stuck thread must not be covered by the pings";
+  EXPECT_TRUE(daemon.alive());
+  // Unblock the read (a writer that closes at once: the image is empty), then stop it.
+  const int w = ::open(blocking.c_str(), O_WRONLY);
+  ASSERT_GE(w, 0);
+  ::close(w);
+  daemon.signal(SIGTERM);
+  EXPECT_NE(daemon.wait(10'000), -1) << readAll(log);
 }
 
 }  // namespace

@@ -155,5 +155,38 @@ TEST(RecordingFaults, DiskFullIsReportedAndTheFramesThatFitAreRecoverable) {
   expectFrames(dir.file("recovered.ccrec"), 3);
 }
 
+// salvage() after the full disk: the file is cut back to the last complete frame and finished
+// in place (the index fits where the failed frame was), readable without a recovery step.
+TEST(RecordingFaults, SalvageAfterADiskFullFinishesTheRecordingAtItsLastCompleteFrame) {
+  TestDir dir;
+  const std::string path = dir.file("salvaged.ccrec");
+  const std::size_t frameBytes = 32 + std::size_t{kW} * kH * 3;
+  const std::uintmax_t limitBytes = 32 + 2 + 3 * frameBytes + 100;
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{limitBytes, RLIM_INFINITY};
+    if (setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(20);
+    auto w = RecordingWriter::create(path, {kW, kH, RecordingCodec::Raw, "{}"});
+    if (!w) _exit(21);
+    Status last = Status::ok();
+    for (int i = 0; i < 10 && last; ++i) {
+      const RgbImage img = frameImage(i);
+      last = (*w)->append(Frame{img.view(), std::uint64_t(10 + i), std::uint64_t(1000 * i)});
+    }
+    if (last) _exit(22);
+    if (!(*w)->salvage()) _exit(23);
+    _exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0) << "see the _exit codes in the child";
+  EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
+  EXPECT_LE(std::filesystem::file_size(path), limitBytes);
+  expectFrames(path, 3);
+}
+
 }  // namespace
 }  // namespace chromocap::platform

@@ -47,6 +47,12 @@ class RecordingWriter {
   Status append(const Frame& frame);
   // Writes the index and trailer, flushes to disk and renames into place.
   Status finish();
+  // After a failed write (a full disk): cuts the .partial file back to the end of the last
+  // complete frame, writes the index and trailer there and renames it into place, so the
+  // recording replays up to that frame. Truncating first gives back the space the failed frame
+  // took. When even that fails the .partial file is kept for recoverRecording() and the error
+  // says so. On a writer that has not failed it is finish().
+  Status salvage();
   std::uint64_t frames() const { return offsets_.size(); }
 
  private:
@@ -57,6 +63,7 @@ class RecordingWriter {
   std::FILE* file_ = nullptr;
   RecordingInfo info_;
   std::uint64_t position_ = 0;
+  std::uint64_t committed_ = 0;  // end of the last complete frame (or of the header)
   std::vector<std::uint64_t> offsets_;
   std::vector<std::uint8_t> packed_, compressed_;
   bool failed_ = false;
