@@ -14,6 +14,14 @@ cmake --preset host-relwithdebinfo >/dev/null
 cmake --build --preset host-relwithdebinfo -j "$jobs"
 ctest --preset host-relwithdebinfo -j "$jobs"
 
+# ASan + UBSan (Debug) over a subset: the recording, appliance-config and pipeline tests. Not
+# the whole suite (its cold build does not fit the CI budget on 2 cores) and not
+# chromocapd_service_test (timing-bound: ~1 fps under ASan). docs/RESULTS.md "Sanitizers".
+echo "== host-asan: build and run the recording, config and pipeline tests"
+cmake --preset host-asan >/dev/null
+cmake --build --preset host-asan -j "$jobs" --target appliance_config_test firmware_pipeline_parts_test capture_recording_test capture_recording_fault_test
+ctest --preset host-asan -j "$jobs" -R '^(appliance_config_test|firmware_pipeline_parts_test|capture_recording_test|capture_recording_fault_test)$'
+
 # Every parser of outside data under libFuzzer, a few seconds each on its checked-in corpus
 # (fuzz/; the long campaign is tools/fuzz/run-fuzzers.sh).
 echo "== fuzz (clang, libFuzzer + ASan + UBSan): build, run each target briefly"
