@@ -29,15 +29,18 @@ std::string PipelineSnapshot::describe() const {
   char line[400];
   std::snprintf(line, sizeof line,
                 "%.1f fps, %llu dropped (%llu total, %llu skipped by the source), latency p50 %.2f ms "
-                "p99 %.2f ms max %.2f ms, stages classify %.2f crop %.2f tiny %.2f lookup %.2f "
-                "blend %.2f total %.2f ms, %llu frames tracked",
+                "p99 %.2f ms max %.2f ms, stages",
                 fps, static_cast<unsigned long long>(droppedInWindow),
                 static_cast<unsigned long long>(total.dropped),
                 static_cast<unsigned long long>(total.sourceGaps), ms(latencyP50), ms(latencyP99),
-                ms(latencyMax), ms(medianStages.classify), ms(medianStages.crop),
-                ms(medianStages.normalise), ms(medianStages.lookup), ms(medianStages.blend),
-                ms(medianStages.total), static_cast<unsigned long long>(total.tracked));
+                ms(latencyMax));
   std::string out = line;
+  for (const StageTimeField& f : kStageTimeFields) {  // every stage of Tracker::track(), in order
+    std::snprintf(line, sizeof line, " %s %.2f", f.name, ms(medianStages.*f.field));
+    out += line;
+  }
+  std::snprintf(line, sizeof line, " ms, %llu frames tracked", static_cast<unsigned long long>(total.tracked));
+  out += line;
   if (total.sinkDropped > 0)
     out += ", " + std::to_string(total.sinkDropped) + " poses dropped by a sink (its reader is not reading)";
   if (total.refused > 0)

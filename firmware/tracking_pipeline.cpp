@@ -145,8 +145,7 @@ void TrackingPipeline::trackingLoop() {
       ++counters_.tracked;
       counters_.lost += !pose.found;
       latency_.add(done > captured->captureNs ? done - captured->captureNs : 0);
-      const std::uint64_t stages[6] = {t.classify, t.crop, t.normalise, t.lookup, t.blend, t.total};
-      for (std::size_t i = 0; i < 6; ++i) stages_[i].add(stages[i]);
+      for (std::size_t i = 0; i < kStageTimeFields.size(); ++i) stages_[i].add(t.*kStageTimeFields[i].field);
     }
     if (parts_.frameLimit > 0 && counters_.tracked >= static_cast<std::uint64_t>(parts_.frameLimit)) {
       finished_ = true;
@@ -169,8 +168,8 @@ PipelineSnapshot TrackingPipeline::snapshot() {
   s.latencyP50 = latency_.percentile(0.50);
   s.latencyP99 = latency_.percentile(0.99);
   s.latencyMax = latency_.percentile(1.0);
-  s.medianStages = {stages_[0].percentile(0.5), stages_[1].percentile(0.5), stages_[2].percentile(0.5),
-                    stages_[3].percentile(0.5), stages_[4].percentile(0.5), stages_[5].percentile(0.5)};
+  for (std::size_t i = 0; i < kStageTimeFields.size(); ++i)
+    s.medianStages.*kStageTimeFields[i].field = stages_[i].percentile(0.5);
   latency_.clear();
   for (auto& w : stages_) w.clear();
   windowStartNs_ = now;

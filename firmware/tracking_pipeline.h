@@ -85,7 +85,7 @@ class TrackingPipeline {
   mutable std::mutex statsMutex_;
   PipelineCounters counters_;
   SampleWindow latency_;
-  std::array<SampleWindow, 6> stages_;  // classify, crop, normalise, lookup, blend, total
+  std::array<SampleWindow, kStageTimeFields.size()> stages_;  // kStageTimeFields' order
   std::uint64_t windowStartNs_ = 0, windowTracked_ = 0, windowDropped_ = 0;
   std::uint64_t lastSequence_ = 0;
   bool haveSequence_ = false;
