@@ -29,9 +29,19 @@ target_link_libraries(chromocap_session PUBLIC chromocap::core chromocap::sim ch
 
 # Video files of the demo's overlay (--overlay FILE.mp4): OpenCV's VideoWriter through FFmpeg,
 # kept out of chromocap_session so that the session stays free of OpenCV.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
-add_library(chromocap_video STATIC video_file.cpp)
+# Without OpenCV (the deb-arm64 preset's sysroot has none) --overlay is an error that says so.
+if(CHROMOCAP_WITH_CLI)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
+else()
+  find_package(OpenCV QUIET COMPONENTS core imgproc videoio)
+endif()
+if(OpenCV_FOUND)
+  add_library(chromocap_video STATIC video_file.cpp)
+  target_include_directories(chromocap_video SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(chromocap_video PRIVATE ${OpenCV_LIBS})
+else()
+  add_library(chromocap_video STATIC video_file_unavailable.cpp)
+endif()
 add_library(chromocap::video ALIAS chromocap_video)
 target_include_directories(chromocap_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(chromocap_video SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(chromocap_video PUBLIC chromocap::core PRIVATE ${OpenCV_LIBS} chromocap::warnings)
+target_link_libraries(chromocap_video PUBLIC chromocap::core PRIVATE chromocap::warnings)
