@@ -134,12 +134,14 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
   const ImageRegion whole = ImageRegion::whole(camera_.width, camera_.height);
   ImageRegion search = config_.stages.region ? p_->region.next() : whole;
   std::uint64_t t = start;
+  bool keptTrack = false;  // the periodic search's answer was set aside once (at most once)
   for (;;) {
     diagnostics_.fullFrame = search == whole;
     ImageRegion region = search;
     if (p_->locate) {
       const ImageRegion located = p_->locate->locate(frame.image, search, diagnostics_.located);
-      if (keepTrack()) {
+      if (!keptTrack && keepTrack()) {
+        keptTrack = true;
         search = p_->region.aroundLast();
         continue;
       }
