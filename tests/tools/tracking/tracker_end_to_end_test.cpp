@@ -126,7 +126,9 @@ TEST_F(TrackerEndToEnd, TracksSimulatedSequences) {
 // Rubik's-cube-like block a little beside the hand) must not capture the crop: the box stays on
 // the hand and the error within 1.5x of the plain desk's (issue 8). Before the located window
 // seeded the crop, and before the stages after the lookup kept to the hand's box, alphabet was
-// 7.5x the mean-pose baseline here and the box spanned the mousepad.
+// 7.5x the mean-pose baseline here and the box spanned the mousepad. Not every scene is solved:
+// at simulation seed 5 §5.1 rates the mousepad above a half-visible glove, and an object that
+// touches the hand is taken into the crop (docs/RESULTS.md, issue 8).
 TEST_F(TrackerEndToEnd, ColourfulClutterDoesNotCaptureTheCrop) {
   eval::Session& s = *session_;
   sim::SimulationConfig clutter;
