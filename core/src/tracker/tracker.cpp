@@ -196,7 +196,7 @@ bool Tracker::keepTrack() const {
 // next frame from the final pose. Returns the final pose.
 HandPose Tracker::refine(const Frame& frame, const HandPose& prior) {
   StageTimes& times = diagnostics_.times;
-  // Only the hand's square: a glove-coloured object elsewhere in the classified region would
+  // Only the hand's box: a glove-coloured object elsewhere in the classified region would
   // otherwise be labelled with the nearest patch of its colour and pull the IK's centroids.
   diagnostics_.refined = tracking::handRegion(diagnostics_.hand, diagnostics_.region);
   const ImageRegion& region = diagnostics_.refined;

@@ -4,27 +4,13 @@
 #pragma once
 
 #include "chromocap/image.h"
+#include "../vision/vision_test_util.h"  // SplitMix, the portable PRNG of the golden tests
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
 
 namespace chromocap::testing {
-
-class SplitMix {
- public:
-  explicit SplitMix(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
-
- private:
-  std::uint64_t state_;
-};
 
 using Rgb = std::array<std::uint8_t, 3>;
 
