@@ -26,6 +26,7 @@ Frame makeFrame(std::uint32_t id, std::uint8_t length, bool fd) {
 // Status bytes 0..3 (shared by classic Status and FdPose) and the Frame u32 at byte 4.
 void putStatus(std::span<std::uint8_t> d, const TrackedPose& p, const Counters& c) {
   putBits(d, 0, 1, p.found ? 1 : 0);
+  putBits(d, 1, 1, p.hand == HandSide::kRight ? 1 : 0);
   const auto conf = p.found ? fixed::quantise(p.confidence, kConfidenceLsb, 0, 250) : 0;
   putBits(d, 8, 8, static_cast<std::uint64_t>(conf));
   putBits(d, 16, 8, c.alive);
@@ -61,8 +62,9 @@ std::uint64_t getBits(std::span<const std::uint8_t> data, int start, int length)
   return v;
 }
 
-void packClassic(const TrackedPose& pose, const Counters& c, std::uint32_t base,
+void packClassic(const TrackedPose& pose, const Counters& c, std::uint32_t baseId,
                  std::span<Frame, kClassicFramesPerPose> out) {
+  const std::uint32_t base = handBaseId(baseId, pose.hand);
   // A lost glove sends zeros: pack from a neutral pose, keeping frame and time.
   const HandPose q = pose.found ? pose.pose : HandPose::Zero();
   out[0] = makeFrame(base + kStatus, 8, false);
@@ -86,8 +88,9 @@ void packClassic(const TrackedPose& pose, const Counters& c, std::uint32_t base,
   }
 }
 
-void packFd(const TrackedPose& pose, const Counters& c, std::uint32_t base,
+void packFd(const TrackedPose& pose, const Counters& c, std::uint32_t baseId,
             std::span<Frame, kFdFramesPerPose> out) {
+  const std::uint32_t base = handBaseId(baseId, pose.hand);
   const HandPose q = pose.found ? pose.pose : HandPose::Zero();
   Frame& a = out[0];
   a = makeFrame(base + kFdPose, 64, true);

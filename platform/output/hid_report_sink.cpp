@@ -91,16 +91,22 @@ int HidReportSink::publish(const TrackedPose& pose) {
   auto note = [&first](int rc) {
     if (rc < 0 && (first == 0 || first == kErrAgain)) first = rc;
   };
-  const hid::GamepadReport g = toReport(mapGamepad(pose, mapping_));
-  note(send(channels_.gamepad, {reinterpret_cast<const std::uint8_t*>(&g), sizeof g}));
+  // Two hands (issue 11): every pose goes out as a vendor report with its hand id; the
+  // gamepad, mouse and keyboard follow hand 0 (the left glove, a single-hand set-up's only
+  // one), so a second hand never fights the first over the pointer.
+  const bool inputs = pose.hand == HandSide::kLeft;
+  if (inputs) {
+    const hid::GamepadReport g = toReport(mapGamepad(pose, mapping_));
+    note(send(channels_.gamepad, {reinterpret_cast<const std::uint8_t*>(&g), sizeof g}));
+  }
 
-  if (channels_.mouse) note(sendMouse(pose));
+  if (inputs && channels_.mouse) note(sendMouse(pose));
 
   // The sequence advances on every attempt, so the host sees drops as gaps.
   const hid::VendorPoseReport pr = hid::packPoseReport(pose, sequence_++);
   note(send(channels_.pose, {reinterpret_cast<const std::uint8_t*>(&pr), sizeof pr}));
 
-  if (channels_.keyboard) {
+  if (inputs && channels_.keyboard) {
     const hid::KeyboardReport k = mapKeyboard(pose, mapping_);
     note(send(channels_.keyboard, {reinterpret_cast<const std::uint8_t*>(&k), sizeof k}));
   }

@@ -39,6 +39,10 @@ void appendPoseJson(const TrackedPose& p, std::string& out) {
   appendUint(out, p.frame);
   out += ",\"timestampNs\":";
   appendUint(out, p.timestampNs);
+  // "hand" (issue 11): 0 the left glove (every single-hand set-up), 1 the right glove. New
+  // readers default a missing field to 0, so lines from before it mean the same.
+  out += ",\"hand\":";
+  appendUint(out, static_cast<std::uint64_t>(p.hand));
   out += p.found ? ",\"found\":true" : ",\"found\":false";
   out += ",\"confidence\":";
   appendFloat(out, p.confidence);

@@ -12,6 +12,7 @@ VendorPoseReport packPoseReport(const TrackedPose& pose, std::uint32_t sequence)
   r.sequence = sequence;
   r.frame = static_cast<std::uint32_t>(pose.frame);
   r.timestampNs = pose.timestampNs;
+  r.hand = static_cast<std::uint8_t>(pose.hand);
   if (!pose.found) return r;  // neutral: every pose field stays zero
   r.flags = kPoseFlagFound;
   r.confidence = fixed::confidenceToQ16(pose.confidence);
@@ -30,6 +31,7 @@ TrackedPose unpackPoseReport(const VendorPoseReport& r, std::uint32_t* sequence)
   p.frame = r.frame;
   p.timestampNs = r.timestampNs;
   p.found = (r.flags & kPoseFlagFound) != 0;
+  p.hand = r.hand == 1 ? HandSide::kRight : HandSide::kLeft;
   p.confidence = fixed::confidenceFromQ16(r.confidence);
   for (int i = 0; i < kDofCount; ++i) {
     p.pose[i] = i < 3 ? fixed::lengthFromQ(r.dofs[i]) : fixed::angleFromQ(r.dofs[i]);
@@ -57,6 +59,10 @@ Result<VendorPoseReport> parsePoseReport(std::span<const std::uint8_t> bytes) {
   if (r.version != kPoseLayoutVersion) {
     return Result<VendorPoseReport>::error("pose report: layout version " +
                                            std::to_string(r.version) + " not supported");
+  }
+  if (r.hand > 1) {
+    return Result<VendorPoseReport>::error("pose report: hand id " + std::to_string(r.hand) +
+                                           " (0 left or 1 right)");
   }
   // The layout's promise (hid_reports.h): a lost glove's report has every pose field zero.
   // Unpacking one that does not would hand the host a pose marked "not found" (found by

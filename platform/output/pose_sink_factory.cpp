@@ -74,7 +74,7 @@ SinkResult openCan(const SinkUri& u) {
   if (o.interface.empty()) return SinkResult::error("can: interface: empty (e.g. can:vcan0)");
   auto fd = u.getBool("fd", false);
   if (!fd) return fd.status();
-  auto base = u.getInt("base", can::kDefaultBaseId, 0, can::kMaxStandardId - 9);
+  auto base = u.getInt("base", can::kDefaultBaseId, 0, can::kMaxStandardId - (can::kIdSpan - 1));
   if (!base) return base.status();
   auto rate = u.getDouble("rate", 0.0, 0.0, 10000.0);
   if (!rate) return rate.status();

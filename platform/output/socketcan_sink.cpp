@@ -21,9 +21,10 @@ Result<std::unique_ptr<SocketCanSink>> SocketCanSink::open(const CanSinkOptions&
     return Result<std::unique_ptr<SocketCanSink>>::error("can: interface: '" + o.interface +
                                                          "' is not an interface name");
   }
-  if (o.baseId + can::kOffsetCount - 1 > can::kMaxStandardId) {
+  if (o.baseId + can::kIdSpan - 1 > can::kMaxStandardId) {
     return Result<std::unique_ptr<SocketCanSink>>::error(
-        "can: base: " + std::to_string(o.baseId) + " + 9 exceeds the 11-bit ID range (0x7FF)");
+        "can: base: " + std::to_string(o.baseId) + " + " + std::to_string(can::kIdSpan - 1) +
+        " (the second hand's last message) exceeds the 11-bit ID range (0x7FF)");
   }
   if (!(o.rateHz >= 0.0)) {
     return Result<std::unique_ptr<SocketCanSink>>::error("can: rate: must be >= 0");
@@ -119,19 +120,22 @@ int SocketCanSink::sendFrame(const can::Frame& f) {
 }
 
 int SocketCanSink::publish(const TrackedPose& pose) {
-  if (options_.rateHz > 0.0 && haveLast_ && pose.timestampNs >= lastSentNs_ &&
-      static_cast<double>(pose.timestampNs - lastSentNs_) < 1e9 / options_.rateHz) {
+  // Each hand has its own counters and rate limit (its own message block, can_messages.h).
+  const std::size_t h = static_cast<std::size_t>(pose.hand) & 1u;
+  can::Counters& counters = counters_[h];
+  if (options_.rateHz > 0.0 && haveLast_[h] && pose.timestampNs >= lastSentNs_[h] &&
+      static_cast<double>(pose.timestampNs - lastSentNs_[h]) < 1e9 / options_.rateHz) {
     ++stats_.posesSkipped;
     return 0;
   }
-  haveLast_ = true;
-  lastSentNs_ = pose.timestampNs;
+  haveLast_[h] = true;
+  lastSentNs_[h] = pose.timestampNs;
   if (fd_ < 0) {
     if (Status s = connect(); !s) {
       ++stats_.noDevice;
       ++stats_.posesDropped;
-      ++counters_.dropped;
-      ++counters_.alive;
+      ++counters.dropped;
+      ++counters.alive;
       lastError_ = s.message();
       return kErrNoDevice;
     }
@@ -139,14 +143,14 @@ int SocketCanSink::publish(const TrackedPose& pose) {
   drainErrorFrames();
   std::span<can::Frame> frames;
   if (stats_.fdActive) {
-    can::packFd(pose, counters_, options_.baseId,
+    can::packFd(pose, counters, options_.baseId,
                 std::span<can::Frame, can::kFdFramesPerPose>(frames_.data(), 2));
     frames = std::span<can::Frame>(frames_.data(), can::kFdFramesPerPose);
   } else {
-    can::packClassic(pose, counters_, options_.baseId, frames_);
+    can::packClassic(pose, counters, options_.baseId, frames_);
     frames = frames_;
   }
-  ++counters_.alive;
+  ++counters.alive;
   for (const can::Frame& f : frames) {
     const int rc = sendFrame(f);
     if (rc == 0) {
@@ -155,7 +159,7 @@ int SocketCanSink::publish(const TrackedPose& pose) {
     }
     countError(-rc);
     ++stats_.posesDropped;
-    ++counters_.dropped;
+    ++counters.dropped;
     if (rc == -ENXIO || rc == -ENODEV) {  // interface unregistered: look it up again later
       ::close(fd_);
       fd_ = -1;

@@ -16,10 +16,11 @@ struct GloveBox {
 };
 
 // A frame without the glove (found = false) is neutral in every field: zero pose, zero joints,
-// zero box, zero confidence. Sinks rely on that instead of testing `found` everywhere.
+// zero box, zero confidence (the hand id stays: it says which hand was not found). Sinks rely on that instead of testing `found` everywhere.
 struct TrackedPose {
   std::uint64_t frame = 0;         // frame sequence number from the source
   std::uint64_t timestampNs = 0;   // capture time of the frame (source clock)
+  HandSide hand = HandSide::kLeft; // which hand (the tracker's model side; kept when not found)
   bool found = false;              // false: 'no glove' (pose fields are then neutral, not stale)
   float confidence = 0.0f;         // 0..1
   HandPose pose = HandPose::Zero();

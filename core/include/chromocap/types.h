@@ -14,6 +14,11 @@ inline constexpr int kJointCount = 21;   // wrist + 4 per finger (the standard o
 inline constexpr int kPatchCount = 20;   // §3.3: twenty patches ...
 inline constexpr int kColourCount = 10;  // ... coloured by ten colours, each used twice
 
+// Which hand a model, database or tracked pose is of (hand_model.h, Sides). The value is the
+// hand id on every output (JSON "hand", the vendor HID report, the CAN messages): 0, the
+// thesis' left glove, is what a single-hand set-up has always tracked and sent.
+enum class HandSide : std::uint8_t { kLeft = 0, kRight = 1 };
+
 // Id 0 is background in every id map. Colour ids are 1..kColourCount, patch ids 1..kPatchCount.
 inline constexpr std::uint8_t kBackground = 0;
 

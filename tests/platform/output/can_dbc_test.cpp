@@ -98,6 +98,7 @@ std::optional<double> expected(const std::string& msg, const std::string& sig,
                                "LittleTip"};
   const HandPose q = p.found ? p.pose : HandPose::Zero();
   if (sig == "Found") return p.found ? 1 : 0;
+  if (sig == "Hand") return p.hand == HandSide::kRight ? 1 : 0;
   if (sig == "Confidence") return p.found ? p.confidence : 0;
   if (sig == "AliveCounter") return c.alive;
   if (sig == "Dropped") return c.dropped;
@@ -109,7 +110,8 @@ std::optional<double> expected(const std::string& msg, const std::string& sig,
   }
   for (int f = 0; f < 5; ++f) {
     for (int j = 0; j < 4; ++j) {
-      if (msg == std::string("CHROMOCAP_") + fingers[f] && sig == joints[j]) {
+      if ((msg == std::string("CHROMOCAP_") + fingers[f] || msg == std::string("CHROMOCAP_R_") + fingers[f]) &&
+          sig == joints[j]) {
         return q[dof::finger(f, j)];
       }
       if (sig == std::string(fingers[f]) + "_" + joints[j]) return q[dof::finger(f, j)];
@@ -136,11 +138,18 @@ std::vector<can::Frame> packAll(const TrackedPose& p, const can::Counters& c,
   return all;
 }
 
-void checkAgainstDbc(const TrackedPose& p, const can::Counters& c) {
+// Both hands' message blocks (can_messages.h: hand 1 at base + kHandIdStride).
+void checkAgainstDbc(TrackedPose pose, const can::Counters& c) {
+  pose.hand = HandSide::kLeft;
   const auto db = loadDbc();
-  ASSERT_EQ(db.size(), static_cast<std::size_t>(can::kOffsetCount));
+  ASSERT_EQ(db.size(), static_cast<std::size_t>(2 * can::kOffsetCount));
   std::set<std::uint32_t> seen;
+  std::array<TrackedPose, 2> hands{pose, pose};
+  hands[1].hand = HandSide::kRight;
+  for (const TrackedPose& p : hands)
   for (const can::Frame& f : packAll(p, c, can::kDefaultBaseId)) {
+    const HandSide hand = p.hand;
+    EXPECT_EQ(db.at(f.id).name.rfind("CHROMOCAP_R_", 0) == 0, hand == HandSide::kRight) << f.id;
     SCOPED_TRACE("frame 0x" + std::to_string(f.id));
     ASSERT_TRUE(db.count(f.id)) << "packed frame missing from the DBC";
     seen.insert(f.id);
@@ -190,6 +199,19 @@ TEST(CanDbc, BaseIdShiftsEveryMessage) {
   for (std::size_t i = 0; i < frames.size(); ++i) {
     EXPECT_EQ(frames[i].id, 0x120u + static_cast<std::uint32_t>(i));
   }
+}
+
+TEST(CanDbc, TheRightHandSendsItsOwnBlockWithTheHandBitSet) {
+  TrackedPose p = test::samplePose();
+  p.hand = HandSide::kRight;
+  const auto frames = packAll(p, {}, can::kDefaultBaseId);
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    EXPECT_EQ(frames[i].id, can::kDefaultBaseId + can::kHandIdStride + static_cast<std::uint32_t>(i));
+  EXPECT_EQ(can::getBits(std::span<const std::uint8_t>(frames[0].data.data(), 8), 1, 1), 1u);
+  p.hand = HandSide::kLeft;  // single-hand set-ups: unchanged IDs, Hand = 0
+  const auto left = packAll(p, {}, can::kDefaultBaseId);
+  EXPECT_EQ(left[0].id, can::kDefaultBaseId);
+  EXPECT_EQ(can::getBits(std::span<const std::uint8_t>(left[0].data.data(), 8), 1, 1), 0u);
 }
 
 TEST(CanBits, SignedFieldsRoundTripAtOddOffsets) {

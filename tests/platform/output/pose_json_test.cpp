@@ -40,5 +40,14 @@ TEST(PoseJson, NonFiniteBecomesNullSoTheLineStaysValid) {
   EXPECT_EQ(j["found"].get<bool>(), false);
 }
 
+TEST(PoseJson, CarriesTheHandIdZeroForTheLeftGlove) {
+  TrackedPose p = test::samplePose();
+  EXPECT_EQ(nlohmann::json::parse(platform::formatPoseJson(p)).at("hand").get<int>(), 0);
+  p.hand = HandSide::kRight;
+  EXPECT_EQ(nlohmann::json::parse(platform::formatPoseJson(p)).at("hand").get<int>(), 1);
+  p.found = false;  // a hand not found still says which hand
+  EXPECT_EQ(nlohmann::json::parse(platform::formatPoseJson(p)).at("hand").get<int>(), 1);
+}
+
 }  // namespace
 }  // namespace chromocap

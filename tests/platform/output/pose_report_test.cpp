@@ -41,6 +41,7 @@ TEST(PoseReport, FieldsSitAtTheDocumentedBytes) {
   EXPECT_EQ(b[0], 3);
   EXPECT_EQ(b[1], hid::kPoseLayoutVersion);
   EXPECT_EQ(b[2], 1);  // found
+  EXPECT_EQ(b[3], 0);  // hand id: the left glove, as every single-hand report
   EXPECT_EQ(b[4], 0x04);  // sequence, little-endian
   EXPECT_EQ(b[7], 0x01);
   std::uint64_t ts = 0;
@@ -92,6 +93,24 @@ TEST(PoseReport, ParseRejectsWrongSizeIdAndVersion) {
   auto wrongVersion = bytes;
   wrongVersion[1] = 99;
   EXPECT_FALSE(hid::parsePoseReport(wrongVersion).isOk());
+}
+
+TEST(PoseReport, TheHandIdSitsInByteThreeAndRoundTrips) {
+  TrackedPose in = test::samplePose();
+  in.hand = HandSide::kRight;
+  const hid::VendorPoseReport r = hid::packPoseReport(in, 1);
+  std::vector<std::uint8_t> bytes(sizeof r);
+  std::memcpy(bytes.data(), &r, sizeof r);
+  EXPECT_EQ(bytes[3], 1);
+  Result<hid::VendorPoseReport> parsed = hid::parsePoseReport(bytes);
+  ASSERT_TRUE(parsed.isOk()) << parsed.message();
+  EXPECT_EQ(hid::unpackPoseReport(*parsed).hand, HandSide::kRight);
+  in.found = false;  // a lost hand's report still names the hand
+  EXPECT_EQ(hid::packPoseReport(in, 2).hand, 1);
+  bytes[3] = 2;
+  const auto e = hid::parsePoseReport(bytes);
+  ASSERT_FALSE(e.isOk());
+  EXPECT_NE(e.message().find("hand id 2"), std::string::npos) << e.message();
 }
 
 // Found by fuzz/pose_report_fuzzer (regression input fuzz/corpus/pose_report/

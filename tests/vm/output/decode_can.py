@@ -21,6 +21,8 @@ def expected(msg, sig, p, alive):
     q = p["dofs"] if found else [0.0] * 26
     if sig == "Found":
         return 1 if found else 0
+    if sig == "Hand":
+        return p.get("hand", 0)
     if sig == "Confidence":
         return p["confidence"] if found else 0
     if sig == "AliveCounter":
@@ -41,7 +43,7 @@ def expected(msg, sig, p, alive):
                 return p["joints3"][j][a] if found else 0
     for f, fname in enumerate(FINGERS):
         for j, jname in enumerate(JOINTS):
-            if sig == jname and msg == "CHROMOCAP_" + fname or sig == fname + "_" + jname:
+            if sig == jname and msg in ("CHROMOCAP_" + fname, "CHROMOCAP_R_" + fname) or sig == fname + "_" + jname:
                 return q[6 + 4 * f + j]
     raise KeyError(msg + "." + sig)
 

@@ -4,9 +4,13 @@
 // "Intel", @1). Units as fixed_point.h: lengths 0.1 mm, angles 1e-4 rad (finger angles in
 // classic frames 1e-3 rad, 14-bit), confidence in steps of 1/250.
 //
+// Two hands (issue 11): hand id 0 (the left glove; the only hand of a single-hand set-up) sends
+// at base + offset as before; hand id 1 (the right glove) sends the same messages at
+// base + kHandIdStride + offset. Status (and FdPose) bit 1 Hand says which, too.
+//
 // Classic CAN (fd=0): 8 frames of 8 bytes per pose, all carrying the same AliveCounter so a
 // receiver can tell which frames belong to one pose.
-//   +0 Status    bit 0 Found | bits 8..15 Confidence u8 x0.004 | 16..23 AliveCounter u8
+//   +0 Status    bit 0 Found | bit 1 Hand (0 left, 1 right) | bits 8..15 Confidence u8 x0.004 | 16..23 AliveCounter u8
 //                (+1 per pose the sender tried to send: gaps are drops) |
 //                24..31 Dropped u8 (poses this sink failed to send, wraps) | 32..63 Frame u32
 //   +1 Position  0..15 PosX | 16..31 PosY | 32..47 PosZ  (int16, 0.1 mm) | 48..55 AliveCounter
@@ -45,6 +49,14 @@ enum Offset : std::uint32_t {
   kFdJoints = 9,
   kOffsetCount = 10,
 };
+
+inline constexpr std::uint32_t kHandIdStride = 0x10;
+// The IDs a two-hand sender uses: base .. base + kIdSpan - 1.
+inline constexpr std::uint32_t kIdSpan = kHandIdStride + kOffsetCount;
+// The first ID of a hand's messages.
+constexpr std::uint32_t handBaseId(std::uint32_t base, HandSide hand) {
+  return base + (hand == HandSide::kRight ? kHandIdStride : 0u);
+}
 
 inline constexpr int kClassicFramesPerPose = 8;
 inline constexpr int kFdFramesPerPose = 2;

@@ -112,7 +112,7 @@ inline constexpr std::uint8_t kPoseDescriptor[] = {
   0x09, 0x01,        // Usage (0x01: chromocap pose)
   0xA1, 0x01,        // Collection (Application)
   0x85, kPoseReportId,    //   Report ID (3)
-  0x09, 0x10,        //   Usage (0x10: header: version, flags, reserved)
+  0x09, 0x10,        //   Usage (0x10: header: version, flags, hand id)
   0x15, 0x00,        //   Logical Minimum (0)
   0x26, 0xFF, 0x00,  //   Logical Maximum (255)
   0x75, 0x08,        //   Report Size (8)
@@ -183,7 +183,8 @@ static_assert(sizeof(KeyboardReport) == 8);
 // byte   0      reportId = 3
 //        1      layout version (kPoseLayoutVersion)
 //        2      flags: bit 0 found (glove tracked); when clear every pose field is zero
-//        3      reserved, 0
+//        3      hand id: 0 the left glove (what a single-hand set-up sends, as when this
+//               byte was reserved), 1 the right glove (two-hand tracking, issue 11)
 //        4..7   uint32 sequence: counts reports sent by this gadget (gaps = dropped)
 //        8..11  uint32 frame: low 32 bits of TrackedPose::frame
 //       12..19  uint64 timestampNs (TrackedPose::timestampNs)
@@ -195,7 +196,7 @@ struct VendorPoseReport {
   std::uint8_t reportId = kPoseReportId;
   std::uint8_t version = kPoseLayoutVersion;
   std::uint8_t flags = 0;
-  std::uint8_t reserved0 = 0;
+  std::uint8_t hand = 0;
   std::uint32_t sequence = 0;
   std::uint32_t frame = 0;
   std::uint64_t timestampNs = 0;

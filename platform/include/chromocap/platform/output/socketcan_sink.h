@@ -66,9 +66,9 @@ class SocketCanSink : public PoseSink {
   int fd_ = -1;
   CanSinkStats stats_;
   std::string lastError_;
-  can::Counters counters_;
-  bool haveLast_ = false;
-  std::uint64_t lastSentNs_ = 0;
+  std::array<can::Counters, 2> counters_{};  // per hand id
+  std::array<bool, 2> haveLast_{};
+  std::array<std::uint64_t, 2> lastSentNs_{};
   std::array<can::Frame, can::kClassicFramesPerPose> frames_{};
 };
 
