@@ -9,11 +9,13 @@ add_executable(chromocap
   colours_fit.cpp
   db_command.cpp
   evaluate_command.cpp
+  evaluate_two_hands.cpp
   figure_command.cpp
   ik_command.cpp
   export_command.cpp
   garment_command.cpp
   garment_study_command.cpp
+  garment_twin_command.cpp
   simulate_command.cpp
   track_command.cpp)
 target_link_libraries(chromocap PRIVATE chromocap::session chromocap::video chromocap::calib chromocap::dbbuild chromocap::garment chromocap::export chromocap::platform

@@ -21,6 +21,8 @@ void addGarmentCommand(CLI::App& app, int& exitCode);
 void addExportCommand(CLI::App& app, int& exitCode);
 // garment study, registered under `garment` (garment_study_command.cpp).
 void addGarmentStudyCommand(CLI::App& garmentCommand, int& exitCode);
+// garment twin, registered under `garment` (garment_twin_command.cpp).
+void addGarmentTwinCommand(CLI::App& garmentCommand, int& exitCode);
 
 // --db, --garment, --colours, -k: shared by track and evaluate.
 void addSessionOptions(CLI::App& command, eval::SessionOptions& session);

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 
 namespace chromocap::cli {
@@ -20,6 +21,7 @@ struct BuildArgs {
   std::string output;
   std::string garment;
   float handLength = 190.0f;
+  HandSide hand = HandSide::kLeft;
   dbbuild::BuildOptions options;
   bool quiet = false;
 };
@@ -30,7 +32,7 @@ int runBuild(const BuildArgs& a) {
     std::cerr << "chromocap db build: " << garment.message() << "\n";
     return 2;
   }
-  const HandModel model = HandModel::create(a.handLength);
+  const HandModel model = HandModel::create(a.handLength, a.hand);
   const auto start = std::chrono::steady_clock::now();
   std::string lastStage;
   int lastPercent = -1;
@@ -74,11 +76,11 @@ int runInfo(const std::string& path) {
   }
   const DatabaseView& v = db->view();
   const DatabaseMetadata& m = v.metadata();
-  std::printf("%s\n  entries          %zu\n  bytes            %zu\n  hand length      %.1f mm\n"
+  std::printf("%s\n  entries          %zu\n  bytes            %zu\n  hand             %s, length %.1f mm\n"
               "  garment          %s (table hash %016llx)\n  render camera    %dx%d fx %.1f fy %.1f\n"
               "  reference depth  %.0f mm\n  codes            %s\n  builder          %s, seed %llu\n"
               "  description      %s\n",
-              path.c_str(), v.size(), db->file().bytes().size(), static_cast<double>(m.handLengthMm),
+              path.c_str(), v.size(), db->file().bytes().size(), toString(m.handSide), static_cast<double>(m.handLengthMm),
               m.garmentName.c_str(), static_cast<unsigned long long>(m.garmentTableHash),
               m.renderCamera.width, m.renderCamera.height, m.renderCamera.fx, m.renderCamera.fy,
               static_cast<double>(m.referenceDepthMm),
@@ -102,6 +104,9 @@ void addDatabaseCommands(CLI::App& app, int& exitCode) {
                     "Orientations rendered per sampled articulation")->capture_default_str();
   build->add_option("--seed", args->options.seed, "Random seed (same seed, same file)")->capture_default_str();
   build->add_option("--hand-length", args->handLength, "Hand length in mm (§6.1.1: 170..290)")->capture_default_str();
+  build->add_option("--hand", args->hand, "left (the thesis' glove) or right (the mirrored model, two-hand tracking)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, HandSide>{{"left", HandSide::kLeft}, {"right", HandSide::kRight}}))
+      ->capture_default_str();
   build->add_option("--garment", args->garment, "Garment file (default: deploy/garments/glove20.garment)");
   build->add_option("--max-tilt", args->options.orientations.maxTiltDeg, "Largest out-of-plane tilt, degrees")->capture_default_str();
   build->add_option("--max-roll", args->options.orientations.maxRollDeg, "Largest in-plane roll, degrees")->capture_default_str();

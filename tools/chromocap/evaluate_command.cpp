@@ -1,5 +1,6 @@
 // chromocap evaluate: the §6.2 measures on simulated sequences with ground truth.
 #include "commands.h"
+#include "evaluate_two_hands.h"
 #include "sim_options.h"
 
 #include "assets.h"
@@ -29,6 +30,8 @@ struct EvaluateArgs {
   std::string overlay;   // video path prefix: <prefix>-<sequence>.mp4
   std::string markdown;  // table file
   bool ablation = false;
+  int hands = 1;
+  TwoHandEvaluateArgs twoHands;
 };
 
 double ms(std::uint64_t ns) { return static_cast<double>(ns) * 1e-6; }
@@ -105,6 +108,7 @@ std::string ablationTable(const std::vector<std::string>& sequences,
 }
 
 int runEvaluate(EvaluateArgs& a) {
+  if (a.hands == 2) return runTwoHandEvaluate(a.session, a.twoHands, a.sequences, a.sim, a.perFrame, a.markdown);
   Result<std::unique_ptr<eval::Session>> session = eval::openSession(a.session);
   if (!session) {
     std::cerr << "chromocap evaluate: " << session.message() << "\n";
@@ -227,6 +231,13 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--ablation", args->ablation,
                 "Figures 6-7/6-10: run each sequence with NN only, + blending, + IK, + temporal,\n"
                 "+ pose-assisted colour, + white balance, and print one table");
+  cmd->add_option("--hands", args->hands, "1, or 2: the two-hand sequences (apart, crossing, touching, yoke,\n"
+                                          "trackball) with --db2 for the other hand")->check(CLI::Range(1, 2))->capture_default_str();
+  cmd->add_option("--db2", args->twoHands.secondDatabase, "--hands 2: the other hand's database (db build --hand right)");
+  cmd->add_option("--garment2", args->twoHands.secondGarment,
+                  "--hands 2: the other hand's garment (default: deploy/garments/glove20-right.garment)");
+  cmd->add_option("--picture", args->twoHands.picture,
+                  "--hands 2: write <prefix>-<sequence>.png, four whole frames with both hands' skeletons");
   args->sim.addTo(*cmd);
   cmd->callback([args, &exitCode] { exitCode = runEvaluate(*args); });
 }

@@ -332,6 +332,7 @@ void addGarmentCommand(CLI::App& app, int& exitCode) {
 
   addPatternCommands(*garment, exitCode);
   addGarmentStudyCommand(*garment, exitCode);
+  addGarmentTwinCommand(*garment, exitCode);
 
 }
 

@@ -16,7 +16,9 @@ add_library(chromocap_session STATIC
   profile_file.cpp
   session.cpp
   sequence_run.cpp
-  sim_source.cpp)
+  sim_source.cpp
+  two_hand_run.cpp
+  two_hand_session.cpp)
 add_library(chromocap::session ALIAS chromocap_session)
 target_include_directories(chromocap_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Where the garments are looked up by default: the source tree's deploy/ for a build tree,

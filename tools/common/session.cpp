@@ -30,7 +30,7 @@ Result<std::unique_ptr<Session>> openSession(const SessionOptions& options) {
     return Status::error(options.profile + ": hand length " + std::to_string(*p->handLengthMm) + " mm, but " +
                          options.database + " was built for " + std::to_string(meta.handLengthMm) +
                          " mm (chromocap db build --hand-length, or --scale-hand to track it with this database)");
-  HandModel model = HandModel::create(otherHand ? *p->handLengthMm : meta.handLengthMm);
+  HandModel model = HandModel::create(otherHand ? *p->handLengthMm : meta.handLengthMm, meta.handSide);
   Result<ColourModel> colours = !options.colours.empty() ? loadColourModel(options.colours)
                                 : p && p->colours        ? Result<ColourModel>(*p->colours)
                                                          : fitColourModelFromSimulation(model, *garment);

@@ -45,6 +45,7 @@ DatabaseMetadata makeMetadata(const HandModel& model, const Garment& garment,
                               const BuildOptions& options) {
   DatabaseMetadata m;
   m.handLengthMm = model.handLengthMm();
+  m.handSide = model.side();
   m.garmentName = garment.name;
   m.garmentTableHash = garmentTableHash(garment.patchColour);
   m.renderCamera = options.camera;

@@ -9,7 +9,8 @@ add_library(chromocap_garment STATIC
   hand_images.cpp
   patch_study.cpp
   patch_unfold.cpp
-  hue_chart.cpp)
+  hue_chart.cpp
+  twin_garment.cpp)
 add_library(chromocap::garment ALIAS chromocap_garment)
 target_include_directories(chromocap_garment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(chromocap_garment PUBLIC chromocap::core chromocap::sim chromocap::poses

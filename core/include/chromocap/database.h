@@ -19,6 +19,7 @@ namespace chromocap {
 // How the database was made; stored once per file.
 struct DatabaseMetadata {
   float handLengthMm = 0.f;
+  HandSide handSide = HandSide::kLeft;  // the model the entries were rendered with (hand_model.h)
   std::string garmentName;
   std::uint64_t garmentTableHash = 0;  // garmentTableHash() of the garment's patch -> colour table
   CameraIntrinsics renderCamera;       // the camera the entries were rendered with

@@ -68,14 +68,15 @@ std::string_view sectionName(SectionId id);  // "metadata", "poses", ...; "unkno
 // Metadata blob (element size 1).
 //     0 u32 tiny size (kTinySize)       4 u32 camera width      8 u32 camera height
 //    12 f32 hand length, mm            16 f32 reference depth, mm (the wrist's render depth)
-//    20 u32 reserved 0
+//    20 u32 hand side: 0 left (the thesis' glove; files written before the field was added
+//           hold 0 here, reserved), 1 right (the mirrored model, hand_model.h)
 //    24 f64 fx  32 f64 fy  40 f64 cx  48 f64 cy  56..95 f64 distortion k1 k2 p1 p2 k3
 //    96 u64 garment table hash (fnv1a64 of the patch -> colour id table, one byte per patch)
 //   104 u64 builder seed
 //   112 strings, each u32 byte length + UTF-8 bytes: garment name, builder version, description
 namespace meta {
 inline constexpr std::size_t kTinySize = 0, kWidth = 4, kHeight = 8, kHandLength = 12,
-                             kReferenceDepth = 16, kFx = 24, kFy = 32, kCx = 40, kCy = 48,
+                             kReferenceDepth = 16, kHandSide = 20, kFx = 24, kFy = 32, kCx = 40, kCy = 48,
                              kDistortion = 56, kGarmentHash = 96, kSeed = 104, kStrings = 112;
 inline constexpr std::uint32_t kMaxStringBytes = 1u << 16;
 }  // namespace meta

@@ -1,5 +1,13 @@
-// The 26-DOF left-hand model of §6.1.1: skeleton, anatomical joint limits, forward kinematics
+// The 26-DOF hand model of §6.1.1: skeleton, anatomical joint limits, forward kinematics
 // and the rigid-segment glove mesh with its twenty patches (patch_layout.h).
+//
+// Sides. The thesis' glove is a left hand (Figure 3-7) and so is HandSide::kLeft, the default.
+// HandSide::kRight is its mirror image through the hand frame's YZ plane (x -> -x): the thumb
+// sits at -X instead of +X, the frame stays right-handed (+X = Y x Z) and every finger DOF keeps
+// its meaning (flexion still curls toward the palm, positive abduction still spreads a finger
+// away from the middle finger, positive thumb CMC abduction is still palmar). For the same
+// finger angles the right hand's joints are the left hand's with x negated in the hand frame,
+// and each patch covers the mirrored part of the hand (patch names keep meaning too).
 //
 // Kinematics. Every finger is a chain of three rigid bones hanging off the palm:
 //   base joint  R_abd(about the bone's dorsal axis z) * R_flex(about its lateral axis -x)
@@ -35,13 +43,16 @@ struct FingerChain {
   float abductionSign = 1.0f;            // maps the abduction DOF onto a rotation about +z
 };
 
+const char* toString(HandSide side);  // "left", "right"
+
 class HandModel {
  public:
   // A hand of the given length (wrist crease to the middle fingertip, mm; §6.1.1 calibrates
   // 170..290). All proportions scale with it; 190 mm is a typical adult.
-  static HandModel create(float handLengthMm = 190.0f);
+  static HandModel create(float handLengthMm = 190.0f, HandSide side = HandSide::kLeft);
 
   float handLengthMm() const { return handLength_; }
+  HandSide side() const { return side_; }
   const FingerChain& finger(int f) const { return fingers_[static_cast<std::size_t>(f)]; }
   const Mesh& mesh() const { return mesh_; }  // rest pose (all angles zero) in the hand frame
 
@@ -70,6 +81,7 @@ class HandModel {
                        Eigen::Isometry3f* bones) const;
 
   float handLength_ = 190.0f;
+  HandSide side_ = HandSide::kLeft;
   std::array<FingerChain, kFingerCount> fingers_{};
   std::array<float, kDofCount> lower_{};
   std::array<float, kDofCount> upper_{};

@@ -161,6 +161,10 @@ class Tracker {
   // Forgets earlier frames (search region, history, the adapted white balance and its cache of
   // illuminations: back to the set-up W): the next frame is tracked as a new session's first.
   void reset();
+  // Forgets the track only (search region, history), keeping the adapted white balance: the
+  // next frame is searched whole, as after a loss. Allocation-free (reset() is not: it
+  // rebuilds the white balance tracker), so MultiHandTracker can call it per frame.
+  void forgetTrack();
 
   // The white balance W for the next frame (a calibration profile's, §5.2); with the
   // whiteBalance stage it also becomes the first reference illumination.

@@ -70,6 +70,10 @@ class WhiteBalanceTracker {
                                             const Mat3f& initial,
                                             const WhiteBalanceTrackerConfig& config = {});
 
+  // Back to the state create() left: W = initial, the only reference. No allocation (the
+  // cache keeps its capacity), so a tracker can restart per frame (Tracker::reset()).
+  void restart(const Mat3f& initial);
+
   const Mat3f& whiteBalance() const { return w_; }
   const WhiteBalanceQ12& whiteBalanceQ12() const { return wQ12_; }
   std::span<const Mat3f> references() const { return {cache_.data(), static_cast<std::size_t>(cacheCount_)}; }

@@ -44,6 +44,13 @@ WhiteBalanceTracker::WhiteBalanceTracker(const ColourModel& model, const Garment
   addReference(initial);
 }
 
+void WhiteBalanceTracker::restart(const Mat3f& initial) {
+  cacheCount_ = 0;
+  cacheNext_ = 0;
+  setCurrent(initial);
+  addReference(initial);
+}
+
 void WhiteBalanceTracker::setCurrent(const Mat3f& w) {
   w_ = w;
   wQ12_ = WhiteBalanceQ12::fromMatrix(w);

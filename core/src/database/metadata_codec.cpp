@@ -85,6 +85,7 @@ Status encodeMetadata(const DatabaseMetadata& m, std::vector<std::byte>& out) {
   putU32(p + meta::kHeight, static_cast<std::uint32_t>(m.renderCamera.height));
   putF32(p + meta::kHandLength, m.handLengthMm);
   putF32(p + meta::kReferenceDepth, m.referenceDepthMm);
+  putU32(p + meta::kHandSide, static_cast<std::uint32_t>(m.handSide));
   putF64(p + meta::kFx, m.renderCamera.fx);
   putF64(p + meta::kFy, m.renderCamera.fy);
   putF64(p + meta::kCx, m.renderCamera.cx);
@@ -110,6 +111,9 @@ Status decodeMetadata(std::span<const std::byte> bytes, DatabaseMetadata& m) {
   m.renderCamera.height = static_cast<int>(getU32(p + meta::kHeight));
   m.handLengthMm = getF32(p + meta::kHandLength);
   m.referenceDepthMm = getF32(p + meta::kReferenceDepth);
+  const std::uint32_t side = getU32(p + meta::kHandSide);
+  if (side > 1) return Status::error("metadata: hand side " + std::to_string(side) + " (0 left or 1 right)");
+  m.handSide = static_cast<HandSide>(side);
   m.renderCamera.fx = getF64(p + meta::kFx);
   m.renderCamera.fy = getF64(p + meta::kFy);
   m.renderCamera.cx = getF64(p + meta::kCx);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cassert>
 #include <numbers>
+#include <utility>
 
 namespace chromocap {
 namespace {
@@ -18,6 +19,30 @@ Eigen::Isometry3f rootTransform(const HandPose& q) {
   return t;
 }
 
+// The mirror through the hand frame's YZ plane, M = diag(-1, 1, 1). A chain of rotations R and
+// offsets b mirrors to M R M and M b; flexion (about x) is unchanged by it and abduction (about
+// z) changes sign, so the mirrored chain takes the same angles (hand_model.h, Sides).
+Mat3f mirrored(const Mat3f& r) {
+  const Mat3f m = Vec3f(-1.0f, 1.0f, 1.0f).asDiagonal();
+  return m * r * m;
+}
+
+void mirrorChains(std::array<FingerChain, kFingerCount>& chains) {
+  for (FingerChain& c : chains) {
+    c.base.x() = -c.base.x();
+    c.restFrame = mirrored(c.restFrame);
+    c.abductionSign = -c.abductionSign;
+  }
+}
+
+// Vertices and normals mirrored, triangles wound the other way so that they stay
+// counter-clockwise seen from outside.
+void mirrorMesh(Mesh& mesh) {
+  for (Vec3f& v : mesh.vertices) v.x() = -v.x();
+  for (Vec3f& n : mesh.normals) n.x() = -n.x();
+  for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
+}
+
 // Flexion is positive toward the palm (-z), i.e. a rotation about -x.
 Eigen::Matrix3f flexion(float angle) {
   return Eigen::AngleAxisf(-angle, Vec3f::UnitX()).toRotationMatrix();
@@ -25,21 +50,31 @@ Eigen::Matrix3f flexion(float angle) {
 
 }  // namespace
 
-HandModel HandModel::create(float handLengthMm) {
+const char* toString(HandSide side) { return side == HandSide::kRight ? "right" : "left"; }
+
+HandModel HandModel::create(float handLengthMm, HandSide side) {
   assert(handLengthMm > 0.0f);
   HandModel m;
   m.handLength_ = handLengthMm;
+  m.side_ = side;
   m.fingers_ = hand::makeFingerChains(handLengthMm);
   hand::makeJointLimits(m.lower_, m.upper_);
 
-  // Rest transforms in the hand frame: the pose with identity root and all angles zero.
+  // Rest transforms in the hand frame: the pose with identity root and all angles zero. The
+  // mesh is built on the left hand's skeleton and mirrored with it, so both sides share one
+  // mesh builder and differ by exactly the mirror.
   HandPose rest = HandPose::Zero();
   std::array<Eigen::Isometry3f, kBoneCount> restBones;
   m.boneTransforms(rest, restBones);
+  m.mesh_ = hand::buildGloveMesh(handLengthMm, m.fingers_, restBones);
+  if (side == HandSide::kRight) {
+    mirrorChains(m.fingers_);
+    mirrorMesh(m.mesh_);
+    m.boneTransforms(rest, restBones);
+  }
   for (int b = 0; b < kBoneCount; ++b) {
     m.restInverse_[static_cast<std::size_t>(b)] = restBones[static_cast<std::size_t>(b)].inverse();
   }
-  m.mesh_ = hand::buildGloveMesh(handLengthMm, m.fingers_, restBones);
   return m;
 }
 

@@ -46,7 +46,7 @@ void ClassifyStage::keepOnly(const ImageRegion& keep) {
 
 void ClassifyStage::restart() {
   clear();
-  setWhiteBalance(setUp_);
+  whiteBalance_.restart(setUp_);  // allocation-free: Tracker::reset() may run per frame
 }
 
 void ClassifyStage::setWhiteBalance(const Mat3f& w) {

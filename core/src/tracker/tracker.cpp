@@ -109,6 +109,14 @@ void Tracker::reset() {
   weakFrames_ = 0;
 }
 
+void Tracker::forgetTrack() {
+  p_->region.lost();
+  p_->expectedPixels = 0;
+  if (p_->ik) p_->ik->forget();
+  lastConfidence_ = 0.0f;
+  weakFrames_ = 0;
+}
+
 std::uint64_t Tracker::now() const { return clock_ ? clock_->nowNs() : 0; }
 
 TrackedPose Tracker::notFound(const Frame& frame, TrackStatus why) {
@@ -124,6 +132,7 @@ TrackedPose Tracker::notFound(const Frame& frame, TrackStatus why) {
   TrackedPose out;
   out.frame = frame.sequence;
   out.timestampNs = frame.timestampNs;
+  out.hand = model_.side();
   return out;  // found = false, every other field zero: never a stale pose
 }
 
@@ -276,6 +285,7 @@ TrackedPose Tracker::track(const Frame& frame) {
   TrackedPose out;
   out.frame = frame.sequence;
   out.timestampNs = frame.timestampNs;
+  out.hand = model_.side();
   out.found = true;
   out.pose = refine(frame, diagnostics_.prior);
   model_.forwardKinematics(out.pose, out.joints3);

@@ -50,3 +50,5 @@ add_test(NAME garment_refuses_unlabelled_photo
   COMMAND chromocap garment chart --photo ${PROJECT_SOURCE_DIR}/missing.png --labels x.png -o ${CMAKE_CURRENT_BINARY_DIR}/never.model)
 set_tests_properties(garment_refuses_unlabelled_photo PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "missing.png")
+chromocap_add_test(NAME garment_twin_test SOURCES twin_garment_test.cpp
+  LIBS chromocap::garment LABELS tools)
