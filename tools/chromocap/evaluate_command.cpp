@@ -237,7 +237,10 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--garment2", args->twoHands.secondGarment,
                   "--hands 2: the other hand's garment (default: deploy/garments/glove20-right.garment)");
   cmd->add_option("--picture", args->twoHands.picture,
-                  "--hands 2: write <prefix>-<sequence>.png, four whole frames with both hands' skeletons");
+                  "--hands 2: write <prefix>-<sequence>.png, six whole frames with both hands' skeletons");
+  cmd->add_option("--challenge", args->twoHands.challenge,
+                  "--hands 2: a lost hand looks at every glove each N frames (0: never; multi_hand_tracker.h)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   args->sim.addTo(*cmd);
   cmd->callback([args, &exitCode] { exitCode = runEvaluate(*args); });
 }

@@ -16,6 +16,7 @@ int runTwoHandEvaluate(const eval::SessionOptions& first, const TwoHandEvaluateA
   options.first = first;
   options.secondDatabase = args.secondDatabase;
   options.secondGarment = args.secondGarment;
+  options.multi.challengeInterval = args.challenge;
   Result<std::unique_ptr<eval::TwoHandSession>> opened = eval::openTwoHandSession(options);
   if (!opened) {
     std::cerr << "chromocap evaluate: " << opened.message() << "\n";
@@ -36,7 +37,7 @@ int runTwoHandEvaluate(const eval::SessionOptions& first, const TwoHandEvaluateA
     }
     eval::TwoHandRunOptions runOptions;
     runOptions.perFrame = perFrame ? &std::cout : nullptr;
-    runOptions.pictureTiles = args.picture.empty() ? 0 : 4;
+    runOptions.pictureTiles = args.picture.empty() ? 0 : 6;
     eval::TwoHandRun run = eval::runTwoHands(*s.tracker, simulator, *seq, {&s.model(0), &s.model(1)}, runOptions);
     all.push_back(run.metrics);
     if (!args.picture.empty()) {

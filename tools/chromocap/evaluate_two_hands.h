@@ -14,6 +14,7 @@ struct TwoHandEvaluateArgs {
   std::string secondDatabase;  // --db2
   std::string secondGarment;   // --garment2
   std::string picture;         // --picture PREFIX: <prefix>-<sequence>.png
+  int challenge = MultiHandConfig{}.challengeInterval;  // --challenge N (multi_hand_tracker.h)
 };
 
 // `sequences` empty: all two-hand sequences. Exit code: 0, 1 (output failed), 2 (bad input).

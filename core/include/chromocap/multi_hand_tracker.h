@@ -49,7 +49,7 @@ struct MultiHandConfig {
   // frames (0: never): if the other tracker holds this hand's glove, both claim it and the
   // colouring decides (step 2). Without it a tracker that took the wrong glove while the right
   // one was out of view would keep it.
-  int challengeInterval = 0;
+  int challengeInterval = 5;
 
   Status validate() const;  // names the offending field
 };

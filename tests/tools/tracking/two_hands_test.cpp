@@ -185,9 +185,10 @@ TEST_F(TwoHands, ALoneRightGloveIsTheRightHand) {
   auto seq = poses::TwoHandSequence::make("apart", 30, 1);
   ASSERT_TRUE(seq);
   sim::TwoHandSimulator sim = simulator();
-  // With the challenge on (multi_hand_tracker.h): the lost right hand looks at every glove.
+  // The challenge (multi_hand_tracker.h, on by default): the lost right hand looks at every
+  // glove. Without it the left hand's tracker, which searches first, would keep this glove.
   MultiHandConfig config;
-  config.challengeInterval = 5;
+  ASSERT_GT(config.challengeInterval, 0);
   const HandSetup hands[2] = {{&s.first->database.view(), &s.first->model, &s.first->garment},
                               {&s.secondDatabase.view(), &s.secondModel, &s.secondGarment}};
   auto made = MultiHandTracker::create(s.tracker->tracker(0).config(), config, hands, s.first->colours,
