@@ -10,13 +10,15 @@
 //      Apart, a tracker cannot see the other glove at all (its periodic whole-frame search and
 //      a lost hand's search find only what is left); touching or crossing, the overlap stays
 //      visible to both and each tracker's region (search_region.h) keeps it on its own glove.
+//      The challenge: a lost hand sees the frame unhidden every challengeInterval frames, so
+//      a glove the other tracker took while this hand's own was out of view comes to step 2.
 //   2. Identity by colouring: two hands whose boxes overlap by more than duplicateOverlap
 //      (intersection over union) have locked onto one glove. It belongs to the hand
 //      whose database matches it better (the higher confidence: the best Hausdorff-like
 //      distance of its tiny image against that hand's colouring, §4.1.3); a tie (within
 //      confidenceTie) goes to the hand that was tracking in the last frame, then to the lower
-//      hand index. The other is reported not found and reset (track and white balance), so its next frame searches the
-//      whole frame with the winner hidden.
+//      hand index. The other is reported not found and reset (track and white balance), so
+//      its next frame searches the whole frame with the winner hidden.
 //      A hand lost while the other is tracked is reset as well (its white balance may have
 //      adapted on the other glove while they overlapped).
 //   3. Identity check: after an ambiguous frame (the first frames, a frame in which a hand was
