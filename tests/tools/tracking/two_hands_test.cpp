@@ -222,6 +222,31 @@ TEST_F(TwoHands, EveryOutputCarriesTheHandId) {
   EXPECT_EQ(frames[0].id, platform::can::kDefaultBaseId + platform::can::kHandIdStride);
 }
 
+TEST_F(TwoHands, CreateNamesWhatIsWrong) {
+  eval::TwoHandSession& s = *session_;
+  const TrackerConfig& tc = s.tracker->tracker(0).config();
+  const CameraIntrinsics& cam = s.tracker->tracker(0).camera();
+  // The right model on the left database.
+  const HandSetup wrongSide[1] = {{&s.first->database.view(), &s.secondModel, &s.first->garment}};
+  auto a = MultiHandTracker::create(tc, {}, wrongSide, s.first->colours, cam);
+  ASSERT_FALSE(a);
+  EXPECT_NE(a.message().find("rendered for the left hand, the model is the right hand"), std::string::npos) << a.message();
+  const HandSetup twoLeft[2] = {{&s.first->database.view(), &s.first->model, &s.first->garment},
+                                {&s.first->database.view(), &s.first->model, &s.first->garment}};
+  auto b = MultiHandTracker::create(tc, {}, twoLeft, s.first->colours, cam);
+  ASSERT_FALSE(b);
+  EXPECT_NE(b.message().find("both left hands"), std::string::npos) << b.message();
+  MultiHandConfig bad;
+  bad.duplicateOverlap = 0.0f;
+  EXPECT_NE(bad.validate().message().find("MultiHandConfig.duplicateOverlap"), std::string::npos);
+  bad = {};
+  bad.challengeInterval = -1;
+  EXPECT_NE(bad.validate().message().find("MultiHandConfig.challengeInterval"), std::string::npos);
+  auto none = MultiHandTracker::create(tc, {}, std::span<const HandSetup>(), s.first->colours, cam);
+  ASSERT_FALSE(none);
+  EXPECT_NE(none.message().find("1..2 hands (got 0)"), std::string::npos) << none.message();
+}
+
 TEST(TwoHandSession, RefusesTwoDatabasesOfOneSideAndGarmentsThatCannotBeToldApart) {
   eval::TwoHandSessionOptions options;
   options.first.database = env("CHROMOCAP_TEST_DB");
