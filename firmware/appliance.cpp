@@ -35,18 +35,6 @@ std::string resolveSource(const ApplianceConfig& config) {
   return cameras.empty() ? "sim:" + config.sequence : "v4l2:" + cameras.front().path;
 }
 
-Result<std::unique_ptr<eval::Session>> openSessionFor(const ApplianceConfig& config) {
-  eval::SessionOptions options;
-  options.database = config.database;
-  options.garment = config.garment;
-  options.colours = config.colours;
-  options.profile = config.profile;
-  options.tracker.neighbours = config.neighbours;
-  options.tracker.lookup = config.lookup;
-  options.tracker.rerank = config.rerank;
-  return eval::openSession(options);
-}
-
 Result<std::unique_ptr<FrameSource>> openSource(const std::string& uri, const ApplianceConfig& config,
                                                 eval::Session& session) {
   if (startsWith(uri, "sim:")) {
@@ -125,6 +113,19 @@ sigset_t serviceSignals() {
 }
 
 }  // namespace
+
+Result<std::unique_ptr<eval::Session>> openSessionFor(const ApplianceConfig& config) {
+  eval::SessionOptions options;
+  options.database = config.database;
+  options.garment = config.garment;
+  options.colours = config.colours;
+  options.profile = config.profile;
+  options.scaleHand = config.scaleHand;
+  options.tracker.neighbours = config.neighbours;
+  options.tracker.lookup = config.lookup;
+  options.tracker.rerank = config.rerank;
+  return eval::openSession(options);
+}
 
 struct Appliance::Parts {
   ApplianceConfig config;

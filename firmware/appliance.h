@@ -37,6 +37,10 @@ struct Session;
 
 namespace chromocap::firmware {
 
+// The tracking session (database, garment, colours, profile, tracker) `config` names; the
+// error names the file or field at fault. The service and the scored demo both open theirs here.
+Result<std::unique_ptr<eval::Session>> openSessionFor(const ApplianceConfig& config);
+
 // Reads the configuration file and applies the command line's overrides: at start and on
 // every SIGHUP.
 using ConfigLoader = std::function<Result<ApplianceConfig>()>;

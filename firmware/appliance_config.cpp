@@ -31,11 +31,18 @@ bool parseDouble(const std::string& text, double min, double max, double& out) {
   return true;
 }
 
+bool parseBool(std::string_view text, bool& out) {
+  if (text == "true" || text == "yes" || text == "1") out = true;
+  else if (text == "false" || text == "no" || text == "0") out = false;
+  else return false;
+  return true;
+}
+
 }  // namespace
 
 bool sameSessionSettings(const ApplianceConfig& a, const ApplianceConfig& b) {
   return a.database == b.database && a.garment == b.garment && a.colours == b.colours &&
-         a.neighbours == b.neighbours && a.lookup == b.lookup && a.rerank == b.rerank;
+         a.profile == b.profile && a.scaleHand == b.scaleHand && a.neighbours == b.neighbours && a.lookup == b.lookup && a.rerank == b.rerank;
 }
 
 bool parseLookupMethod(std::string_view text, LookupMethod& out) {
@@ -75,6 +82,10 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
     else if (key == "garment") config.garment = value;
     else if (key == "colours") config.colours = value;
     else if (key == "profile") config.profile = value;
+    else if (key == "scale_hand") {
+      if (!parseBool(value, config.scaleHand))
+        return Status::error(where + "scale_hand: '" + value + "' is not true or false");
+    }
     else if (key == "source") config.source = value;
     else if (key == "sink") config.sinks.push_back(value);
     else if (key == "sequence") config.sequence = value;
@@ -108,7 +119,7 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
         return Status::error(where + "stats: '" + value + "' is not a period in seconds within 0..86400");
     } else {
       return Status::error(where + "unknown key '" + std::string(key) +
-                           "' (known: database, garment, colours, profile, source, sink, sequence, frames, "
+                           "' (known: database, garment, colours, profile, scale_hand, source, sink, sequence, frames, "
                            "neighbours, lookup, rerank, strip, overlay, record, record_max_mb, record_keep, "
                            "pace, stats)");
     }

@@ -17,6 +17,9 @@ struct ApplianceConfig {
   std::string garment;                  // empty: the default glove
   std::string colours;                  // empty: the profile's, else fitted on simulated frames
   std::string profile;                  // calibration profile (camera, colours, white balance); empty: none
+  // Track the profile's hand length with a database built for another (§6.1.1; the depth
+  // placement is scaled by their ratio). Off, such a profile is refused with a message.
+  bool scaleHand = false;
   std::string source = "auto";          // auto: first V4L2 camera, else the synthetic sequence
   std::vector<std::string> sinks;       // pose outputs (platform::openPoseSink URIs)
   std::string sequence = "medley";      // synthetic sequence when there is no camera
@@ -41,7 +44,8 @@ struct ApplianceConfig {
   int statsSeconds = 0;                 // print a --stats line this often (0: never)
 };
 
-// The keys that need a new tracking session (database, tracker settings) when they change.
+// The keys that need a new tracking session when they change: database, garment, colours,
+// profile, hand scaling and the tracker settings.
 bool sameSessionSettings(const ApplianceConfig& a, const ApplianceConfig& b);
 
 // Parses `text` (from `sourceName`) over `config`, keeping values the text does not set.

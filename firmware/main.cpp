@@ -120,6 +120,8 @@ int run(int argc, char** argv) {
   app.add_option("--garment", cli.garment, "Garment file");
   app.add_option("--colours", cli.colours, "Colour model file");
   app.add_option("--profile", cli.profile, "Calibration profile (chromocap calibrate, colours fit)");
+  app.add_flag("--scale-hand", cli.scaleHand,
+               "Track the profile's hand length with a database built for another (depth placement scaled, §6.1.1)");
   app.add_option("--source", cli.source, "auto | sim (the scored demo) | sim:NAME (the sequence, live) | v4l2:/dev/videoN | libcamera:N | video:F | folder:D | recording:F");
   app.add_option("--sink", sinks, "Pose output (repeatable): hid:..., hidraw:/dev/hidg0, can:can0, uinput:gamepad, json:-");
   app.add_option("--sequence", cli.sequence, "Synthetic sequence when there is no camera");
@@ -160,6 +162,7 @@ int run(int argc, char** argv) {
     if (app.count("--garment")) config.garment = cli.garment;
     if (app.count("--colours")) config.colours = cli.colours;
     if (app.count("--profile")) config.profile = cli.profile;
+    if (app.count("--scale-hand")) config.scaleHand = cli.scaleHand;
     if (app.count("--source")) config.source = cli.source;
     if (app.count("--sequence")) config.sequence = cli.sequence;
     if (app.count("--frames")) config.frames = cli.frames;
@@ -187,15 +190,7 @@ int run(int argc, char** argv) {
   // The demo: the synthetic sequence scored against its ground truth (./run.sh). The
   // appliance proper (any other source, sim:NAME among them) runs as a service.
   if (chooseSource(config->source) == "sim") {
-    eval::SessionOptions options;
-    options.database = config->database;
-    options.garment = config->garment;
-    options.colours = config->colours;
-    options.profile = config->profile;
-    options.tracker.neighbours = config->neighbours;
-    options.tracker.lookup = config->lookup;
-    options.tracker.rerank = config->rerank;
-    Result<std::unique_ptr<eval::Session>> session = eval::openSession(options);
+    Result<std::unique_ptr<eval::Session>> session = openSessionFor(*config);
     if (!session) {
       std::fprintf(stderr, "chromocapd: %s\n", session.message().c_str());
       return 2;

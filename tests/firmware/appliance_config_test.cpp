@@ -20,7 +20,7 @@ TEST(ApplianceConfig, ParsesEveryKeyAndKeepsWhatTheTextDoesNotSet) {
       "sink = hid:\n"
       "sink = can:can0?base=0x300   # a second output\n"
       "frames = 0\nneighbours = 12\nsequence = alphabet\nlookup = brute-force\nrerank = 100\n"
-      "profile = /etc/chromocap/desk.profile\n",
+      "profile = /etc/chromocap/desk.profile\nscale_hand = yes\n",
       "test.conf", c);
   ASSERT_TRUE(s) << s.message();
   EXPECT_EQ(c.database, "/var/lib/chromocap/hand.chromodb");
@@ -33,6 +33,22 @@ TEST(ApplianceConfig, ParsesEveryKeyAndKeepsWhatTheTextDoesNotSet) {
   EXPECT_EQ(c.lookup, LookupMethod::BruteForce);
   EXPECT_EQ(c.rerank, 100);
   EXPECT_EQ(c.profile, "/etc/chromocap/desk.profile");
+  EXPECT_TRUE(c.scaleHand);
+}
+
+// A profile or hand-scaling change on SIGHUP needs a new session (a new hand model, camera and
+// colours): comparing only the database and tracker settings kept the old profile.
+TEST(ApplianceConfig, AProfileOrHandScalingChangeNeedsANewSession) {
+  ApplianceConfig a, b;
+  EXPECT_TRUE(sameSessionSettings(a, b));
+  b.profile = "desk.profile";
+  EXPECT_FALSE(sameSessionSettings(a, b));
+  b = a;
+  b.scaleHand = true;
+  EXPECT_FALSE(sameSessionSettings(a, b));
+  b = a;
+  b.sinks.push_back("json:-");  // outputs change without a new session
+  EXPECT_TRUE(sameSessionSettings(a, b));
 }
 
 TEST(ApplianceConfig, LookupDefaultsToAutoWithTheThesisK) {
@@ -77,7 +93,8 @@ TEST(ApplianceConfig, ErrorsNameTheFileTheLineAndTheKey) {
                         Case{"rerank = 0\n", "test.conf:1: rerank: '0' is not within 1..1024"},
                         Case{"rerank = 2000\n", "test.conf:1: rerank: '2000' is not within 1..1024"},
                         Case{"\n\nsource\n", "test.conf:3: expected 'key = value'"},
-                        Case{"sink =   \n", "test.conf:1: sink: empty value"}}) {
+                        Case{"sink =   \n", "test.conf:1: sink: empty value"},
+                        Case{"scale_hand = maybe\n", "test.conf:1: scale_hand: 'maybe' is not true or false"}}) {
     ApplianceConfig config;
     const Status s = parseApplianceConfig(c.text, "test.conf", config);
     ASSERT_FALSE(s) << c.text;

@@ -7,8 +7,8 @@
 //     (chroma_histogram.h) aligned with the garment's nominal colours (peak_alignment.h); the
 //     pixels of each matched peak seed one Gaussian per colour, which then re-labels the box by
 //     the §5.3.1 Mahalanobis rule and is refitted on what it labels (`refinements` times).
-//     The box is taken as given; `--box auto` finds it with uniformity_locator.h, a small
-//     tool-side version of §5.1 (core's HistogramLocator is on another branch).
+//     The box is taken as given; `--box auto` finds it with uniformity_locator.h (core's §5.1
+//     HistogramLocator).
 #pragma once
 
 #include "chroma_histogram.h"

@@ -1,10 +1,7 @@
-// A small tool-side version of §5.1's histogram-based localisation, for `colours fit --box auto`
-// (core's HistogramLocator is being written on another branch; this one only serves set-up).
-// The glove is the region whose chrominance histogram is most uniform: u(h) = sum_i min(h_i, 0.1)
-// over a 10 x 10-bin normalised-RGB histogram of an s x s window (about 1/10 for one colour,
-// about 1 for many). Windows are sampled every 6 pixels at six scales with an integral histogram;
-// the answer is the weighted mean of (x, y, s), w = exp(-((u - u_max) / (0.05 u_max))^2), which
-// the thesis found more reliable than the single best window.
+// `colours fit --box auto`: where the glove is in a set-up photograph, by §5.1's histogram
+// localisation (core's HistogramLocator: the most uniform chrominance histogram, the weighted
+// mean of (x, y, s) around the weight's mode, so a glove-coloured object elsewhere does not pull
+// the answer toward it), and the box the §5.2 fit reads around it.
 #pragma once
 
 #include "chromocap/image.h"
@@ -20,8 +17,9 @@ struct LocatedGlove {
 };
 inline constexpr double kBoxGrowth = 2.2;
 
-// minSum: darker pixels (r + g + b below it) are not counted; windows with fewer than a third
-// of their pixels counted are skipped.
+// minSum: darker pixels (r + g + b below it) count as not colourful. An image with nothing
+// colourful enough to be a glove (§5.1's u_max below HistogramLocatorConfig::minUniformity)
+// is an error that says so.
 Result<LocatedGlove> locateGloveByUniformity(const RgbImageView& image, int minSum = 90);
 
 }  // namespace chromocap::calib

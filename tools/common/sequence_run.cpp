@@ -65,11 +65,17 @@ SequenceRun SequenceRunner::run(Tracker& tracker, SimulatedFrameSource& source,
     const float error = pose.found ? rootRelativeJointError(r.estimate3, r.truth3) : 0.0f;
     if (options.perFrame) {
       char line[256];
+      const TrackerDiagnostics& d = tracker.diagnostics();
+      char search[32] = "region";  // whole-frame searches say which §5.1 mode was kept
+      if (d.fullFrame) std::snprintf(search, sizeof search, "full, mode %d", d.locatorMode);
       if (pose.found)
         std::snprintf(line, sizeof line,
-                      "%s frame %4d  joint error %6.1f mm  keypoints %6.1f px  conf %.2f  %6.2f ms\n",
+                      "%s frame %4d  joint error %6.1f mm  keypoints %6.1f px  conf %.2f  %6.2f ms  "
+                      "box %4.0f %4.0f %4.0f  %s\n",
                       source.name().c_str(), i, error, keypointError(r.estimate2, r.truth2),
-                      pose.confidence, static_cast<double>(r.times.total) * 1e-6);
+                      pose.confidence, static_cast<double>(r.times.total) * 1e-6,
+                      static_cast<double>(d.crop.centreX), static_cast<double>(d.crop.centreY),
+                      static_cast<double>(2.0f * d.crop.halfSize), search);
       else
         std::snprintf(line, sizeof line, "%s frame %4d  no glove\n", source.name().c_str(), i);
       *options.perFrame << line << std::flush;

@@ -119,6 +119,15 @@ class HistogramLocator {
   // found = false. Allocation-free.
   int locate(const RgbImageView& frame, const ImageRegion& region, LocatorResult& out,
              ConstIdImageView foreground = {});
+  // The first out.size() modes of the frame's colourfulness, for a tracker that checks which
+  // colourful object is the hand (the thesis notes only a Rubik's cube comes close to the
+  // glove; a striped mousepad in glove colours can score above a small, half-visible glove).
+  // out[0] is locate()'s answer; out[m] is the same search over the windows that do not
+  // overlap the window of any earlier mode (centre, side), with its own u_max. Stops at the
+  // first mode that is not found. Returns the number of found modes, or kErrInvalid (-22) as
+  // locate(). Allocation-free.
+  int locateModes(const RgbImageView& frame, const ImageRegion& region, std::span<LocatorResult> out,
+                  ConstIdImageView foreground = {});
 
   // Window sides in cells, in the order of config().scales (duplicates removed).
   std::span<const int> scaleCells() const { return scaleCells_; }
@@ -137,7 +146,9 @@ class HistogramLocator {
   HistogramLocator() = default;
   void buildIntegral(const RgbImageView& frame, ConstIdImageView foreground);
   void scoreWindows();
-  void averageWindows(LocatorResult& out);
+  bool score(const RgbImageView& frame, const ImageRegion& region, ConstIdImageView foreground);
+  void averageWindows(LocatorResult& out, std::span<const LocatorResult> before);
+  bool excluded(int cx, int cy, int n, std::span<const LocatorResult> before) const;
   struct ModeBox {
     int x0, y0, x1, y1;  // window centres, in doubled cell coordinates, inclusive
   };

@@ -48,6 +48,8 @@ namespace chromocap {
 // database has codes, else brute force. Hamming on a database without codes fails create().
 enum class LookupMethod { Auto, BruteForce, Hamming };
 
+inline constexpr int kMaxLocatorCandidates = 4;  // TrackerConfig::locatorCandidates
+
 // The optional stages (the ablations of Figures 6-7 and 6-10). Switching one off changes what
 // track() computes, not how the other stages work.
 struct TrackerStages {
@@ -71,6 +73,12 @@ struct TrackerConfig {
   MeanShiftParams crop;
   HistogramLocatorConfig locator;
   float locatorMargin = kDefaultRegionMargin;  // classified region = margin x the located side
+  // A whole-frame search (on loss and every fullSearchInterval frames) tries the first
+  // locatorCandidates modes of §5.1's colourfulness and keeps the one whose crop the database
+  // matches best (lookup distance): §5.1 finds what is colourful, the lookup says what looks
+  // like a hand. 1: §5.1's answer alone. Costs a classification and a lookup per mode, on
+  // those frames only.
+  int locatorCandidates = 3;
   PoseAssistedConfig poseAssisted;
   CorrespondenceConfig correspondences;
   IkSolverConfig ik;
@@ -128,6 +136,7 @@ struct TrackerDiagnostics {
   bool fullFrame = true;  // region is the whole frame (first frame, after a loss, periodic)
   int glovePixels = 0;    // classified glove pixels inside the region
   LocatorResult located;  // §5.1 (when the stage ran)
+  int locatorMode = 0;    // which of a whole-frame search's modes was chosen (0: §5.1's first)
   bool recoverySearched = false;  // §5.3.1: too few pixels classified, the W cache was searched
   IkConstraintSet constraints;    // §4.3 IK constraints of the last solve
   IkResult ik;                    // the last solve (when the stage ran)
@@ -183,6 +192,9 @@ class Tracker {
   TrackedPose notFound(const Frame& frame, TrackStatus why);
   bool findGlove(const Frame& frame, std::uint64_t start);
   bool keepTrack() const;
+  ImageRegion locateHand(const Frame& frame, const ImageRegion& search);
+  float candidateDistance(const Frame& frame, const LocatorResult& located, const ImageRegion& region);
+  bool cropAround(const ImageRegion& region, const LocatorResult& located, Crop& crop, ImageRegion& hand);
   HandPose refine(const Frame& frame, const HandPose& prior);
 
   TrackerConfig config_;

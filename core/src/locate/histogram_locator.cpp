@@ -205,9 +205,21 @@ HistogramLocator::ModeBox HistogramLocator::findMode() {
           2 * kModeBin * (bestX + modeRadius_ + 1) - 1, 2 * kModeBin * (bestY + modeRadius_ + 1) - 1};
 }
 
+bool HistogramLocator::excluded(int cx, int cy, int n, std::span<const LocatorResult> before) const {
+  const float cell = static_cast<float>(config_.cellSize);
+  const float x0 = cell * static_cast<float>(cx), y0 = cell * static_cast<float>(cy);
+  const float x1 = x0 + cell * static_cast<float>(n), y1 = y0 + cell * static_cast<float>(n);
+  for (const LocatorResult& b : before) {
+    const float h = 0.5f * b.side;
+    if (x0 < b.centreX + h && x1 > b.centreX - h && y0 < b.centreY + h && y1 > b.centreY - h) return true;
+  }
+  return false;
+}
+
 // The §5.1 weighted average over the windows scored by scoreWindows, restricted to the
-// neighbourhood of the weight's mode (see the header).
-void HistogramLocator::averageWindows(LocatorResult& out) {
+// neighbourhood of the weight's mode (see the header), leaving out the windows that overlap
+// an earlier mode's window (`before`, locateModes()).
+void HistogramLocator::averageWindows(LocatorResult& out, std::span<const LocatorResult> before) {
   std::size_t count = 0;
   for (const int n : scaleCells_) {
     if (n <= rw_ && n <= rh_) count += static_cast<std::size_t>(rw_ - n + 1) * static_cast<std::size_t>(rh_ - n + 1);
@@ -215,11 +227,22 @@ void HistogramLocator::averageWindows(LocatorResult& out) {
   out = LocatorResult{};
   out.windows = static_cast<int>(count);
   if (count == 0) return;
-  const std::uint32_t uMax = *std::max_element(uniformity_.begin(), uniformity_.begin() + static_cast<std::ptrdiff_t>(count));
+  const std::span<std::uint32_t> u = std::span(uniformity_).first(count);
+  std::uint32_t uMax = 0;
+  if (before.empty()) {
+    uMax = *std::max_element(u.begin(), u.end());
+  } else {
+    std::size_t i = 0;
+    forEachWindow([&](int cx, int cy, int n, std::uint32_t) {
+      if (excluded(cx, cy, n, before)) u[i] = 0;  // scored again by the next locate()
+      uMax = std::max(uMax, u[i]);
+      ++i;
+    });
+  }
   out.uMax = static_cast<float>(uMax) / 65536.0f;
   if (uMax == 0) return;
   const std::uint64_t sigma = std::max<std::uint64_t>((static_cast<std::uint64_t>(q16(config_.sigmaFraction)) * uMax) >> 16, 1);
-  computeWeights(std::span(uniformity_).first(count), uMax, sigma, std::span(weight_).first(count));
+  computeWeights(u, uMax, sigma, std::span(weight_).first(count));
   const ModeBox mode = findMode();
   const int cell = config_.cellSize;
   std::uint64_t sw = 0, sx = 0, sy = 0, ss = 0, sxx = 0, all = 0;
@@ -257,16 +280,15 @@ void HistogramLocator::averageWindows(LocatorResult& out) {
   out.confidence = std::clamp((out.uMax - config_.minUniformity) / range, 0.0f, 1.0f);
 }
 
-int HistogramLocator::locate(const RgbImageView& frame, const ImageRegion& region, LocatorResult& out,
+bool HistogramLocator::score(const RgbImageView& frame, const ImageRegion& region,
                              ConstIdImageView foreground) {
-  if (frame.width != width_ || frame.height != height_) return kErrInvalid;
-  if (!foreground.empty() && (foreground.width != width_ || foreground.height != height_)) return kErrInvalid;
+  if (frame.width != width_ || frame.height != height_) return false;
+  if (!foreground.empty() && (foreground.width != width_ || foreground.height != height_)) return false;
   const ImageRegion r = region.clippedTo(width_, height_);
   const int cell = config_.cellSize;
   if (r.empty()) {
     rw_ = rh_ = 0;
-    out = LocatorResult{};
-    return 0;
+    return true;
   }
   // Widen to whole cells of the frame's grid (partial cells at the far edges are not in it).
   rx0_ = std::min(r.x0 / cell, gridW_);
@@ -277,8 +299,26 @@ int HistogramLocator::locate(const RgbImageView& frame, const ImageRegion& regio
     buildIntegral(frame, foreground);
     scoreWindows();
   }
-  averageWindows(out);
+  return true;
+}
+
+int HistogramLocator::locate(const RgbImageView& frame, const ImageRegion& region, LocatorResult& out,
+                             ConstIdImageView foreground) {
+  if (!score(frame, region, foreground)) return kErrInvalid;
+  averageWindows(out, {});
   return 0;
+}
+
+int HistogramLocator::locateModes(const RgbImageView& frame, const ImageRegion& region,
+                                  std::span<LocatorResult> out, ConstIdImageView foreground) {
+  if (!score(frame, region, foreground)) return kErrInvalid;
+  int found = 0;
+  for (LocatorResult& mode : out) {
+    averageWindows(mode, out.first(static_cast<std::size_t>(found)));
+    if (!mode.found) break;
+    ++found;
+  }
+  return found;
 }
 
 }  // namespace chromocap

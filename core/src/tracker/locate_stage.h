@@ -6,6 +6,7 @@
 #include "chromocap/status.h"
 
 #include <optional>
+#include <span>
 
 namespace chromocap::tracking {
 
@@ -17,9 +18,14 @@ class LocateStage {
   // The region to classify inside `search`, or an empty region when no colourful window was
   // found there. `out` receives the locator's answer.
   ImageRegion locate(const RgbImageView& frame, const ImageRegion& search, LocatorResult& out);
+  // The first modes.size() modes (HistogramLocator::locateModes) and the region to classify
+  // around each; returns how many were found (0 leaves modes[0] with the not-found answer).
+  int locateModes(const RgbImageView& frame, const ImageRegion& search,
+                  std::span<LocatorResult> modes, std::span<ImageRegion> regions);
 
  private:
   LocateStage(HistogramLocator locator, float margin) : locator_(std::move(locator)), margin_(margin) {}
+  ImageRegion regionAround(const LocatorResult& located, const ImageRegion& search) const;
 
   HistogramLocator locator_;
   float margin_;

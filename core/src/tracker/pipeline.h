@@ -11,6 +11,7 @@
 #include "tracker/refine_stage.h"
 #include "tracker/search_region.h"
 
+#include <array>
 #include <memory>
 #include <optional>
 
@@ -28,6 +29,9 @@ struct Tracker::Pipeline {
   std::optional<tracking::RefineStage> refine;  // with IK
   std::optional<tracking::IkStage> ik;
   int expectedPixels = 0;  // the last final pose's rendered area (0 after a loss)
+  // A whole-frame search's §5.1 modes and their regions (Tracker::locateHand).
+  std::array<LocatorResult, kMaxLocatorCandidates> modes{};
+  std::array<ImageRegion, kMaxLocatorCandidates> modeRegions{};
 
   std::size_t search(const TinyImage& query, std::span<Neighbour> out) {
     return hamming ? hamming->search(query, out) : bruteForce->search(query, out);

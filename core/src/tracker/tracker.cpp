@@ -127,6 +127,64 @@ TrackedPose Tracker::notFound(const Frame& frame, TrackStatus why) {
   return out;  // found = false, every other field zero: never a stale pose
 }
 
+// The crop inside the classified `region`: grown from the §5.1 window when there is one,
+// mean shift without it. `crop` and `hand` are in frame pixels.
+bool Tracker::cropAround(const ImageRegion& region, const LocatorResult& located, Crop& crop,
+                         ImageRegion& hand) {
+  const ConstIdImageView ids = subView(p_->classify.ids(), region);
+  const Crop seed{located.centreX - static_cast<float>(region.x0),
+                  located.centreY - static_cast<float>(region.y0), 0.5f * located.side};
+  if (!(located.found ? seededCrop(ids, seed, config_.crop, crop, &hand)
+                      : meanShiftCrop(ids, config_.crop, crop, &hand)))
+    return false;
+  crop.centreX += static_cast<float>(region.x0);
+  crop.centreY += static_cast<float>(region.y0);
+  hand = {hand.x0 + region.x0, hand.y0 + region.y0, hand.x1 + region.x0, hand.y1 + region.y0};
+  return true;
+}
+
+// How well the database matches what one §5.1 mode holds: the best lookup distance of its
+// crop (infinity when it holds no glove-sized crop). No white-balance recovery: an object
+// that is not the glove must not move W.
+float Tracker::candidateDistance(const Frame& frame, const LocatorResult& located,
+                                 const ImageRegion& region) {
+  bool searched = false;
+  if (p_->classify.classify(frame.image, region, 0, searched) < config_.minGlovePixels)
+    return INFINITY;
+  Crop crop;
+  ImageRegion hand;
+  if (!cropAround(region, located, crop, hand)) return INFINITY;
+  p_->classify.keepOnly(hand);
+  normaliseToTiny(p_->classify.ids(), crop, diagnostics_.query);
+  const std::size_t k = p_->search(diagnostics_.query, std::span<Neighbour>(diagnostics_.neighbours.data(), 1));
+  return k == 0 ? INFINITY : diagnostics_.neighbours[0].distance;
+}
+
+// §5.1 in `search`; a whole-frame search weighs its first modes by the lookup
+// (TrackerConfig::locatorCandidates). Returns the region to classify (empty: nothing
+// colourful); diagnostics_.located holds the chosen mode.
+ImageRegion Tracker::locateHand(const Frame& frame, const ImageRegion& search) {
+  if (!diagnostics_.fullFrame || config_.locatorCandidates < 2)
+    return p_->locate->locate(frame.image, search, diagnostics_.located);
+  const auto n = static_cast<std::size_t>(config_.locatorCandidates);
+  const int found = p_->locate->locateModes(frame.image, search, std::span(p_->modes).first(n),
+                                            std::span(p_->modeRegions).first(n));
+  std::size_t best = 0;
+  if (found > 1) {
+    float bestDistance = INFINITY;
+    for (std::size_t m = 0; m < static_cast<std::size_t>(found); ++m) {
+      const float d = candidateDistance(frame, p_->modes[m], p_->modeRegions[m]);
+      if (d < bestDistance) {
+        bestDistance = d;
+        best = m;
+      }
+    }
+  }
+  diagnostics_.located = p_->modes[best];
+  diagnostics_.locatorMode = static_cast<int>(best);
+  return found > 0 ? p_->modeRegions[best] : ImageRegion{};
+}
+
 // Region, localisation, classification and crop. A region that lost the glove is retried on
 // the whole frame at once, so a fast hand costs no frame.
 bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
@@ -139,7 +197,7 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
     diagnostics_.fullFrame = search == whole;
     ImageRegion region = search;
     if (p_->locate) {
-      const ImageRegion located = p_->locate->locate(frame.image, search, diagnostics_.located);
+      const ImageRegion located = locateHand(frame, search);
       if (!keptTrack && keepTrack()) {
         keptTrack = true;
         search = p_->region.aroundLast();
@@ -155,23 +213,14 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
     const std::uint64_t t2 = now();
     times.classify += t2 - t1;
     Crop crop;
-    const ConstIdImageView ids = subView(p_->classify.ids(), region);
-    const LocatorResult& located = diagnostics_.located;
-    // §5.1 says where the glove is: grow the crop from there. Mean-shift only without it.
-    const Crop seed{located.centreX - static_cast<float>(region.x0),
-                    located.centreY - static_cast<float>(region.y0), 0.5f * located.side};
     ImageRegion hand;
     const bool found = diagnostics_.glovePixels >= config_.minGlovePixels &&
-                       (located.found ? seededCrop(ids, seed, config_.crop, crop, &hand)
-                                      : meanShiftCrop(ids, config_.crop, crop, &hand));
+                       cropAround(region, diagnostics_.located, crop, hand);
     t = now();
     times.crop += t - t2;
     if (found) {
-      crop.centreX += static_cast<float>(region.x0);
-      crop.centreY += static_cast<float>(region.y0);
       diagnostics_.crop = crop;
-      diagnostics_.hand = {hand.x0 + region.x0, hand.y0 + region.y0, hand.x1 + region.x0,
-                           hand.y1 + region.y0};
+      diagnostics_.hand = hand;
       // The crop's square may take in the edge of an object beside the hand; the database's
       // renders hold nothing but the hand, so neither may the query.
       p_->classify.keepOnly(diagnostics_.hand);
@@ -238,6 +287,7 @@ TrackedPose Tracker::track(const Frame& frame) {
   diagnostics_.neighbourCount = 0;
   diagnostics_.glovePixels = 0;
   diagnostics_.located = {};
+  diagnostics_.locatorMode = 0;
   diagnostics_.refined = {};
   diagnostics_.hand = {};
   diagnostics_.constraints.count = 0;

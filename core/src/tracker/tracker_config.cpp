@@ -16,6 +16,9 @@ Status TrackerConfig::validate() const {
   if (rerank < 1 || rerank > static_cast<int>(kHammingMaxK))
     return Status::error("tracker.rerank: " + std::to_string(rerank) + " is outside 1.." +
                          std::to_string(kHammingMaxK));
+  if (locatorCandidates < 1 || locatorCandidates > kMaxLocatorCandidates)
+    return Status::error("tracker.locator_candidates: " + std::to_string(locatorCandidates) +
+                         " is outside 1.." + std::to_string(kMaxLocatorCandidates));
   if (!(confidenceScalePx > 0.0f))
     return Status::error("tracker.confidence_scale_px: must be positive");
   if (!(regionMargin >= 0.0f && regionMargin <= 10.0f))

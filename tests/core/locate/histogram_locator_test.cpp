@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <utility>
 #include <cmath>
 
 namespace chromocap {
@@ -65,6 +66,35 @@ TEST(HistogramLocator, FindsAGloveOnATexturedBackground) {
     const ImageRegion box = testing::drawGlove(img, cx, cy, 180, rng);
     testing::addNoise(img, rng, 4);
     expectOnGlove(locateWhole(l, img), (box.x0 + box.x1) / 2, (box.y0 + box.y1) / 2, 180);
+  }
+}
+
+// Two gloves apart: the first mode is locate()'s answer (bit for bit), the second the other
+// glove, found over the windows that do not overlap the first; a third finds nothing on the
+// plain background and the count says so.
+TEST(HistogramLocator, LocateModesFindsTheSecondColourfulObject) {
+  HistogramLocator l = makeLocator();
+  SplitMix rng(11);
+  RgbImage img = testing::plainFrame(kW, kH);
+  const ImageRegion a = testing::drawGlove(img, 160, 200, 170, rng);
+  const ImageRegion b = testing::drawGlove(img, 480, 300, 150, rng);
+  testing::addNoise(img, rng, 4);
+  const LocatorResult single = locateWhole(l, img);
+  std::array<LocatorResult, 3> modes{};
+  ASSERT_EQ(l.locateModes(img.view(), ImageRegion::whole(kW, kH), modes), 2);
+  EXPECT_EQ(modes[0].centreX, single.centreX);
+  EXPECT_EQ(modes[0].centreY, single.centreY);
+  EXPECT_EQ(modes[0].side, single.side);
+  EXPECT_EQ(modes[0].uMax, single.uMax);
+  EXPECT_FALSE(modes[2].found);
+  const bool firstIsA = modes[0].centreX < kW / 2;
+  const ImageRegion& first = firstIsA ? a : b;
+  const ImageRegion& second = firstIsA ? b : a;
+  for (const auto& [mode, glove] : {std::pair{modes[0], first}, std::pair{modes[1], second}}) {
+    EXPECT_TRUE(mode.found);
+    EXPECT_TRUE(glove.contains(static_cast<int>(mode.centreX), static_cast<int>(mode.centreY)))
+        << "centre (" << mode.centreX << ", " << mode.centreY << ")";
+    EXPECT_GT(mode.side, 0.4f * static_cast<float>(glove.width()));
   }
 }
 

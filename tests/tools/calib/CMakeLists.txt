@@ -20,6 +20,10 @@ chromocap_add_test(NAME calibrate_hand_cli_test SOURCES calibrate_hand_cli_test.
   LIBS chromocap::session chromocap::calib LABELS tools)
 target_compile_definitions(calibrate_hand_cli_test PRIVATE CHROMOCAP_CLI="$<TARGET_FILE:chromocap>")
 add_dependencies(calibrate_hand_cli_test chromocap)
+if(TARGET chromocapd)  # and the appliance's --scale-hand
+  target_compile_definitions(calibrate_hand_cli_test PRIVATE CHROMOCAPD_PATH="$<TARGET_FILE:chromocapd>")
+  add_dependencies(calibrate_hand_cli_test chromocapd)
+endif()
 # Every test above that tracks needs tests/tools/tracking's database fixture.
 set_tests_properties(calibration_cli_test session_profile_test hand_size_test calibrate_hand_cli_test PROPERTIES FIXTURES_REQUIRED test_database
   ENVIRONMENT "CHROMOCAP_TEST_DB=${CMAKE_BINARY_DIR}/tests/tools/tracking/e2e-test.chromodb;CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

@@ -82,6 +82,18 @@ TEST_F(CalibrateHandCli, FindsTheLengthAndStoresIt) {
   const CliRun scaled = run(track + " --scale-hand");
   EXPECT_EQ(scaled.status, 0) << scaled.output;
   EXPECT_NE(scaled.output.find("glove lost in 0"), std::string::npos) << scaled.output;
+
+#ifdef CHROMOCAPD_PATH
+  // The appliance the same way: refused with the flag named, then tracking with it.
+  const std::string daemon = "'" + std::string(CHROMOCAPD_PATH) + "' --frames 2 --sink json:- --db " + db() +
+                             " --profile " + profile + " --source folder:" + quoted(dir_ / "flat");
+  const CliRun daemonRefused = testing::runCommand(daemon);
+  EXPECT_EQ(daemonRefused.status, 2) << daemonRefused.output;
+  EXPECT_NE(daemonRefused.output.find("--scale-hand"), std::string::npos) << daemonRefused.output;
+  const CliRun daemonScaled = testing::runCommand(daemon + " --scale-hand");
+  EXPECT_EQ(daemonScaled.status, 0) << daemonScaled.output;
+  EXPECT_NE(daemonScaled.output.find("\"found\":true"), std::string::npos) << daemonScaled.output;
+#endif
 }
 
 TEST_F(CalibrateHandCli, BadInputsNameWhatIsWrong) {

@@ -220,10 +220,10 @@ TEST(Separation, NamesTheNearestColour) {
 namespace chromocap::calib {
 namespace {
 
-// §5.1 in miniature: on the cluttered desk (a glove-coloured cube and mousepad nearby) the most
-// uniform chrominance is the glove's, and the box found serves the §5.2 fit. Weaker than a drawn
-// box: under neutral light the box drifts toward the mousepad and the fit classifies 92 % (a
-// drawn box: 96 %), hence the lower bar here; docs/CALIBRATION.md says to check the overlay.
+// §5.1 (core's HistogramLocator) on the cluttered desk (a glove-coloured cube and mousepad
+// nearby): the most uniform chrominance is the glove's, and the box found serves the §5.2 fit as
+// well as a drawn one (>= 95 % under each light). The tool-side locator this replaced averaged
+// over the whole frame, drifted toward the mousepad under neutral light and reached 92 %.
 TEST(UniformityLocator, FindsTheGloveOnAClutteredDeskForTheBoxFit) {
   for (const Illuminant& light : {testing::tungsten(), testing::neutral(), testing::coolLed()}) {
     const sim::SimulatedFrame f = photograph(light, true, false, 11);
@@ -236,7 +236,7 @@ TEST(UniformityLocator, FindsTheGloveOnAClutteredDeskForTheBoxFit) {
     Result<BoxFit> fit = fitFromBox(f.image.view(), b, nominalColours());
     ASSERT_TRUE(fit) << light.name << ": " << fit.message();
     const Score s = score(f, fit->model, b);
-    EXPECT_GE(s.correct, 0.90) << light.name;
+    EXPECT_GE(s.correct, 0.95) << light.name;
     std::printf("located %s: box %d,%d %dx%d (glove %d,%d %dx%d), u_max %.2f, %.2f %% right\n", light.name.c_str(), b.x0,
                 b.y0, b.width(), b.height(), truth.x0, truth.y0, truth.width(), truth.height(), located->uniformity,
                 100 * s.correct);

@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <memory>
 
@@ -90,14 +91,19 @@ double boxHoldsHand(const eval::SequenceRun& run) {
   return found ? static_cast<double>(inside) / found : 0.0;
 }
 
-eval::SequenceRun runSequence(eval::Session& s, const char* name, const sim::SimulationConfig& config) {
-  eval::SequenceRunner runner(s.model, s.garment, s.tracker->camera());
-  auto seq = poses::Sequence::make(name, 40, 5);
+eval::SequenceRun runSequence(eval::Session& s, Tracker& tracker, const char* name,
+                              const sim::SimulationConfig& config, std::uint64_t sequenceSeed = 5) {
+  eval::SequenceRunner runner(s.model, s.garment, tracker.camera());
+  auto seq = poses::Sequence::make(name, 40, sequenceSeed);
   EXPECT_TRUE(seq) << seq.message();
   eval::SimulatedFrameSource source(s.model, s.garment, config, std::move(seq.value()));
   eval::RunOptions options;
   options.stripTiles = 0;
-  return runner.run(*s.tracker, source, options);
+  return runner.run(tracker, source, options);
+}
+
+eval::SequenceRun runSequence(eval::Session& s, const char* name, const sim::SimulationConfig& config) {
+  return runSequence(s, *s.tracker, name, config);
 }
 
 // The whole Figure 5-6 pipeline on the built-in sequences (a 4,000-entry test database): every
@@ -147,6 +153,40 @@ TEST_F(TrackerEndToEnd, ColourfulClutterDoesNotCaptureTheCrop) {
     // (1.53x; identical to the desk with 20k entries, docs/RESULTS.md): half a pixel of slack.
     EXPECT_LE(run.metrics.keypointErrorPx, 1.5 * desk.metrics.keypointErrorPx + 0.5) << name;
   }
+}
+
+// The scene of simulation seed 5 (`chromocap evaluate --seed 5 --background colourful
+// --distractors`): §5.1 rates the striped mousepad above the small glove, so its first mode is
+// the mousepad. The whole-frame search weighs the locator's first modes by the lookup and keeps
+// the one that looks like a hand (TrackerConfig::locatorCandidates); with §5.1's first mode
+// alone (locatorCandidates = 1) the box stays on the mousepad. Rigid at this seed is not
+// solved (a purple object touches the fingertips; docs/RESULTS.md).
+TEST_F(TrackerEndToEnd, WholeFrameSearchKeepsTheModeThatLooksLikeAHand) {
+  eval::Session& s = *session_;
+  sim::SimulationConfig desk, clutter;
+  desk.seed = clutter.seed = 5;
+  clutter.background = sim::BackgroundKind::Colourful;
+  clutter.distractors = true;
+  TrackerConfig firstModeOnly = s.tracker->config();
+  firstModeOnly.locatorCandidates = 1;
+  auto single = Tracker::create(firstModeOnly, s.database.view(), s.model, s.colours, s.garment,
+                                s.tracker->camera());
+  ASSERT_TRUE(single) << single.message();
+  if (s.whiteBalance) single.value()->setWhiteBalance(*s.whiteBalance);
+  double worstSingle = 0.0;
+  for (const char* name : {"open-close", "alphabet"}) {
+    const eval::SequenceRun onDesk = runSequence(s, *s.tracker, name, desk, 5);
+    const eval::SequenceRun run = runSequence(s, *s.tracker, name, clutter, 5);
+    const eval::SequenceRun first = runSequence(s, *single.value(), name, clutter, 5);
+    std::printf("%s (seed 5): desk %.1f mm, colourful + distractors %.1f mm (box %.3f), first mode only %.1f mm\n",
+                name, onDesk.metrics.jointErrorMm, run.metrics.jointErrorMm, boxHoldsHand(run),
+                first.metrics.jointErrorMm);
+    EXPECT_EQ(run.metrics.found, run.metrics.frames) << name;
+    EXPECT_GE(boxHoldsHand(run), 0.99) << name;
+    EXPECT_LE(run.metrics.jointErrorMm, 1.5 * onDesk.metrics.jointErrorMm) << name;
+    worstSingle = std::max(worstSingle, first.metrics.jointErrorMm / onDesk.metrics.jointErrorMm);
+  }
+  EXPECT_GT(worstSingle, 3.0) << "the scene no longer tests the choice among modes";
 }
 
 // A frame without the glove is neutral in every output a user reads: the JSON line, the vendor
