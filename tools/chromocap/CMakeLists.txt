@@ -7,6 +7,7 @@ add_executable(chromocap
   calibrate_simulate.cpp
   colours_command.cpp
   colours_fit.cpp
+  colours_capture.cpp
   db_command.cpp
   evaluate_command.cpp
   figure_command.cpp

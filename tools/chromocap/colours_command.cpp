@@ -59,7 +59,16 @@ void addColoursCommand(CLI::App& app, int& exitCode) {
       "fit", "Fit the colour model of your glove from photographs (§5.2): from label images (--labels),\n"
              "or from a box around the open hand (--box: chrominance peaks aligned with the garment's\n"
              "colours); prints each colour's separation, writes the model, an overlay and the profile");
-  fitReal->add_option("--photo", real->photos, "Photograph(s) of the glove (PNG); --box uses the first")->required();
+  fitReal->add_option("--photo", real->photos, "Photograph(s) of the glove (PNG); --box uses the first");
+  fitReal->add_option("--source", real->source,
+                      "Or take the photograph from a camera (v4l2:/dev/video0, libcamera:0, ...) with --box:\n"
+                      "hold the open hand in the box during the countdown, watching --preview");
+  fitReal->add_option("--countdown", real->countdown, "--source: frames before the photograph is taken")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  fitReal->add_option("--preview", real->preview,
+                      "--source: PNG rewritten during the countdown, the frame with the box outlined");
+  fitReal->add_option("--save-photo", real->savePhoto, "--source: keep the photograph taken (PNG), for --photo later");
   fitReal->add_option("--labels", real->labels,
                       "Label image per photo: grey PNG, pixel value = colour id (0 = unlabelled)");
   fitReal->add_option("--box", real->box,

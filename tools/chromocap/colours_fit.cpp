@@ -4,10 +4,12 @@
 
 #include "assets.h"
 #include "colour_fit.h"
+#include "colours_capture.h"
 #include "profile_file.h"
 #include "uniformity_locator.h"
 
 #include "chromocap/colour_classifier.h"
+#include "chromocap/platform/capture/frame_source_factory.h"
 #include "chromocap/platform/png_file.h"
 
 #include <charconv>
@@ -84,17 +86,43 @@ int runColoursFit(const ColoursFitArgs& a) {
   };
   Result<Garment> garment = eval::loadGarment(a.garment.empty() ? eval::defaultGarmentPath() : a.garment);
   if (!garment) return fail(garment.message(), 2);
-  if (a.photos.empty()) return fail("--photo: at least one photograph is needed", 2);
+  if (a.photos.empty() == a.source.empty()) return fail("give either --photo (one or more) or --source URI", 2);
   if (a.box.empty() == a.labels.empty()) return fail("give either --labels (one per --photo) or --box", 2);
+  if (!a.source.empty() && a.box.empty()) return fail("--source needs --box (X,Y,W,H or auto)", 2);
   if (!a.labels.empty() && a.labels.size() != a.photos.size()) {
     return fail("--labels: " + std::to_string(a.labels.size()) + " label images for " + std::to_string(a.photos.size()) +
                     " photographs (one each)", 2);
   }
   std::vector<RgbImage> photos;
+  std::vector<std::string> names = a.photos;  // for messages: the file, or the camera
   for (const std::string& path : a.photos) {
     Result<RgbImage> png = platform::readPng(path);
     if (!png) return fail(png.message(), 2);
     photos.push_back(std::move(png.value()));
+  }
+  if (!a.source.empty()) {
+    GloveCaptureOptions capture;
+    capture.frames = a.countdown;
+    capture.preview = a.preview;
+    if (a.box != "auto") {
+      Result<ImageRegion> b = parseRegion("--box", a.box);
+      if (!b) return fail(b.message(), 2);
+      capture.box = *b;
+    }
+    Result<std::unique_ptr<FrameSource>> source = platform::openFrameSource(a.source);
+    if (!source) return fail(source.message(), 1);
+    std::printf("%s: hold the open hand, palm to the camera, in the box%s; the photograph is taken in %d frames\n",
+                (*source)->name().c_str(), a.preview.empty() ? "" : (" (watch " + a.preview + ")").c_str(), a.countdown);
+    Result<GloveCapture> taken = captureGlovePhoto(**source, capture, [](const std::string& line) {
+      std::printf("  %s\n", line.c_str());
+      std::fflush(stdout);
+    });
+    if (!taken) return fail(taken.message(), 1);
+    if (!a.savePhoto.empty()) {
+      if (Status s = platform::writePng(a.savePhoto, taken->photo.view()); !s) return fail("--save-photo: " + s.message(), 1);
+    }
+    names.push_back((*source)->name() + " frame " + std::to_string(taken->frames - 1));
+    photos.push_back(std::move(taken->photo));
   }
   // Manual white balance (§5.2): a grey card makes the photographs neutral before fitting, and
   // the same W goes to the tracker, so the model and the frames it sees agree.
@@ -103,7 +131,7 @@ int runColoursFit(const ColoursFitArgs& a) {
     Result<ImageRegion> patch = parseRegion("--white-patch", a.whitePatch);
     if (!patch) return fail(patch.message(), 2);
     Result<Mat3f> grey = calib::whiteBalanceFromGreyPatch(photos.front().view(), *patch);
-    if (!grey) return fail(a.photos.front() + ": " + grey.message(), 1);
+    if (!grey) return fail(names.front() + ": " + grey.message(), 1);
     w = *grey;
     for (RgbImage& p : photos) p = whiteBalanced(p, w);
   }
@@ -125,11 +153,11 @@ int runColoursFit(const ColoursFitArgs& a) {
   ImageRegion box;
   if (!a.box.empty()) {
     if (a.box == "auto") {
-      // §5.1's uniformity search (tool-side version, uniformity_locator.h).
+      // §5.1's histogram localisation (core's HistogramLocator, uniformity_locator.h).
       Result<calib::LocatedGlove> located = calib::locateGloveByUniformity(photos.front().view());
-      if (!located) return fail(a.photos.front() + ": " + located.message(), 1);
+      if (!located) return fail(names.front() + ": " + located.message(), 1);
       box = located->box;
-      std::printf("%s: glove located at %d,%d,%d,%d (uniformity %.2f, §5.1)\n", a.photos.front().c_str(), box.x0, box.y0,
+      std::printf("%s: glove located at %d,%d,%d,%d (uniformity %.2f, §5.1)\n", names.front().c_str(), box.x0, box.y0,
                   box.width(), box.height(), located->uniformity);
     } else {
       Result<ImageRegion> b = parseRegion("--box", a.box);
@@ -137,10 +165,10 @@ int runColoursFit(const ColoursFitArgs& a) {
       box = *b;
     }
     Result<calib::BoxFit> fit = calib::fitFromBox(photos.front().view(), box, nominal);
-    if (!fit) return fail(a.photos.front() + ": " + fit.message(), 1);
+    if (!fit) return fail(names.front() + ": " + fit.message(), 1);
     fitted = fit->model;
     counts = fit->samples;
-    std::printf("%s: %zu chrominance peaks, %d of 10 colours aligned (§5.2)\n", a.photos.front().c_str(),
+    std::printf("%s: %zu chrominance peaks, %d of 10 colours aligned (§5.2)\n", names.front().c_str(),
                 fit->peaks.size(), fit->alignment.matched);
   } else {
     std::vector<std::vector<RgbSample>> samples(kColourCount);

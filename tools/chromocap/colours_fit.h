@@ -11,6 +11,10 @@ namespace chromocap::cli {
 
 struct ColoursFitArgs {
   std::vector<std::string> photos;
+  std::string source;               // or one photograph from this camera (colours_capture.h)
+  int countdown = 90;               // --source: frames before the photograph
+  std::string preview;              // --source: the frame with the box, during the countdown
+  std::string savePhoto;            // --source: the photograph taken
   std::vector<std::string> labels;  // one per photo, or none with --box
   std::string box;                  // X,Y,W,H around the open hand (first photo)
   std::string whitePatch;           // X,Y,W,H of a grey card (first photo)

@@ -89,6 +89,34 @@ TEST_F(CalibrationCli, CameraDeskHandAndColoursLandInOneProfile) {
   EXPECT_TRUE((*session)->colours.has_value());
 }
 
+// §5.2's semi-automatic set-up from a camera: the frames of the countdown go to the preview
+// with the box outlined, the last is the photograph (kept with --save-photo). A folder source
+// stands in for the camera here (the VM tests drive vivid); a stream shorter than the
+// countdown is an error that says how far it got.
+TEST_F(CalibrationCli, ColoursFromALiveSourceWithAPreview) {
+  const fs::path frames = dir_ / "live";
+  fs::create_directories(frames);
+  for (int i = 0; i < 3; ++i) fs::copy_file(at("glove.png"), frames / ("f" + std::to_string(i) + ".png"));
+  const std::string common = " --source folder:" + frames.string() + " --box auto -o " + at("live.colours");
+  CliRun live = run("colours fit" + common + " --countdown 3 --preview " + at("preview.png") + " --save-photo " +
+                    at("taken.png"));
+  ASSERT_EQ(live.status, 0) << live.output;
+  EXPECT_NE(live.output.find("10 of 10 colours aligned"), std::string::npos) << live.output;
+  const cv::Mat photo = cv::imread(at("glove.png")), taken = cv::imread(at("taken.png")), preview = cv::imread(at("preview.png"));
+  ASSERT_FALSE(taken.empty());
+  ASSERT_FALSE(preview.empty());
+  EXPECT_EQ(cv::norm(photo, taken, cv::NORM_INF), 0.0);  // the photograph is the last frame
+  cv::Mat diff;
+  cv::absdiff(photo, preview, diff);
+  EXPECT_GT(cv::countNonZero(diff.reshape(1)), 200);  // the box is drawn on the preview
+  CliRun shortStream = run("colours fit" + common + " --countdown 10");
+  EXPECT_EQ(shortStream.status, 1);
+  EXPECT_NE(shortStream.output.find("the stream ended after 3 of the 10 countdown frames"), std::string::npos)
+      << shortStream.output;
+  CliRun noBox = run("colours fit --source folder:" + frames.string() + " --labels x.png -o " + at("x.colours"));
+  EXPECT_EQ(noBox.status, 2);
+}
+
 TEST_F(CalibrationCli, ScribblesAndBadInputsNameTheFile) {
   CliRun labels = run("colours fit --photo " + at("glove.png") + " --labels " + at("glove-labels.png") + " -o " +
                    at("scribbled.colours"));
