@@ -16,6 +16,7 @@ namespace chromocap::cli {
 
 struct SimOptions {
   std::uint64_t seed = 1;
+  std::uint64_t sequenceSeed = 0;  // 0: the simulation seed
   int frames = 90;
   std::string background = "desk";
   bool distractors = false;
@@ -27,6 +28,8 @@ struct SimOptions {
 
   void addTo(CLI::App& command) {
     command.add_option("--seed", seed, "Simulation seed")->capture_default_str();
+    command.add_option("--sequence-seed", sequenceSeed,
+                       "Seed of the built-in sequences' motion (default: the simulation seed)");
     command.add_option("--frames", frames, "Frames per sequence")->capture_default_str();
     command.add_option("--background", background, "plain | desk | clutter | colourful")
         ->check(CLI::IsMember({"plain", "desk", "clutter", "colourful"}))->capture_default_str();
@@ -66,7 +69,8 @@ struct SimOptions {
 
   // The sequence to simulate: `name` (a built-in one), or the --poses file when given.
   Result<poses::Sequence> sequence(const std::string& name) const {
-    if (poses.empty()) return poses::Sequence::make(name, frames, seed);
+    const std::uint64_t motionSeed = sequenceSeed != 0 ? sequenceSeed : seed;
+    if (poses.empty()) return poses::Sequence::make(name, frames, motionSeed);
     Result<std::string> text = eval::readTextFile(poses);
     if (!text) return text.status();
     Result<poses::PoseFile> file = poses::parsePoseFile(*text, poses);
@@ -74,7 +78,7 @@ struct SimOptions {
     if (file->clampedValues > 0)
       std::fprintf(stderr, "%s: %d finger angles were outside the hand model's joint limits and were clamped\n",
                    poses.c_str(), file->clampedValues);
-    return poses::Sequence::fromPoses(std::filesystem::path(poses).stem().string(), *file, seed);
+    return poses::Sequence::fromPoses(std::filesystem::path(poses).stem().string(), *file, motionSeed);
   }
 };
 

@@ -79,6 +79,11 @@ struct TrackerConfig {
   // like a hand. 1: §5.1's answer alone. Costs a classification and a lookup per mode, on
   // those frames only.
   int locatorCandidates = 3;
+  // IK rounds a frame: the first solves from the prior's rendering; each later one renders the
+  // last answer, pairs the observed patch centroids with it again and solves from there
+  // (same prior, same observed patches). 2 rounds: alphabet 12.1 -> 10.3 mm, jitter down by a
+  // third (docs/RESULTS.md), for one more render and solve. 1: one solve.
+  int ikRounds = 2;
   PoseAssistedConfig poseAssisted;
   CorrespondenceConfig correspondences;
   IkSolverConfig ik;

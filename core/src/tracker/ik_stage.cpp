@@ -14,11 +14,13 @@ Result<IkStage> IkStage::create(const HandModel& model, const CameraIntrinsics& 
 }
 
 const IkResult& IkStage::solve(const PredictedRender& predicted, ConstIdImageView observed,
-                               const ImageRegion& region, const HandPose& prior) {
+                               const ImageRegion& region, const HandPose& prior,
+                               const std::optional<HandPose>& start) {
   constraints_.count = 0;
   builder_.build(predicted, observed, region, constraints_);
   IkProblem problem;
   problem.prior = prior;
+  problem.start = start;
   if (temporal_) problem.previous = previous_;
   problem.constraints = constraints_.view();
   result_ = solver_.solve(problem);

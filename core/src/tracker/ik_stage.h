@@ -21,8 +21,10 @@ class IkStage {
 
   // Refines `prior` (q_p) from the patch centroids of `observed` (frame-sized patch ids)
   // against `predicted` (q_p rasterized), inside `region`.
+  // `start`: where Gauss-Newton starts (a later round's: the last round's answer); none: q_p.
   const IkResult& solve(const PredictedRender& predicted, ConstIdImageView observed,
-                        const ImageRegion& region, const HandPose& prior);
+                        const ImageRegion& region, const HandPose& prior,
+                        const std::optional<HandPose>& start = std::nullopt);
   // The final pose of this frame becomes q_h of the next one.
   void remember(const HandPose& q) { previous_ = q; }
   void forget() { previous_.reset(); }

@@ -264,6 +264,17 @@ HandPose Tracker::refine(const Frame& frame, const HandPose& prior) {
       diagnostics_.ik = ik;
       diagnostics_.constraints = p_->ik->constraints();
       if (ik.status == IkStatus::kOk) q = ik.pose;
+      // §5.3.4 step 4 again: the correspondences of the first solve pair each observed
+      // centroid with the prior's rendering; rendered at the answer they pair better, and a
+      // solve from there (same prior, same observed patches) corrects what the first left.
+      for (int round = 1; round < config_.ikRounds && ik.status == IkStatus::kOk; ++round) {
+        if (p_->render->render(q, region) == 0) break;
+        const IkResult& again = p_->ik->solve(p_->render->predicted(), p_->refine->patches(), region, prior, q);
+        if (again.status != IkStatus::kOk) break;
+        q = again.pose;
+        diagnostics_.ik = again;
+        diagnostics_.constraints = p_->ik->constraints();
+      }
       p_->ik->remember(q);
       t = now();
       times.ik = t - t2;

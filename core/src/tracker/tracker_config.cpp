@@ -19,6 +19,8 @@ Status TrackerConfig::validate() const {
   if (locatorCandidates < 1 || locatorCandidates > kMaxLocatorCandidates)
     return Status::error("tracker.locator_candidates: " + std::to_string(locatorCandidates) +
                          " is outside 1.." + std::to_string(kMaxLocatorCandidates));
+  if (ikRounds < 1 || ikRounds > 4)
+    return Status::error("tracker.ik_rounds: " + std::to_string(ikRounds) + " is outside 1..4");
   if (!(confidenceScalePx > 0.0f))
     return Status::error("tracker.confidence_scale_px: must be positive");
   if (!(regionMargin >= 0.0f && regionMargin <= 10.0f))
