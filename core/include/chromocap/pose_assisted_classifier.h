@@ -27,6 +27,8 @@
 //   prior is what makes this exact).
 // - Scores are integers in 1/16 sigma: a colour whose Mahalanobis distance alone reaches the
 //   best score so far is skipped before its prior is looked up; ties keep the lower colour id.
+//   A second table (64 KiB) holds per bin the colours whose distance alone is below T, so a
+//   pixel no colour can claim (most of a region) costs its white balance and one read.
 // No allocation per call; bit-identical on every architecture.
 #pragma once
 
@@ -97,6 +99,7 @@ class PoseAssistedClassifier {
   PoseAssistedConfig config_;
   std::array<std::uint8_t, kPatchCount + 1> patchColour_{};  // patch id -> colour id, [0] = 0
   std::vector<std::uint8_t> distanceLut_;  // 32^3 bins x kColourCount, 1/16 sigma
+  std::vector<std::uint16_t> candidates_;  // per bin: bit k - 1 when colour k's distance is < T
   std::vector<std::uint32_t> sqrtQ8_;      // floor(256 sqrt(i)) for every grid squared distance
   LabelledDistanceTransform transform_;
   std::vector<std::uint8_t> sites_;        // kColourCount grids: nearest-site patch labels in

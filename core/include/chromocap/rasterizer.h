@@ -14,8 +14,10 @@
 // - Triangles with any vertex nearer than kNearPlaneMm, or far outside the field of view
 //   (where the distortion polynomial folds back), are dropped rather than clipped: the glove's
 //   triangles are a few millimetres across, so this only ever removes slivers at the border.
-// - Back-face culling is off by default: the mesh is closed, but rigid segments interpenetrate
-//   at the joints, and culling would then expose the inside of a neighbouring segment.
+// - Back-face culling is off by default, so that any mesh renders as drawn. For a mesh made of
+//   closed, outward-facing pieces seen from outside all of them (the glove: each rigid segment
+//   is closed, and segments interpenetrate only at the joints) culling changes no pixel, since
+//   a ray meets an entering (front) face first; the tracker culls (tracking::PoseRender).
 // - A viewport (RenderOptions::viewport) limits the work to a rectangle of the frame: only its
 //   pixels are rasterized, depth-resolved and written, and each of them gets exactly the value
 //   a whole-frame render gives it (the edge functions are exact integers and the 1/z steps are

@@ -2,10 +2,12 @@
 #include "chromocap/pose_assisted_classifier.h"
 
 #include "chromocap/colour_classifier.h"
+#include "simd/colour_kernels.h"
 
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstddef>
@@ -52,6 +54,7 @@ PoseAssistedClassifier::PoseAssistedClassifier(const ColourModel& model, const G
                                                const PoseAssistedConfig& config)
     : config_(config),
       distanceLut_(static_cast<std::size_t>(kBins) * kBins * kBins * kColourCount),
+      candidates_(static_cast<std::size_t>(kBins) * kBins * kBins, 0),
       sqrtQ8_(2 * static_cast<std::size_t>(config.maxGridSide - 1) * static_cast<std::size_t>(config.maxGridSide - 1) + 1),
       transform_(config.maxGridSide),
       sites_(static_cast<std::size_t>(kColourCount) * static_cast<std::size_t>(config.maxGridSide) * static_cast<std::size_t>(config.maxGridSide)),
@@ -82,6 +85,13 @@ PoseAssistedClassifier::PoseAssistedClassifier(const ColourModel& model, const G
         }
       }
     }
+  }
+  const int limit = static_cast<int>(std::lround(config.threshold * kScoreOne));
+  for (std::size_t bin = 0; bin < candidates_.size(); ++bin) {
+    const std::uint8_t* m = distanceLut_.data() + bin * kColourCount;
+    std::uint16_t bits = 0;
+    for (int k = 0; k < kColourCount; ++k) bits |= static_cast<std::uint16_t>(m[k] < limit ? 1u << k : 0u);
+    candidates_[bin] = bits;
   }
   for (std::size_t i = 0; i < sqrtQ8_.size(); ++i) {
     sqrtQ8_[i] = static_cast<std::uint32_t>(std::floor(std::sqrt(static_cast<double>(i) * 65536.0)));
@@ -168,12 +178,15 @@ PoseAssistedStats PoseAssistedClassifier::classify(const PoseAssistedInput& in, 
   const bool masked = !in.foreground.empty();
   const ImageRegion reach = reachable(gain, limit, cell, region.width(), region.height());
   // Locals: the byte stores below may alias any member.
-  const WhiteBalanceKernel balance(in.whiteBalance);
+  const simd::ColourIndexFn kernel = simd::colourKernelFor(in.whiteBalance.m.data());
+  std::uint16_t binIndex[simd::kColourKernelChunk];
   const std::uint8_t* const lut = distanceLut_.data();
   const std::uint16_t* const squared = squared_.data();
   const std::uint8_t* const labels = labels_.data();
   const std::uint32_t* const sqrtQ8 = sqrtQ8_.data();
-  const std::array<bool, kColourCount> present = present_;
+  const std::uint16_t* const candidates = candidates_.data();
+  unsigned presentBits = 0;
+  for (int k = 0; k < kColourCount; ++k) presentBits |= present_[static_cast<std::size_t>(k)] ? 1u << k : 0u;
   for (int r = 0; r < region.height(); ++r) {
     std::uint8_t* colours = out.colours.row(r);
     std::uint8_t* patches = out.patches.row(r);
@@ -188,7 +201,15 @@ PoseAssistedStats PoseAssistedClassifier::classify(const PoseAssistedInput& in, 
     const std::uint8_t* fg = masked ? in.foreground.row(region.y0 + r) + region.x0 : nullptr;
     const std::size_t cellRow = static_cast<std::size_t>(r / cell) * static_cast<std::size_t>(gw);
     std::size_t at = cellRow + static_cast<std::size_t>(xa / cell);
-    for (int x = xa, left = cell - xa % cell; x < xb; ++x, px += 3) {
+    const std::uint16_t* bins = binIndex;
+    for (int x = xa, left = cell - xa % cell, chunk = 0; x < xb; ++x) {
+      if (chunk == 0) {  // W and the table bins of the next pixels (simd/colour_kernels.h)
+        chunk = std::min(simd::kColourKernelChunk, xb - x);
+        kernel(px + 3 * static_cast<std::size_t>(x - xa), static_cast<std::size_t>(chunk), in.whiteBalance.m.data(), binIndex);
+        bins = binIndex;
+      }
+      --chunk;
+      const std::size_t bin = *bins++;
       if (left == 0) {
         left = cell;
         ++at;
@@ -196,12 +217,13 @@ PoseAssistedStats PoseAssistedClassifier::classify(const PoseAssistedInput& in, 
       --left;
       std::uint8_t colour = kBackground, patch = 0;
       if (!masked || fg[x] != 0) {
-        int cr, cg, cb;
-        balance(px, cr, cg, cb);
-        const std::uint8_t* m = lut + colourLutIndex(cr, cg, cb) * kColourCount;
+        const std::uint8_t* m = lut + bin * kColourCount;
         int best = limit;
-        for (std::size_t k = 0; k < static_cast<std::size_t>(kColourCount); ++k) {
-          if (m[k] >= best || !present[k]) continue;  // the prior is >= 0
+        // Only predicted colours whose distance alone is below T, in increasing id (ties keep
+        // the lower one); most pixels of the region have none and cost one table read.
+        for (unsigned open = candidates[bin] & presentBits; open != 0; open &= open - 1) {
+          const auto k = static_cast<std::size_t>(std::countr_zero(open));
+          if (m[k] >= best) continue;  // the prior is >= 0
           const std::size_t i = k * n + at;
           const int score = m[k] + static_cast<int>(std::min<std::uint64_t>((sqrtQ8[squared[i]] * gain + (1u << 15)) >> 16, 0xFFFF));
           if (score < best) {

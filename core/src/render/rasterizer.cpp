@@ -37,6 +37,14 @@ std::int64_t fillBias(Fixed2 a, Fixed2 b) {
   return topLeft ? 0 : -1;
 }
 
+// std::lround (halves away from zero) for |v| < 2^62, inline: the truncation is exact, and so
+// is v - trunc(v) (Sterbenz), so the result is lround's to the bit. libm's lround is a call.
+std::int32_t roundToFixed(double v) {
+  const auto i = static_cast<std::int64_t>(v);
+  const double f = v - static_cast<double>(i);
+  return static_cast<std::int32_t>(i + (f >= 0.5 ? 1 : 0) - (f <= -0.5 ? 1 : 0));
+}
+
 std::int64_t ceilToPixel(std::int64_t v) { return (v + kOne - 1) >> kSubpixelBits; }
 std::int64_t floorToPixel(std::int64_t v) { return v >> kSubpixelBits; }
 
@@ -149,8 +157,8 @@ void Rasterizer::projectVertices(const PosedMesh& posed, const CameraIntrinsics&
     if (nx * nx + ny * ny > limit2) continue;
     const Vec2d pixel = camera.project(p);
     if (std::abs(pixel.x()) > kGuardBandPx || std::abs(pixel.y()) > kGuardBandPx) continue;
-    s.x = static_cast<std::int32_t>(std::lround(pixel.x() * kOne));
-    s.y = static_cast<std::int32_t>(std::lround(pixel.y() * kOne));
+    s.x = roundToFixed(pixel.x() * kOne);
+    s.y = roundToFixed(pixel.y() * kOne);
     s.invZ = static_cast<float>(1.0 / p.z());
   }
 }

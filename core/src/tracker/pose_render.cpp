@@ -52,6 +52,7 @@ int PoseRender::render(const HandPose& q, const ImageRegion& region, RenderMaps 
   }
   RenderOptions options;
   options.viewport = next;
+  options.cullBackFaces = true;  // exact for the glove's closed segments (pose_render.h)
   if (rasterizer_.render(model_.mesh(), posed_, camera_, targets, options) != RenderStatus::kOk) return 0;
   return rasterizer_.stats().pixelsCovered;
 }

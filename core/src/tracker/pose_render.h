@@ -7,6 +7,12 @@
 // inside that region alone. Inside the region the maps are bit-identical to a whole-frame render;
 // outside it they are background (the previous region is cleared), as if the glove ended at the
 // region's border. Buffers are frame-sized and allocated once.
+//
+// Back faces are culled, which halves the triangles set up. It changes no pixel: every segment
+// of the glove (the palm slab, each phalanx capsule) is a closed surface with outward faces and
+// the camera is outside all of them, so the nearest surface along any ray is where the ray
+// enters a segment, a front face (a back face can only tie a front face on a silhouette edge
+// they share). pose_render_test checks the maps against unculled renders of random poses.
 #pragma once
 
 #include "chromocap/camera.h"

@@ -1,6 +1,7 @@
 // The lookup-table colour classifier (§5.3.1); see colour_classifier.h for the contract.
 #include "chromocap/colour_classifier.h"
 
+#include "simd/colour_kernels.h"
 #include "vision/majority_row.h"
 
 #include <Eigen/LU>
@@ -13,6 +14,8 @@ namespace chromocap {
 namespace {
 
 constexpr int kBins = 1 << kColourLutBits;
+static_assert(simd::kColourKernelBits == kColourLutBits && simd::kColourKernelFractionBits == kWhiteBalanceFractionBits,
+              "the SIMD colour index must be colourLutIndex of WhiteBalanceQ12");
 
 // A precision matrix as the six coefficients of its quadratic form, off-diagonals doubled.
 struct QuadraticForm {
@@ -107,16 +110,21 @@ int ColourClassifier::classifyRow(const RgbImageView& frame, const ImageRegion& 
   const std::uint8_t* in = frame.pixel(region.x0, y);
   const std::uint8_t* fg = kMasked ? mask.row(y) + region.x0 : nullptr;
   const std::uint8_t* const lut = lut_.data();
-  const WhiteBalanceKernel balance(w);
+  // W and the table index in SIMD (simd/colour_kernels.h, bit-exact with WhiteBalanceQ12 and
+  // colourLutIndex), the byte table read here.
+  const simd::ColourIndexFn kernel = simd::colourKernelFor(w.m.data());
+  std::uint16_t binIndex[simd::kColourKernelChunk];
   const int width = region.width();
   int classified = 0;
-  for (int x = 0; x < width; ++x, in += 3) {
-    int r, g, b;
-    balance(in, r, g, b);
-    std::uint8_t id = lut[colourLutIndex(r, g, b)];
-    if constexpr (kMasked) id = fg[x] != 0 ? id : kBackground;
-    dst[x] = id;
-    classified += id != kBackground ? 1 : 0;
+  for (int x0 = 0; x0 < width; x0 += simd::kColourKernelChunk) {
+    const int n = std::min(simd::kColourKernelChunk, width - x0);
+    kernel(in + 3 * static_cast<std::size_t>(x0), static_cast<std::size_t>(n), w.m.data(), binIndex);
+    for (int i = 0; i < n; ++i) {
+      std::uint8_t id = lut[binIndex[i]];
+      if constexpr (kMasked) id = fg[x0 + i] != 0 ? id : kBackground;
+      dst[x0 + i] = id;
+      classified += id != kBackground ? 1 : 0;
+    }
   }
   return classified;
 }

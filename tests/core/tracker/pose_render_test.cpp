@@ -8,8 +8,10 @@
 
 #include "allocation_counter.h"
 
+#include <cstdio>
 #include <cstring>
 #include <numbers>
+#include <random>
 
 namespace chromocap::tracking {
 namespace {
@@ -112,6 +114,54 @@ TEST(PoseRender, PatchIdsOnlyKeepsTheLastGeometryAndClearsItsOwnPreviousRegion) 
   // A full render after it: the patch ids of `second` outside the new region are cleared too.
   render.render(s.pose, first);
   expectRegionRender(render, a, first);
+}
+
+// Every segment of the glove (palm slab, phalanx capsules) is a closed surface with outward
+// faces, and the camera is outside all of them: the nearest surface along a ray is where it
+// enters a segment, a front face. So culling the back faces (what PoseRender does) must leave
+// every map as it is. Exact ties only arise on a silhouette edge shared by a front and a back
+// face, where both interpolate the same two vertices: the depth is the same and the back face
+// could only keep the pixel by being drawn first; the test counts those too.
+TEST(PoseRender, CullingBackFacesChangesNoPixelOfRandomPoses) {
+  const Scene s;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  Rasterizer r(s.camera.width, s.camera.height);
+  WholeFrame culled(s.camera), plain(s.camera);
+  PosedMesh posed;
+  long covered = 0, idsDiffer = 0, depthDiffer = 0, trianglesDiffer = 0, drawnPlain = 0, drawnCulled = 0;
+  for (int i = 0; i < 60; ++i) {
+    HandPose q = HandPose::Zero();
+    q.segment<3>(0) = Vec3f(160 * u(rng) - 80, 120 * u(rng) - 60, 380 + 400 * u(rng));
+    q.segment<3>(3) = Vec3f(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f) * 6.0f;
+    for (int d = dof::kFirstFinger; d < kDofCount; ++d) {
+      const auto k = static_cast<std::size_t>(d);
+      q[d] = s.model.lowerLimits()[k] + u(rng) * (s.model.upperLimits()[k] - s.model.lowerLimits()[k]);
+    }
+    s.model.pose(q, posed);
+    ASSERT_EQ(r.render(s.model.mesh(), posed, s.camera, {plain.ids.view(), plain.tris.view(), plain.depth.view()}),
+              RenderStatus::kOk);
+    drawnPlain += r.stats().trianglesDrawn;
+    covered += r.stats().pixelsCovered;
+    ASSERT_EQ(r.render(s.model.mesh(), posed, s.camera, {culled.ids.view(), culled.tris.view(), culled.depth.view()},
+                       {.cullBackFaces = true}),
+              RenderStatus::kOk);
+    drawnCulled += r.stats().trianglesDrawn;
+    for (int y = 0; y < 480; ++y) {
+      for (int x = 0; x < 640; ++x) {
+        idsDiffer += plain.ids.at(x, y) != culled.ids.at(x, y) ? 1 : 0;
+        trianglesDiffer += plain.tris.at(x, y) != culled.tris.at(x, y) ? 1 : 0;
+        depthDiffer += std::memcmp(&plain.depth.at(x, y), &culled.depth.at(x, y), sizeof(float)) != 0 ? 1 : 0;
+      }
+    }
+  }
+  std::printf("covered %ld, drawn %ld -> %ld, differ: ids %ld triangles %ld depth %ld\n", covered, drawnPlain,
+              drawnCulled, idsDiffer, trianglesDiffer, depthDiffer);
+  EXPECT_GT(covered, 60 * 2000);
+  EXPECT_LT(drawnCulled, 0.6 * static_cast<double>(drawnPlain));  // about half the faces are back faces
+  EXPECT_EQ(idsDiffer, 0);
+  EXPECT_EQ(depthDiffer, 0);
+  EXPECT_EQ(trianglesDiffer, 0);
 }
 
 TEST(PoseRender, RenderDoesNotAllocate) {
