@@ -85,16 +85,20 @@ bool isConnected(ConstIdImageView ids, int x, int y) {
 }
 
 // Bounding box of the connected glove pixels in `w`; empty (x1 < x0) when there are none.
+// Only each row's leftmost and rightmost connected pixels can bound the box: every row is
+// scanned from both ends up to its first connected pixel.
 Window connectedBounds(ConstIdImageView ids, const Window& w) {
   Window box{ids.width, ids.height, -1, -1};
   for (int y = w.y0; y <= w.y1; ++y) {
-    for (int x = w.x0; x <= w.x1; ++x) {
-      if (!isConnected(ids, x, y)) continue;
-      box.x0 = std::min(box.x0, x);
-      box.x1 = std::max(box.x1, x);
-      box.y0 = std::min(box.y0, y);
-      box.y1 = std::max(box.y1, y);
-    }
+    int left = w.x0;
+    while (left <= w.x1 && !isConnected(ids, left, y)) ++left;
+    if (left > w.x1) continue;  // none in this row
+    int right = w.x1;
+    while (!isConnected(ids, right, y)) --right;  // stops at `left` at the latest
+    box.x0 = std::min(box.x0, left);
+    box.x1 = std::max(box.x1, right);
+    box.y0 = std::min(box.y0, y);
+    box.y1 = std::max(box.y1, y);
   }
   return box;
 }
