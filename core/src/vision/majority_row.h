@@ -24,79 +24,82 @@ inline int nonZeroBytes(std::uint64_t v) {
   return static_cast<int>(((v & kLow) * kLow) >> 56);
 }
 
-// Whether the eight pixels mid[x..x+7] each equal all eight of their neighbours (x >= 1, and
-// x + 8 < width so that x + 8 is readable): every byte of the XOR of each shifted row with the
-// centre row is zero. Byte-order independent: the same byte of each word is the same pixel.
-inline bool uniformBlock(const std::uint8_t* up, const std::uint8_t* mid, const std::uint8_t* down,
-                         int x) {
+// Per byte, zero where pixel mid[x + i] equals all eight of its neighbours (x >= 1, and
+// x + 8 < width so that x + 8 is readable): the XOR of each shifted row with the centre row,
+// ORed. Byte order does not matter: the same byte of each word is the same pixel.
+inline std::uint64_t blockDifference(const std::uint8_t* up, const std::uint8_t* mid,
+                                     const std::uint8_t* down, int x) {
   const std::uint64_t own = load8(mid + x);
-  const std::uint64_t d = (load8(mid + x - 1) ^ own) | (load8(mid + x + 1) ^ own) |
-                          (load8(up + x - 1) ^ own) | (load8(up + x) ^ own) |
-                          (load8(up + x + 1) ^ own) | (load8(down + x - 1) ^ own) |
-                          (load8(down + x) ^ own) | (load8(down + x + 1) ^ own);
-  return d == 0;
+  return (load8(mid + x - 1) ^ own) | (load8(mid + x + 1) ^ own) | (load8(up + x - 1) ^ own) |
+         (load8(up + x) ^ own) | (load8(up + x + 1) ^ own) | (load8(down + x - 1) ^ own) |
+         (load8(down + x) ^ own) | (load8(down + x + 1) ^ own);
+}
+
+// The rule for one pixel whose 3x3 is not known to be uniform: rows[firstRow..lastRow] vote
+// (null rows are outside the map).
+inline std::uint8_t majorityVote(const std::uint8_t* const* rows, int firstRow, int lastRow, int x,
+                                 int width) {
+  const std::uint8_t own = rows[1][x];
+  const int x0 = std::max(x - 1, 0), x1 = std::min(x + 1, width - 1);
+  const int voters = (lastRow - firstRow + 1) * (x1 - x0 + 1);
+  int votes = 0;
+  for (int r = firstRow; r <= lastRow; ++r) {
+    for (int u = x0; u <= x1; ++u) votes += rows[r][u] == own ? 1 : 0;
+  }
+  if (3 * votes >= 2 * voters) return own;
+  std::uint8_t candidate = 0;
+  int balance = 0;
+  for (int r = firstRow; r <= lastRow; ++r) {
+    for (int u = x0; u <= x1; ++u) {
+      const std::uint8_t id = rows[r][u];
+      if (balance == 0) candidate = id;
+      balance += id == candidate ? 1 : -1;
+    }
+  }
+  int candidateVotes = 0;
+  for (int r = firstRow; r <= lastRow; ++r) {
+    for (int u = x0; u <= x1; ++u) candidateVotes += rows[r][u] == candidate ? 1 : 0;
+  }
+  return 3 * candidateVotes >= 2 * voters ? candidate : own;
 }
 
 // `up` / `down` are null at the top / bottom edge of the map (those pixels do not vote). A
 // pixel takes the id that holds at least two thirds of the votes, else keeps its own. Any
 // such id holds a strict majority, so it is the centre's own id or the Boyer-Moore candidate:
 // the common case (the centre wins) costs one count. Returns the non-background outputs.
+//
+// Interior pixels go eight at a time: one word test finds those whose 3x3 is uniform (most of
+// a frame: background, patch interiors), which keep their own id; only the others are voted.
 inline int majorityRow(const std::uint8_t* up, const std::uint8_t* mid, const std::uint8_t* down,
                        int width, std::uint8_t* dst) {
   const std::uint8_t* rows[3] = {up, mid, down};
   const int firstRow = up ? 0 : 1, lastRow = down ? 2 : 1;
-  const int rowCount = lastRow - firstRow + 1;
-  const bool full = rowCount == 3;
   int glove = 0;
-  // Eight interior pixels at a time whose 3x3 neighbourhoods are uniform (exact: they keep
-  // their own ids, as the per-pixel test below would decide). After a block that is not, the
-  // next eight pixels go one by one (a block test that fails costs as much as eight pixels).
-  int blockFrom = full ? 1 : width;
-  for (int x = 0; x < width; ++x) {
-    while (x >= blockFrom && x + 8 < width) {
-      if (!uniformBlock(up, mid, down, x)) {
-        blockFrom = x + 8;
-        break;
-      }
-      std::memcpy(dst + x, mid + x, 8);
-      glove += nonZeroBytes(load8(mid + x));
-      x += 8;  // still < width - 1
-    }
-    const std::uint8_t own = mid[x];
-    // Interior pixels of a uniform 3x3 (most of a frame: background, patch interiors).
-    if (full && x > 0 && x + 1 < width && mid[x - 1] == own && mid[x + 1] == own &&
-        up[x - 1] == own && up[x] == own && up[x + 1] == own && down[x - 1] == own &&
-        down[x] == own && down[x + 1] == own) {
-      dst[x] = own;
-      glove += own != 0 ? 1 : 0;
-      continue;
-    }
-    const int x0 = std::max(x - 1, 0), x1 = std::min(x + 1, width - 1);
-    const int voters = rowCount * (x1 - x0 + 1);
-    int votes = 0;
-    for (int r = firstRow; r <= lastRow; ++r) {
-      for (int u = x0; u <= x1; ++u) votes += rows[r][u] == own ? 1 : 0;
-    }
-    std::uint8_t result = own;
-    if (3 * votes < 2 * voters) {
-      std::uint8_t candidate = 0;
-      int balance = 0;
-      for (int r = firstRow; r <= lastRow; ++r) {
-        for (int u = x0; u <= x1; ++u) {
-          const std::uint8_t id = rows[r][u];
-          if (balance == 0) candidate = id;
-          balance += id == candidate ? 1 : -1;
-        }
-      }
-      int candidateVotes = 0;
-      for (int r = firstRow; r <= lastRow; ++r) {
-        for (int u = x0; u <= x1; ++u) candidateVotes += rows[r][u] == candidate ? 1 : 0;
-      }
-      if (3 * candidateVotes >= 2 * voters) result = candidate;
-    }
+  const auto single = [&](int x) {
+    const std::uint8_t result = majorityVote(rows, firstRow, lastRow, x, width);
     dst[x] = result;
     glove += result != 0 ? 1 : 0;
+  };
+  int x = 0;
+  if (up && down) {
+    if (width > 0) single(x++);
+    for (; x + 8 < width; x += 8) {
+      const std::uint64_t own = load8(mid + x);
+      std::memcpy(dst + x, mid + x, 8);
+      glove += nonZeroBytes(own);
+      const std::uint64_t d = blockDifference(up, mid, down, x);
+      if (d == 0) continue;
+      std::uint8_t differs[8];
+      std::memcpy(differs, &d, 8);
+      for (int i = 0; i < 8; ++i) {
+        if (differs[i] == 0) continue;
+        const std::uint8_t result = majorityVote(rows, firstRow, lastRow, x + i, width);
+        glove += (result != 0 ? 1 : 0) - (mid[x + i] != 0 ? 1 : 0);
+        dst[x + i] = result;
+      }
+    }
   }
+  for (; x < width; ++x) single(x);
   return glove;
 }
 
