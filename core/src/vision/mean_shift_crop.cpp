@@ -103,10 +103,13 @@ Window connectedBounds(ConstIdImageView ids, const Window& w) {
   return box;
 }
 
-// The ring of pixels within `gap` outside `box`, clipped to `limit`, grows `box` by every
-// connected glove pixel in it. Returns the grown box (== box when nothing was found).
-Window growOnce(ConstIdImageView ids, const Window& box, int gap, const Window& limit) {
-  const Window ring{std::max(box.x0 - gap, limit.x0), std::max(box.y0 - gap, limit.y0),
+// One growth step: every connected glove pixel within `gap` outside `box`, clipped to `limit`,
+// joins the box. Pixels of `scanned` (the previous step's area) are not looked at again: those
+// outside the box were not connected then and still are not (the ids do not change), and the
+// connected ones are inside the box. So each step reads only the band it added, and returns the
+// box the full ring would give. `scanned` becomes this step's area.
+Window growOnce(ConstIdImageView ids, const Window& box, int gap, const Window& limit, Window& scanned) {
+  const Window area{std::max(box.x0 - gap, limit.x0), std::max(box.y0 - gap, limit.y0),
                     std::min(box.x1 + gap, limit.x1), std::min(box.y1 + gap, limit.y1)};
   Window next = box;
   const auto take = [&](int x, int y) {
@@ -116,14 +119,15 @@ Window growOnce(ConstIdImageView ids, const Window& box, int gap, const Window& 
     next.y0 = std::min(next.y0, y);
     next.y1 = std::max(next.y1, y);
   };
-  for (int y = ring.y0; y <= ring.y1; ++y) {
-    if (y < box.y0 || y > box.y1) {
-      for (int x = ring.x0; x <= ring.x1; ++x) take(x, y);
+  for (int y = area.y0; y <= area.y1; ++y) {
+    if (y < scanned.y0 || y > scanned.y1) {
+      for (int x = area.x0; x <= area.x1; ++x) take(x, y);
       continue;
     }
-    for (int x = ring.x0; x < box.x0; ++x) take(x, y);
-    for (int x = box.x1 + 1; x <= ring.x1; ++x) take(x, y);
+    for (int x = area.x0; x <= std::min(area.x1, scanned.x0 - 1); ++x) take(x, y);
+    for (int x = std::max(area.x0, scanned.x1 + 1); x <= area.x1; ++x) take(x, y);
   }
+  scanned = area;
   return next;
 }
 
@@ -134,8 +138,9 @@ Window growOnce(ConstIdImageView ids, const Window& box, int gap, const Window& 
 // window that mean-shift or the locator found. Bounded: each step grows the box or stops.
 Window growAcrossGaps(ConstIdImageView ids, Window box, int gap, const Window& limit) {
   const int maxSteps = ids.width + ids.height;
+  Window scanned = box;  // nothing outside the seed box has been looked at
   for (int step = 0; step < maxSteps; ++step) {
-    const Window next = growOnce(ids, box, gap, limit);
+    const Window next = growOnce(ids, box, gap, limit, scanned);
     if (next == box) break;
     box = next;
   }
