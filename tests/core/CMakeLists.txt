@@ -1,3 +1,3 @@
-foreach(module hand render vision colour locate database codes lookup ik tracker simd profile)
+foreach(module hand render vision colour locate database codes lookup ik tracker simd profile stereo)
   add_subdirectory(${module})
 endforeach()

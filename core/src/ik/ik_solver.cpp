@@ -2,6 +2,7 @@
 #include "chromocap/ik_solver.h"
 
 #include "chromocap/rasterizer.h"
+#include "ik/ik_pose_term.h"
 
 #include <Eigen/Cholesky>
 
@@ -10,26 +11,9 @@
 #include <string>
 
 namespace chromocap {
-namespace {
 
-using Normal = Eigen::Matrix<double, kDofCount, kDofCount>;
-
-// Adds the pose term ||q (-) ref||^2 with information `info` to the normal equations. Its
-// Jacobian A = d e / d dq is the identity but for the 3x3 rotation block B (the inverse left
-// Jacobian of SO(3)), so A^T info A and A^T info e are formed from that block alone.
-void addPoseTerm(const HandPose& q, const HandPose& ref, const PoseCovariance& info,
-                 Normal& h, PoseTangent& g) {
-  const PoseTangent e = poseDifference(q, ref);
-  const Eigen::Matrix3d b = rotationDifferenceJacobian(e.segment<3>(dof::kRx));
-  Normal m = info;
-  m.middleRows<3>(dof::kRx) = b.transpose() * info.middleRows<3>(dof::kRx);  // A^T info
-  PoseTangent ge = m * e;                                                      // A^T info e
-  m.middleCols<3>(dof::kRx) = m.middleCols<3>(dof::kRx) * b;                 // A^T info A
-  h += m;
-  g -= ge;
-}
-
-}  // namespace
+using ik::addPoseTerm;
+using ik::Normal;
 
 Status IkSolverConfig::validate() const {
   if (iterations < 1 || iterations > 100)
