@@ -9,6 +9,7 @@ add_executable(chromocap
   colours_fit.cpp
   db_command.cpp
   evaluate_command.cpp
+  evaluate_stereo.cpp
   figure_command.cpp
   ik_command.cpp
   export_command.cpp

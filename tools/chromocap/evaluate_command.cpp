@@ -3,6 +3,7 @@
 #include "sim_options.h"
 
 #include "assets.h"
+#include "evaluate_stereo.h"
 #include "sequence_run.h"
 #include "session.h"
 #include "video_file.h"
@@ -29,6 +30,7 @@ struct EvaluateArgs {
   std::string overlay;   // video path prefix: <prefix>-<sequence>.mp4
   std::string markdown;  // table file
   bool ablation = false;
+  StereoEvaluateOptions stereo;  // --stereo (evaluate_stereo.h)
 };
 
 double ms(std::uint64_t ns) { return static_cast<double>(ns) * 1e-6; }
@@ -113,6 +115,10 @@ int runEvaluate(EvaluateArgs& a) {
   eval::Session& s = **session;
   if (!a.sim.poses.empty()) a.sequences = {a.sim.poses};
   if (a.sequences.empty()) a.sequences = poses::Sequence::names();
+  if (a.stereo.enabled) {
+    a.stereo.profile = a.session.profile;
+    return runStereoEvaluate(s, a.stereo, a.sequences, a.sim, a.perFrame, a.strip, a.markdown, a.session.database);
+  }
   eval::SequenceRunner runner(s.model, s.garment, a.session.camera);
   if (a.ablation) {
     std::vector<std::pair<std::string, std::vector<eval::SequenceMetrics>>> rows;
@@ -227,6 +233,7 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--ablation", args->ablation,
                 "Figures 6-7/6-10: run each sequence with NN only, + blending, + IK, + temporal,\n"
                 "+ pose-assisted colour, + white balance, and print one table");
+  addStereoOptions(*cmd, args->stereo);
   args->sim.addTo(*cmd);
   cmd->callback([args, &exitCode] { exitCode = runEvaluate(*args); });
 }

@@ -16,7 +16,8 @@ add_library(chromocap_session STATIC
   profile_file.cpp
   session.cpp
   sequence_run.cpp
-  sim_source.cpp)
+  sim_source.cpp
+  stereo_run.cpp)
 add_library(chromocap::session ALIAS chromocap_session)
 target_include_directories(chromocap_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Where the garments are looked up by default: the source tree's deploy/ for a build tree,

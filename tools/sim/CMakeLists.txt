@@ -5,7 +5,8 @@ add_library(chromocap_sim STATIC
   colour_space.cpp
   distractors.cpp
   frame_simulator.cpp
-  painter.cpp)
+  painter.cpp
+  stereo_simulator.cpp)
 add_library(chromocap::sim ALIAS chromocap_sim)
 target_include_directories(chromocap_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(chromocap_sim PUBLIC chromocap::core chromocap::poses PRIVATE chromocap::warnings)

@@ -11,16 +11,22 @@
 //                from the crop size (§4.1) and is the part one camera gets wrong;
 //   IK           StereoIkSolver on both views' constraints (each Tracker's last constraint set:
 //                the vertex, its observed centroid and offset, in that view's pixels) with Q
-//                about the fused prior and P about this tracker's previous answer (§4.3.1).
+//                about the fused prior and P about this tracker's previous answer (§4.3.1);
+//                then `rounds - 1` times: the answer rendered in both cameras, correspondences
+//                built afresh against each view's §5.3.3 patch map (Tracker::refinedPatches),
+//                solved again from the answer (docs/IK.md's render-correspond-solve rounds; a
+//                view's own constraints were chosen from its own prior, whose error they carry).
 // When only one camera finds the glove, that view's answer (moved into camera 1's frame) is
 // the prior and its constraints alone are solved.
 //
 // The time offset (FramePair::offsetNs = t_2 - t_1, up to 30 ms): camera 2 saw the hand at
 // t_1 + offset. With `compensateOffset`, the solve poses camera 2's vertices at
-// q (+) lag, lag = (offset / dt) (q_h (-) q_h-1), the constant-velocity motion of the last two
-// answers over the frame interval dt (from camera 1's timestamps); camera 2's wrist ray and,
-// when it wins the lookup, its prior are carried back by -lag before fusing. Without two
-// previous answers the lag is zero. Pairs more than maxOffsetNs apart use camera 1 alone.
+// q (+) lag, lag = (offset / dt) (q1_t (-) q1_t-1), the constant-velocity motion of camera 1's
+// own single-view answers of this pair and the last over their interval dt (camera 1's
+// timestamps); camera 2's wrist ray and, when it wins the lookup, its prior are carried back by
+// -lag before fusing. Camera 1 alone, not the stereo answers: a lag from the stereo answers'
+// own motion feeds back and diverges at 30 ms. Without camera 1's last answer the lag is zero.
+// Pairs more than maxOffsetNs apart use camera 1 alone.
 //
 // track() allocates nothing (the two Trackers and the solver are sized by create()).
 #pragma once
@@ -50,6 +56,7 @@ struct StereoTrackerConfig {
   IkCovariances covariances = defaultIkCovariances();
   bool temporal = true;          // §4.3.1 term P toward this tracker's previous answer
   bool compensateOffset = true;  // camera 2's constraints at q (+) lag (see above)
+  int rounds = 2;                // two-view solves per pair, 1..5 (see above)
   std::int64_t maxOffsetNs = 30'000'000;  // |offset| above this: camera 1 alone
 
   Status validate() const;  // names the offending field
@@ -72,7 +79,8 @@ struct StereoDiagnostics {
   HandPose prior = HandPose::Zero();           // q_p, camera 1 frame
   PoseTangent lag = PoseTangent::Zero();       // applied to camera 2's vertices
   std::int64_t offsetNs = 0;
-  IkResult ik;
+  IkResult ik;                                 // the last round's solve
+  std::array<int, kStereoViewCount> constraints{};  // per view, in the last round
 };
 
 class StereoTracker {
@@ -92,6 +100,7 @@ class StereoTracker {
   // found the glove, else camera 2's.
   TrackedPose track(const Frame& first, const Frame& second, std::int64_t offsetNs);
   void reset();
+  ~StereoTracker();
 
   // Each camera's own single-view tracker and its last answer (in its own camera frame).
   Tracker& view(int i) { return *views_[static_cast<std::size_t>(i)]; }
@@ -101,12 +110,14 @@ class StereoTracker {
   const CameraIntrinsics& camera() const { return first_; }
 
  private:
+  struct Rounds;  // per view: a render and a correspondence builder (stereo_tracker.cpp)
   StereoTracker(const StereoTrackerConfig& config, const HandModel& model, const CameraIntrinsics& first,
                 const StereoCamera& second, std::array<std::unique_ptr<Tracker>, kStereoViewCount> views,
-                StereoIkSolver solver);
-  PoseTangent lagFor(std::int64_t offsetNs) const;
+                StereoIkSolver solver, std::unique_ptr<Rounds> rounds);
+  HandPose solveAgain(const HandPose& q, StereoIkProblem& problem);
+  PoseTangent lagFor(const TrackedPose& first, std::int64_t offsetNs) const;
   HandPose fusePrior(const PoseTangent& lag);
-  void remember(const HandPose& q, std::uint64_t timestampNs);
+  void remember(const HandPose& q);
 
   StereoTrackerConfig config_;
   const HandModel& model_;
@@ -115,8 +126,10 @@ class StereoTracker {
   std::array<std::unique_ptr<Tracker>, kStereoViewCount> views_;
   std::array<TrackedPose, kStereoViewCount> viewPoses_{};
   StereoIkSolver solver_;
-  std::optional<HandPose> previous_, beforePrevious_;  // q_h and q_h-1, camera 1 frame
-  std::uint64_t previousTimestampNs_ = 0, beforePreviousTimestampNs_ = 0;
+  std::unique_ptr<Rounds> rounds_;
+  std::optional<HandPose> previous_;   // q_h, camera 1 frame
+  std::optional<HandPose> lastFirst_;  // camera 1's single-view answer of the last pair
+  std::uint64_t lastFirstTimestampNs_ = 0;
   StereoDiagnostics diagnostics_;
 };
 

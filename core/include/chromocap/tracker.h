@@ -169,6 +169,10 @@ class Tracker {
   const TrackerDiagnostics& diagnostics() const { return diagnostics_; }
   // The classified colour ids of the last frame (background outside diagnostics().region).
   ConstIdImageView classified() const;
+  // The §5.3.3 patch ids of the last frame that the IK's centroids were taken from (frame-sized,
+  // read inside diagnostics().refined; empty without the IK stage). StereoTracker corresponds its
+  // own renders against them.
+  ConstIdImageView refinedPatches() const;
   const CameraIntrinsics& camera() const { return camera_; }
   const HandModel& model() const { return model_; }
   const TrackerConfig& config() const { return config_; }

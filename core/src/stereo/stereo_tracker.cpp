@@ -4,6 +4,7 @@
 
 #include "chromocap/rasterizer.h"
 #include "chromocap/stereo_rig.h"
+#include "tracker/pose_render.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -11,10 +12,17 @@
 
 namespace chromocap {
 
+struct StereoTracker::Rounds {
+  std::array<tracking::PoseRender, kStereoViewCount> render;
+  std::array<CorrespondenceBuilder, kStereoViewCount> builder;
+  std::array<IkConstraintSet, kStereoViewCount> constraints{};
+};
+
 Status StereoTrackerConfig::validate() const {
   if (Status s = view.validate(); !s) return s;
   if (Status s = ik.validate(); !s) return Status::error("stereo." + s.message());
   if (Status s = validateIkCovariances(covariances); !s) return Status::error("stereo.ik_covariances: " + s.message());
+  if (rounds < 1 || rounds > 5) return Status::error("stereo.rounds: " + std::to_string(rounds) + " is outside 1..5");
   if (maxOffsetNs < 0 || maxOffsetNs > 1'000'000'000)
     return Status::error("stereo.max_offset_ns: " + std::to_string(maxOffsetNs) + " is outside 0..1e9");
   return Status::ok();
@@ -55,38 +63,62 @@ Result<std::unique_ptr<StereoTracker>> StereoTracker::create(const StereoTracker
   }
   Result<StereoIkSolver> solver = StereoIkSolver::create(model, first, second, config.covariances, config.ik);
   if (!solver) return Status::error("stereo.ik: " + solver.message());
-  return std::unique_ptr<StereoTracker>(
-      new StereoTracker(config, model, first, second, std::move(views), std::move(solver.value())));
+  Result<CorrespondenceBuilder> b0 = CorrespondenceBuilder::create(model.mesh(), first, config.view.correspondences);
+  Result<CorrespondenceBuilder> b1 = CorrespondenceBuilder::create(model.mesh(), second.camera, config.view.correspondences);
+  if (!b0 || !b1) return Status::error("stereo.correspondences: " + (b0 ? b1.message() : b0.message()));
+  auto rounds = std::unique_ptr<Rounds>(new Rounds{
+      {tracking::PoseRender(model, first), tracking::PoseRender(model, second.camera)},
+      {std::move(b0.value()), std::move(b1.value())}});
+  return std::unique_ptr<StereoTracker>(new StereoTracker(config, model, first, second, std::move(views),
+                                                          std::move(solver.value()), std::move(rounds)));
 }
 
 StereoTracker::StereoTracker(const StereoTrackerConfig& config, const HandModel& model,
                              const CameraIntrinsics& first, const StereoCamera& second,
                              std::array<std::unique_ptr<Tracker>, kStereoViewCount> views,
-                             StereoIkSolver solver)
+                             StereoIkSolver solver, std::unique_ptr<Rounds> rounds)
     : config_(config), model_(model), first_(first), rig_(second), views_(std::move(views)),
-      solver_(std::move(solver)) {}
+      solver_(std::move(solver)), rounds_(std::move(rounds)) {}
+
+StereoTracker::~StereoTracker() = default;
+
+// One more round: q rendered in each used view (camera 2 at q (+) lag), correspondences against
+// that view's patch map inside its refined region, a solve from q with the same prior.
+HandPose StereoTracker::solveAgain(const HandPose& q, StereoIkProblem& problem) {
+  Rounds& r = *rounds_;
+  for (int v = 0; v < kStereoViewCount; ++v) {
+    const auto k = static_cast<std::size_t>(v);
+    if (!diagnostics_.used[k]) continue;
+    IkConstraintSet& set = r.constraints[k];
+    set.count = 0;
+    const HandPose inView = v == 0 ? q : poseInSecondCamera(rig_, applyTangent(q, problem.lag));
+    const ImageRegion& region = views_[k]->diagnostics().refined;
+    if (r.render[k].render(inView, region) > 0)
+      r.builder[k].build(r.render[k].predicted(), views_[k]->refinedPatches(), region, set);
+    problem.views[k].constraints = set.view();
+  }
+  problem.start = q;
+  diagnostics_.ik = solver_.solve(problem);
+  return diagnostics_.ik.status == IkStatus::kOk ? diagnostics_.ik.pose : q;
+}
 
 void StereoTracker::reset() {
   for (auto& v : views_) v->reset();
   previous_.reset();
-  beforePrevious_.reset();
+  lastFirst_.reset();
 }
 
-void StereoTracker::remember(const HandPose& q, std::uint64_t timestampNs) {
-  beforePrevious_ = previous_;
-  beforePreviousTimestampNs_ = previousTimestampNs_;
-  previous_ = q;
-  previousTimestampNs_ = timestampNs;
-}
+void StereoTracker::remember(const HandPose& q) { previous_ = q; }
 
-// lag = (offset / dt) (q_h (-) q_h-1): constant velocity over the last frame interval.
-PoseTangent StereoTracker::lagFor(std::int64_t offsetNs) const {
-  if (!config_.compensateOffset || offsetNs == 0 || !previous_ || !beforePrevious_) return PoseTangent::Zero();
-  if (previousTimestampNs_ <= beforePreviousTimestampNs_) return PoseTangent::Zero();
-  const double dt = static_cast<double>(previousTimestampNs_ - beforePreviousTimestampNs_);
-  PoseTangent lag = poseDifference(*previous_, *beforePrevious_) * (static_cast<double>(offsetNs) / dt);
-  // A finger's lagged angle may leave its range; the solve clamps only q itself, so that is
-  // harmless, but the lag must stay finite.
+// lag = (offset / dt) (q1_t (-) q1_t-1), camera 1's own single-view answers of this pair and the
+// last: camera 1 alone is independent of the stereo answer, so the lag does not feed back on
+// itself (the stereo answers' own motion did: at 30 ms, e_t = -b (e_t-1 - e_t-2) with b near 1
+// has a root beyond -1 and the error grew without bound).
+PoseTangent StereoTracker::lagFor(const TrackedPose& first, std::int64_t offsetNs) const {
+  if (!config_.compensateOffset || offsetNs == 0 || !first.found || !lastFirst_) return PoseTangent::Zero();
+  if (first.timestampNs <= lastFirstTimestampNs_) return PoseTangent::Zero();
+  const double dt = static_cast<double>(first.timestampNs - lastFirstTimestampNs_);
+  PoseTangent lag = poseDifference(first.pose, *lastFirst_) * (static_cast<double>(offsetNs) / dt);
   if (!lag.allFinite()) lag.setZero();
   return lag;
 }
@@ -119,6 +151,13 @@ TrackedPose StereoTracker::track(const Frame& first, const Frame& second, std::i
   diagnostics_.offsetNs = offsetNs;
   viewPoses_[0] = views_[0]->track(first);
   viewPoses_[1] = views_[1]->track(second);
+  const PoseTangent lag = lagFor(viewPoses_[0], offsetNs);
+  if (viewPoses_[0].found) {
+    lastFirst_ = viewPoses_[0].pose;
+    lastFirstTimestampNs_ = viewPoses_[0].timestampNs;
+  } else {
+    lastFirst_.reset();
+  }
   const bool inTime = std::llabs(offsetNs) <= config_.maxOffsetNs;
   for (int v = 0; v < kStereoViewCount; ++v) {
     const auto k = static_cast<std::size_t>(v);
@@ -130,10 +169,8 @@ TrackedPose StereoTracker::track(const Frame& first, const Frame& second, std::i
   out.timestampNs = first.timestampNs;
   if (!diagnostics_.used[0] && !diagnostics_.used[1]) {
     previous_.reset();  // a loss starts the next pair clean, as Tracker does
-    beforePrevious_.reset();
     return out;
   }
-  const PoseTangent lag = lagFor(offsetNs);
   diagnostics_.lag = lag;
   diagnostics_.prior = fusePrior(lag);
   StereoIkProblem problem;
@@ -145,8 +182,12 @@ TrackedPose StereoTracker::track(const Frame& first, const Frame& second, std::i
     if (diagnostics_.used[k]) problem.views[k].constraints = views_[k]->diagnostics().constraints.view();
   }
   diagnostics_.ik = solver_.solve(problem);
-  const HandPose q = diagnostics_.ik.status == IkStatus::kOk ? diagnostics_.ik.pose : diagnostics_.prior;
-  remember(q, first.timestampNs);
+  HandPose q = diagnostics_.ik.status == IkStatus::kOk ? diagnostics_.ik.pose : diagnostics_.prior;
+  for (int round = 1; round < config_.rounds; ++round) q = solveAgain(q, problem);
+  for (int v = 0; v < kStereoViewCount; ++v)
+    diagnostics_.constraints[static_cast<std::size_t>(v)] =
+        static_cast<int>(problem.views[static_cast<std::size_t>(v)].constraints.size());
+  remember(q);
 
   const TrackedPose& shown = diagnostics_.used[0] ? viewPoses_[0] : viewPoses_[1];
   out.found = true;

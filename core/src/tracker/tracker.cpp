@@ -96,6 +96,9 @@ Tracker::~Tracker() = default;
 void Tracker::setWhiteBalance(const Mat3f& w) { p_->classify.setWhiteBalance(w); }
 const Mat3f& Tracker::whiteBalance() const { return p_->classify.whiteBalance(); }
 ConstIdImageView Tracker::classified() const { return p_->classify.ids(); }
+ConstIdImageView Tracker::refinedPatches() const {
+  return p_->refine ? p_->refine->patches() : ConstIdImageView{};
+}
 LookupMethod Tracker::lookupMethod() const {
   return p_->hamming ? LookupMethod::Hamming : LookupMethod::BruteForce;
 }
