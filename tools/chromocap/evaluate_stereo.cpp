@@ -21,17 +21,17 @@ std::string stereoTable(const std::vector<eval::StereoSequenceMetrics>& all) {
   std::ostringstream out;
   out << "| sequence | offset ms | frames | found: camera 1 / camera 2 / stereo | wrist depth error mm, "
          "1 camera (mean / median) | 2 cameras (mean / median) | 3-D wrist error mm, 1 / 2 | "
-         "joint error mm (root-relative), 1 / 2 | ms per pair |\n"
-         "|---|---|---|---|---|---|---|---|---|\n";
+         "joint error mm (root-relative), 1 / 2 | wrist speed mm/frame | ms per pair |\n"
+         "|---|---|---|---|---|---|---|---|---|---|\n";
   char line[512];
   double monoDepth = 0, stereoDepth = 0, monoJoint = 0, stereoJoint = 0;
   for (const auto& m : all) {
     std::snprintf(line, sizeof line,
-                  "| %s | %.0f | %d | %d / %d / %d | %.1f / %.1f | %.1f / %.1f | %.1f / %.1f | %.1f / %.1f | %.1f |\n",
+                  "| %s | %.0f | %d | %d / %d / %d | %.1f / %.1f | %.1f / %.1f | %.1f / %.1f | %.1f / %.1f | %.1f | %.1f |\n",
                   m.name.c_str(), m.offsetMs, m.frames, m.monoFound, m.secondFound, m.stereoFound,
                   m.mono.wristDepthMm, m.mono.wristDepthMedianMm, m.stereo.wristDepthMm,
                   m.stereo.wristDepthMedianMm, m.mono.wristMm, m.stereo.wristMm, m.mono.jointMm,
-                  m.stereo.jointMm, m.medianTrackMs);
+                  m.stereo.jointMm, m.wristSpeedMm, m.medianTrackMs);
     out << line;
     monoDepth += m.mono.wristDepthMm;
     stereoDepth += m.stereo.wristDepthMm;
@@ -39,7 +39,7 @@ std::string stereoTable(const std::vector<eval::StereoSequenceMetrics>& all) {
     stereoJoint += m.stereo.jointMm;
   }
   const double n = all.empty() ? 1.0 : static_cast<double>(all.size());
-  std::snprintf(line, sizeof line, "| mean | | | | %.1f | %.1f | | %.1f / %.1f | |\n", monoDepth / n,
+  std::snprintf(line, sizeof line, "| mean | | | | %.1f | %.1f | | %.1f / %.1f | | |\n", monoDepth / n,
                 stereoDepth / n, monoJoint / n, stereoJoint / n);
   out << line;
   return out.str();

@@ -144,8 +144,11 @@ StereoSequenceRun StereoSequenceRunner::run(StereoTracker& tracker, sim::StereoF
   const double framePeriodNs = 1e9 / static_cast<double>(sequence.fps());
   const auto offsetNs = static_cast<std::int64_t>(std::llround(simulator.offsetSeconds() * 1e9));
   std::vector<double> times;
+  std::optional<Vec3f> lastWrist;
   for (int i = 0; i < total; ++i) {
     const sim::StereoSimulatedFrame pair = simulator.render(sequence, i);
+    if (lastWrist) m.wristSpeedMm += (pair.first.truth.joints3[0] - *lastWrist).norm();
+    lastWrist = pair.first.truth.joints3[0];
     Frame a{pair.first.image.view(), static_cast<std::uint64_t>(i),
             static_cast<std::uint64_t>(std::llround(i * framePeriodNs))};
     Frame b{pair.second.image.view(), static_cast<std::uint64_t>(i),
@@ -185,6 +188,7 @@ StereoSequenceRun StereoSequenceRunner::run(StereoTracker& tracker, sim::StereoF
   m.mono = summariseStereoErrors(run.mono);
   m.stereo = summariseStereoErrors(run.stereo);
   m.medianTrackMs = median(times);
+  if (total > 1) m.wristSpeedMm /= total - 1;
   return run;
 }
 

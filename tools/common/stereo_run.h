@@ -37,6 +37,7 @@ struct StereoSequenceMetrics {
   int compared = 0;     // frames in the summaries: camera 1 and the stereo answer both found
   StereoErrorSummary mono, stereo;
   double medianTrackMs = 0.0;  // StereoTracker::track per pair (both views + fusion + solve)
+  double wristSpeedMm = 0.0;   // the true wrist's mean motion per frame (what an offset shifts)
 };
 
 struct StereoRunOptions {

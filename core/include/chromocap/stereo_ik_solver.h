@@ -12,7 +12,6 @@
 // motion); view 1's vertices are posed at q (+) lag. The lag is a constant of the solve, so the
 // Jacobian is that of the lagged pose times d(q (+) lag)/dq: the identity but for the rotation
 // block, exp([lag_r]x), because q (+) e (+) lag = (q (+) lag) (+) (exp([lag_r]x) e) on rotations.
-// A view's constraints can also be down-weighted as a whole (`informationScale`).
 //
 // Everything else (tangent space, joint-limit clamp, step halving, fixed iterations, status)
 // is IkSolver's; solve() allocates nothing.
@@ -62,7 +61,6 @@ class TwoViewKinematics {
 
 struct StereoIkView {
   std::span<const IkConstraint> constraints;  // pixels of this view's camera
-  double informationScale = 1.0;              // multiplies R^-1 for every constraint, (0, 1]
 };
 
 struct StereoIkProblem {

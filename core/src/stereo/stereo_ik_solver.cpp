@@ -48,7 +48,7 @@ StereoIkSolver::Energy StereoIkSolver::energy(const HandPose& q, const StereoIkP
       const Vec3d p = kinematics_.point(v, c.vertex);
       if (p.z() < kNearPlaneMm) continue;  // behind this camera: no projection, no constraint
       const Vec2d r = c.target().cast<double>() - camera.project(p);
-      e.cost += view.informationScale * c.weight * r.dot(constraintInformation_ * r);
+      e.cost += c.weight * r.dot(constraintInformation_ * r);
       e.squaredPx += r.squaredNorm();
       ++e.used;
     }
@@ -71,7 +71,7 @@ bool StereoIkSolver::step(const HandPose& q, const StereoIkProblem& problem, Pos
       const PixelJacobian j = kinematics_.pixelJacobian(v, c.vertex);
       const Vec2d r = c.target().cast<double>() - camera.project(p);
       const Eigen::Matrix<double, kDofCount, 2> jw =
-          j.transpose() * (view.informationScale * static_cast<double>(c.weight) * constraintInformation_);
+          j.transpose() * (static_cast<double>(c.weight) * constraintInformation_);
       h.noalias() += jw * j;
       g.noalias() += jw * r;
     }
