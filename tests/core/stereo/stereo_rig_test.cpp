@@ -4,6 +4,7 @@
 #include "chromocap/hand_model.h"
 #include "chromocap/ik_kinematics.h"
 #include "chromocap/pose_math.h"
+#include "chromocap/stereo_tracker.h"
 
 #include <gtest/gtest.h>
 
@@ -81,6 +82,26 @@ TEST(StereoRig, PartialStereoStatementsAreAParseErrorNamingTheField) {
   const Result<StereoCamera> rig = stereoRigFromProfile(*full, "two.profile");
   ASSERT_TRUE(rig.isOk()) << rig.message();
   EXPECT_NEAR(rig->translation.x(), -250.0, 1e-12);
+}
+
+// The stereo tracker's wrist triangulation: the midpoint of the two rays' closest approach.
+TEST(StereoRig, TheTwoWristRaysMeetAtTheWrist) {
+  const StereoCamera rig = convergentStereoRig(CameraIntrinsics{}, 300.0, 700.0);
+  const Vec3d wrist(35.0, -20.0, 640.0), c2 = secondCameraCentre(rig);
+  // Each camera's wrist estimate: on its own ray, at the wrong depth.
+  const Vec3d seen1 = wrist * 1.08, seen2 = c2 + (wrist - c2) * 0.93;
+  const RayClosestPoint r = closestPointOfRays(Vec3d::Zero(), seen1, c2, seen2 - c2);
+  ASSERT_TRUE(r.valid);
+  EXPECT_LT((r.midpoint - wrist).norm(), 1e-9);
+  EXPECT_LT(r.gapMm, 1e-9);
+  // Skew rays: the midpoint of the shortest segment between them, and its length.
+  const RayClosestPoint skew = closestPointOfRays(Vec3d(0, 0, 0), Vec3d(0, 0, 1), Vec3d(100, 5, 0), Vec3d(-1, 0, 1));
+  ASSERT_TRUE(skew.valid);
+  EXPECT_NEAR(skew.gapMm, 5.0, 1e-9);
+  EXPECT_LT((skew.midpoint - Vec3d(0, 2.5, 100)).norm(), 1e-9);
+  // Parallel rays and a meeting point behind a camera give no answer.
+  EXPECT_FALSE(closestPointOfRays(Vec3d::Zero(), Vec3d(0, 0, 1), Vec3d(10, 0, 0), Vec3d(0, 0, 2)).valid);
+  EXPECT_FALSE(closestPointOfRays(Vec3d::Zero(), Vec3d(0, 0, 1), Vec3d(100, 0, 0), Vec3d(1, 0, 1)).valid);
 }
 
 }  // namespace
