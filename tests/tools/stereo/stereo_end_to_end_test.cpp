@@ -6,6 +6,7 @@
 #include "sim/stereo_simulator.h"
 #include "stereo_run.h"
 
+#include "chromocap/profile.h"
 #include "chromocap/stereo_rig.h"
 #include "chromocap/stereo_tracker.h"
 #include "allocation_counter.h"
@@ -14,6 +15,7 @@
 
 #include <cstdlib>
 #include <memory>
+#include <optional>
 
 namespace chromocap {
 namespace {
@@ -30,14 +32,15 @@ class StereoEndToEnd : public ::testing::Test {
   }
   static void TearDownTestSuite() { delete session_; }
 
-  static std::unique_ptr<StereoTracker> makeTracker(bool compensate = true) {
+  static std::unique_ptr<StereoTracker> makeTracker(bool compensate = true,
+                                                    std::optional<StereoCamera> rig = std::nullopt) {
     eval::Session& s = *session_;
     StereoTrackerConfig config;
     config.view = s.tracker->config();
     config.covariances = config.view.ikCovariances;
     config.compensateOffset = compensate;
     auto t = StereoTracker::create(config, s.database.view(), s.model, s.colours, s.garment,
-                                   s.tracker->camera(), convergentStereoRig(s.tracker->camera()));
+                                   s.tracker->camera(), rig ? *rig : convergentStereoRig(s.tracker->camera()));
     EXPECT_TRUE(t) << t.message();
     return t ? std::move(t.value()) : nullptr;
   }
@@ -82,6 +85,32 @@ TEST_F(StereoEndToEnd, ThirtyMillisecondsApartTheLagKeepsTheDepth) {
               m.mono.wristDepthMm, m.stereo.wristDepthMm);
   EXPECT_LT(m.stereo.wristDepthMm, 20.0);
   EXPECT_LT(m.stereo.wristDepthMm, m.mono.wristDepthMm);
+}
+
+// A rig as a calibration profile gives it: camera 2 with its own intrinsics and distortion,
+// 300 mm to the right and turned 23 degrees inward (profile.h's camera2 / distortion2 / stereo).
+TEST_F(StereoEndToEnd, AProfilesRigWithItsOwnSecondCameraFixesDepthToo) {
+  const char* text =
+      "chromocap-profile 1\n"
+      "camera width 640 height 480 fx 600 fy 600 cx 319.5 cy 239.5\n"
+      "distortion k1 0 k2 0 p1 0 p2 0 k3 0\n"
+      "camera2 width 640 height 480 fx 610 fy 608 cx 318 cy 242\n"
+      "distortion2 k1 -0.12 k2 0.08 p1 0 p2 0 k3 0\n"
+      "stereo rotation 0.9191450300180579 0 0.3939192985791677 0 1 0 -0.3939192985791677 0 "
+      "0.9191450300180579 translation -275.74 0 118.18 rms 0.4\n"
+      "end\n";
+  const Result<CalibrationProfile> profile = parseProfile(text, "rig.profile");
+  ASSERT_TRUE(profile) << profile.message();
+  const Result<StereoCamera> rig = stereoRigFromProfile(*profile, "rig.profile");
+  ASSERT_TRUE(rig) << rig.message();
+  std::unique_ptr<StereoTracker> t = makeTracker(true, *rig);
+  ASSERT_TRUE(t);
+  const eval::StereoSequenceMetrics m = run(*t, "medley", 15.0, 30);
+  std::printf("profile rig, medley +15 ms: wrist depth error %.1f mm with one camera, %.1f mm with two\n",
+              m.mono.wristDepthMm, m.stereo.wristDepthMm);
+  EXPECT_EQ(m.secondFound, m.frames);
+  EXPECT_LT(m.stereo.wristDepthMm, 0.5 * m.mono.wristDepthMm);
+  EXPECT_LT(m.stereo.wristDepthMm, 20.0);
 }
 
 TEST_F(StereoEndToEnd, TrackingAPairAllocatesNothing) {
