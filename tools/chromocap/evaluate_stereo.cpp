@@ -60,8 +60,9 @@ void addStereoOptions(CLI::App& command, StereoEvaluateOptions& o) {
                    "errors of one camera and two (the rig: the --profile's stereo extrinsics, else a\n"
                    "simulated one --baseline-mm to the right, turned toward the workspace)");
   command.add_option("--stereo-offset-ms", o.offsetsMs,
-                     "With --stereo: camera 2's frames this many ms after camera 1's (0..30; a list runs each)")
-      ->capture_default_str();
+                     "With --stereo: camera 2's frames this many ms after camera 1's (0..30; a list, e.g. 0,15,30,\n"
+                     "runs each)")
+      ->delimiter(',')->capture_default_str();
   command.add_option("--baseline-mm", o.baselineMm, "With --stereo and no profile: the simulated rig's baseline")
       ->check(CLI::Range(20.0, 2000.0))->capture_default_str();
   command.add_option("--stereo-rounds", o.rounds,
