@@ -9,6 +9,6 @@ target_link_libraries(chromocap_core PUBLIC Eigen3::Eigen PRIVATE chromocap::war
 set_target_properties(chromocap_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_subdirectory(simd)
-foreach(module text hand render vision colour locate database codes lookup ik tracker profile)
+foreach(module text hand body render vision colour locate database codes lookup ik tracker profile)
   add_subdirectory(src/${module})
 endforeach()

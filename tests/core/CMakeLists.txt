@@ -1,3 +1,3 @@
-foreach(module hand render vision colour locate database codes lookup ik tracker simd profile)
+foreach(module hand body render vision colour locate database codes lookup ik tracker simd profile)
   add_subdirectory(${module})
 endforeach()

@@ -9,7 +9,9 @@ namespace chromocap {
 std::string formatGarment(const Garment& g) {
   std::string out = "chromocap-garment 1\n";
   out += "# Colour glove: printed colours (sRGB albedo) and the colour of each patch (§3.3).\n";
-  out += "name " + g.name + "\n\n";
+  out += "name " + g.name + "\n";
+  if (g.kind != GarmentKind::kHand) out += std::string("kind ") + toString(g.kind) + "\n";
+  out += "\n";
   out += "# colour <id> <name> <r> <g> <b>\n";
   for (int c = 0; c < kColourCount; ++c) {
     const auto k = static_cast<std::size_t>(c);
@@ -20,7 +22,7 @@ std::string formatGarment(const Garment& g) {
   out += "\n# patch <id> <name> <colour id>\n";
   for (int p = 0; p < kPatchCount; ++p) {
     const auto k = static_cast<std::size_t>(p);
-    out += "patch " + std::to_string(p + 1) + " " + std::string(kPatchNames[k]) + " " +
+    out += "patch " + std::to_string(p + 1) + " " + std::string(garmentPatchNames(g.kind)[k]) + " " +
            std::to_string(g.patchColour[k]) + "\n";
   }
   return out;

@@ -1,5 +1,6 @@
 #include "chromocap/garment.h"
 
+#include "chromocap/body_layout.h"
 #include "chromocap/patch_layout.h"
 
 #include <charconv>
@@ -7,6 +8,13 @@
 #include <vector>
 
 namespace chromocap {
+
+const char* toString(GarmentKind kind) { return kind == GarmentKind::kBody ? "body" : "hand"; }
+
+const std::array<std::string_view, kPatchCount>& garmentPatchNames(GarmentKind kind) {
+  return kind == GarmentKind::kBody ? kBodyPatchNames : kPatchNames;
+}
+
 namespace {
 
 constexpr std::string_view kMagic = "chromocap-garment";
@@ -55,6 +63,8 @@ class Parser {
   int line_ = 0;
   bool sawHeader_ = false;
   int nameLine_ = 0;
+  int kindLine_ = 0;
+  int firstPatchLine_ = 0;
   std::array<int, kColourCount> colourLine_{};
   std::array<int, kPatchCount> patchLine_{};
   Garment g_;
@@ -116,8 +126,9 @@ Status Parser::patch(const std::array<std::string_view, kMaxTokens>& t, std::siz
     return fail("patch " + std::to_string(id) + " assigned twice (first on line " +
                 std::to_string(patchLine_[k]) + ")");
   }
-  if (t[2] != kPatchNames[k]) {
-    return fail("patch " + std::to_string(id) + " is named '" + std::string(kPatchNames[k]) +
+  const auto& names = garmentPatchNames(g_.kind);
+  if (t[2] != names[k]) {
+    return fail("patch " + std::to_string(id) + " is named '" + std::string(names[k]) +
                 "', not '" + std::string(t[2]) + "'");
   }
   int colourId = 0;
@@ -127,6 +138,7 @@ Status Parser::patch(const std::array<std::string_view, kMaxTokens>& t, std::siz
   }
   g_.patchColour[k] = static_cast<std::uint8_t>(colourId);
   patchLine_[k] = line_;
+  if (firstPatchLine_ == 0) firstPatchLine_ = line_;
   return Status::ok();
 }
 
@@ -145,6 +157,19 @@ Status Parser::line(int number, std::string_view text) {
   if (n > kMaxTokens) return fail("too many fields");
   if (t[0] == "colour") return colour(t, n);
   if (t[0] == "patch") return patch(t, n);
+  if (t[0] == "kind") {
+    if (n != 2 || (t[1] != "hand" && t[1] != "body")) return fail("kind must be 'hand' or 'body'");
+    if (kindLine_ != 0) {
+      return fail("kind given twice (first on line " + std::to_string(kindLine_) + ")");
+    }
+    if (firstPatchLine_ != 0) {
+      return fail("kind must come before the patches (first patch on line " +
+                  std::to_string(firstPatchLine_) + ")");
+    }
+    g_.kind = t[1] == "body" ? GarmentKind::kBody : GarmentKind::kHand;
+    kindLine_ = line_;
+    return Status::ok();
+  }
   if (t[0] == "name") {
     if (n != 2) return fail("name needs exactly one token");
     if (nameLine_ != 0) {
@@ -171,7 +196,7 @@ Result<Garment> Parser::finish() {
     const auto k = static_cast<std::size_t>(p - 1);
     if (patchLine_[k] == 0) {
       return Result<Garment>::error(prefix + "patch " + std::to_string(p) + " (" +
-                                    std::string(kPatchNames[k]) + ") not assigned");
+                                    std::string(garmentPatchNames(g_.kind)[k]) + ") not assigned");
     }
     ++uses[static_cast<std::size_t>(g_.patchColour[k] - 1)];
   }
