@@ -2,6 +2,7 @@
 #include "commands.h"
 
 #include "assets.h"
+#include "body_commands.h"
 #include "database_builder.h"
 
 #include "chromocap/platform/atomic_file.h"
@@ -29,6 +30,17 @@ int runBuild(const BuildArgs& a) {
   if (!garment) {
     std::cerr << "chromocap db build: " << garment.message() << "\n";
     return 2;
+  }
+  if (garment->kind == GarmentKind::kBody) {  // the shirt of ch. 6: the body's sampling
+    BodyDatabaseArgs body;
+    body.output = a.output;
+    body.garment = a.garment;
+    body.options.entries = a.options.entries;
+    body.options.seed = a.options.seed;
+    body.options.threads = a.options.threads;
+    body.options.codeBits = a.options.codeBits;
+    body.quiet = a.quiet;
+    return runBodyDatabaseBuild(body);
   }
   const HandModel model = HandModel::create(a.handLength);
   const auto start = std::chrono::steady_clock::now();
@@ -102,7 +114,7 @@ void addDatabaseCommands(CLI::App& app, int& exitCode) {
                     "Orientations rendered per sampled articulation")->capture_default_str();
   build->add_option("--seed", args->options.seed, "Random seed (same seed, same file)")->capture_default_str();
   build->add_option("--hand-length", args->handLength, "Hand length in mm (§6.1.1: 170..290)")->capture_default_str();
-  build->add_option("--garment", args->garment, "Garment file (default: deploy/garments/glove20.garment)");
+  build->add_option("--garment", args->garment, "Garment file (default: deploy/garments/glove20.garment); a 'kind body' garment (shirt20) builds a body database");
   build->add_option("--max-tilt", args->options.orientations.maxTiltDeg, "Largest out-of-plane tilt, degrees")->capture_default_str();
   build->add_option("--max-roll", args->options.orientations.maxRollDeg, "Largest in-plane roll, degrees")->capture_default_str();
   build->add_option("--threads", args->options.threads, "Worker threads (0: all cores)")->capture_default_str();

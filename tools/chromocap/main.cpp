@@ -1,4 +1,5 @@
 // chromocap: build pose databases, simulate the glove, track video and evaluate the tracker.
+#include "body_commands.h"
 #include "commands.h"
 
 #include "chromocap/config.h"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   chromocap::cli::addIkCommand(app, exitCode);
   chromocap::cli::addGarmentCommand(app, exitCode);
   chromocap::cli::addExportCommand(app, exitCode);
+  chromocap::cli::addBodyCommand(app, exitCode);
   CLI11_PARSE(app, argc, argv);
   return exitCode;
 }

@@ -3,6 +3,7 @@
 find_package(TinyGLTF REQUIRED)
 add_library(chromocap_export STATIC
   bvh.cpp
+  bvh_body.cpp
   gltf_export.cpp
   hand_rig.cpp
   session_file.cpp)

@@ -24,7 +24,9 @@ std::size_t tube(Mesh& mesh, int bone, float y0, float y1, int rings, int segmen
       mesh, static_cast<std::uint8_t>(bone), rings, segments, Vec3f(0, y0, 0), Vec3f(0, y1, 0),
       [&](int i, int j) {
         const float t = ringT(i);
-        const float round = std::pow(std::sin(kPi * t), 0.3f);  // closes the ends smoothly
+        // Straight sides, the last tenth at each end rounded off (a quarter ellipse).
+        const float end = std::max(0.0f, std::fabs(2.0f * t - 1.0f) - 0.8f) / 0.2f;
+        const float round = std::sqrt(std::max(0.0f, 1.0f - end * end));
         const float a = 2.0f * kPi * static_cast<float>(j) / static_cast<float>(segments);
         const float c = std::cos(a), s = std::sin(a);
         const float e = 2.0f / exponent;

@@ -1,0 +1,250 @@
+#include "body_database.h"
+
+#include "code_trainer.h"
+
+#include "chromocap/code_features.h"
+#include "chromocap/config.h"
+#include "chromocap/pose_math.h"
+#include "chromocap/tiny_normalise.h"
+#include "prng.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <mutex>
+#include <numbers>
+#include <optional>
+#include <thread>
+
+namespace chromocap::dbbuild {
+namespace {
+
+constexpr float kDeg = std::numbers::pi_v<float> / 180.0f;
+
+using Rng = prng::Xoshiro256StarStar;
+
+int resolveThreads(int requested) {
+  return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+std::string bodyDescription(const BodyModel& model) {
+  return std::string(kBodyDescriptionPrefix) + "arm_mm " + std::to_string(model.shape().armLengthMm) +
+         " shoulders_mm " + std::to_string(model.shape().shoulderWidthMm);
+}
+
+// Facing the camera (pi about X), then turned by yaw, pitch and roll in the body frame.
+Eigen::Quaternionf orientation(const BodyBuildOptions& o, std::uint64_t stream) {
+  Rng rng(stream, prng::Seeding::kChainedSplitMix);
+  const float yaw = rng.uniform(-o.maxYawDeg, o.maxYawDeg) * kDeg;
+  const float pitch = rng.uniform(-o.maxPitchDeg, o.maxPitchDeg) * kDeg;
+  const float roll = rng.uniform(-o.maxRollDeg, o.maxRollDeg) * kDeg;
+  return Eigen::Quaternionf(Eigen::AngleAxisf(std::numbers::pi_v<float>, Vec3f::UnitX())) *
+         Eigen::Quaternionf(Eigen::AngleAxisf(yaw, Vec3f::UnitY())) *
+         Eigen::Quaternionf(Eigen::AngleAxisf(pitch, Vec3f::UnitX())) *
+         Eigen::Quaternionf(Eigen::AngleAxisf(roll, Vec3f::UnitZ()));
+}
+
+}  // namespace
+
+Status BodyBuildOptions::validate() const {
+  if (entries < 2 || entries > 1'000'000) return Status::error("entries: must be 2..1,000,000");
+  if (orientationsPerArticulation < 1) return Status::error("orientations_per_articulation: must be at least 1");
+  if (candidatesPerArticulation < 1) return Status::error("candidates_per_articulation: must be at least 1");
+  if (!(referenceDepthMm >= 1000.0f && referenceDepthMm <= 8000.0f))
+    return Status::error("reference_depth_mm: must be within 1000..8000");
+  if (!(maxYawDeg >= 0.0f && maxYawDeg <= 180.0f)) return Status::error("max_yaw_deg: must be 0..180");
+  if (codeBits < 0 || codeBits > static_cast<int>(kMaxCodeBits))
+    return Status::error("code_bits: must be 0.." + std::to_string(kMaxCodeBits));
+  if (threads < 0) return Status::error("threads: must not be negative");
+  return Status::ok();
+}
+
+std::vector<BodyPose> naturalBodyPoses(std::size_t count, std::uint64_t seed) {
+  Rng rng(prng::mixSeed(seed, 0xB0D9), prng::Seeding::kChainedSplitMix);
+  std::vector<BodyPose> out;
+  out.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    BodyPose q = BodyPose::Zero();
+    q[body_dof::kSpineFlex] = rng.uniform(-8.0f, 30.0f) * kDeg;
+    q[body_dof::kSpineLateral] = rng.uniform(-15.0f, 15.0f) * kDeg;
+    q[body_dof::kSpineTwist] = rng.uniform(-30.0f, 30.0f) * kDeg;
+    q[body_dof::kNeckFlex] = rng.uniform(-15.0f, 25.0f) * kDeg;
+    q[body_dof::kNeckTurn] = rng.uniform(-45.0f, 45.0f) * kDeg;
+    for (int a = 0; a < 2; ++a) {
+      // Half the arms raise mostly forward, half mostly sideways (a jumping jack, a reach).
+      const bool sideways = rng.uniform() < 0.5;
+      const float flex = sideways ? rng.uniform(-20.0f, 60.0f) : rng.uniform(-30.0f, 160.0f);
+      const float abd = sideways ? rng.uniform(-5.0f, 172.0f) : rng.uniform(-15.0f, 60.0f);
+      q[body_dof::arm(a, body_dof::kShoulderFlex)] = flex * kDeg;
+      q[body_dof::arm(a, body_dof::kShoulderAbduction)] = abd * kDeg;
+      q[body_dof::arm(a, body_dof::kShoulderTwist)] = rng.uniform(-40.0f, 78.0f) * kDeg;
+      q[body_dof::arm(a, body_dof::kElbow)] = rng.uniform(0.0f, 130.0f) * kDeg;
+    }
+    out.push_back(q);
+  }
+  return out;
+}
+
+std::vector<std::size_t> lowDispersionBodySample(const BodyModel& model, const std::vector<BodyPose>& poses,
+                                                 std::size_t count) {
+  count = std::min(count, poses.size());
+  std::vector<BodyJoints3> joints(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) model.forwardKinematics(poses[i], joints[i]);
+  std::vector<float> nearest(poses.size(), std::numeric_limits<float>::infinity());
+  std::vector<std::size_t> chosen;
+  chosen.reserve(count);
+  std::size_t next = 0;  // the first candidate seeds the set
+  while (chosen.size() < count) {
+    chosen.push_back(next);
+    const BodyJoints3& c = joints[next];
+    std::size_t far = 0;
+    float farDistance = -1.0f;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      float sum = 0.0f;
+      for (int j = 0; j < kBodyJointCount; ++j)
+        sum += (joints[i][static_cast<std::size_t>(j)] - c[static_cast<std::size_t>(j)]).squaredNorm();
+      nearest[i] = std::min(nearest[i], sum);
+      if (nearest[i] > farDistance) farDistance = nearest[i], far = i;
+    }
+    next = far;
+  }
+  return chosen;
+}
+
+BodyEntryRenderer::BodyEntryRenderer(const BodyModel& model, const Garment& garment,
+                                     const CameraIntrinsics& camera, float referenceDepthMm,
+                                     const MeanShiftParams& crop)
+    : model_(model),
+      camera_(camera),
+      referenceDepth_(referenceDepthMm),
+      cropParams_(crop),
+      rasterizer_(camera.width, camera.height, static_cast<int>(model.mesh().vertices.size())),
+      patchIds_(camera.width, camera.height),
+      colourIds_(camera.width, camera.height) {
+  for (int p = 1; p <= kPatchCount; ++p)
+    patchToColour_[static_cast<std::size_t>(p)] = garment.patchColour[static_cast<std::size_t>(p - 1)];
+}
+
+Result<DatabaseEntry> BodyEntryRenderer::render(const BodyPose& q) {
+  DatabaseEntry entry;
+  BodyPose placed = q;
+  placed.head<3>().setZero();
+  model_.pose(placed, posed_);
+  Vec3f centre = Vec3f::Zero();
+  for (const Vec3f& v : posed_.vertices) centre += v;
+  centre /= static_cast<float>(posed_.vertices.size());
+  placed.head<3>() = Vec3f(0.0f, 0.0f, referenceDepth_) - centre;
+  entry.pose = placed;
+  model_.pose(placed, posed_);
+  RenderTargets targets;
+  targets.patchIds = patchIds_.view();
+  if (RenderStatus s = rasterizer_.render(model_.mesh(), posed_, camera_, targets); s != RenderStatus::kOk)
+    return Status::error(std::string("rendering a body entry failed: ") + toString(s));
+  std::memcpy(colourIds_.data(), patchIds_.data(), static_cast<std::size_t>(camera_.width * camera_.height));
+  remapIds(colourIds_.view(), patchToColour_);
+  Crop crop;
+  if (!meanShiftCrop(colourIds_.view(), cropParams_, crop)) return Status::error("a body entry's shirt is too small to crop");
+  normaliseToTiny(colourIds_.view(), crop, entry.tiny);
+  const PatchCentroids image = computePatchCentroids(patchIds_.view());
+  entry.centroids = image;
+  for (std::size_t p = 0; p < kPatchCount; ++p) {
+    if (image.pixelCount[p] == 0) continue;
+    const Vec2f tiny = imageToTiny(crop, image.position[p]);
+    const bool inside = tiny.x() >= 0.0f && tiny.y() >= 0.0f && tiny.x() < kTinySize - 0.25f &&
+                        tiny.y() < kTinySize - 0.25f;
+    entry.centroids.position[p] = inside ? tiny : Vec2f::Zero();
+    if (!inside) entry.centroids.pixelCount[p] = 0;
+  }
+  const Vec3f pelvis = placed.head<3>();
+  entry.geometry.wristTiny = imageToTiny(crop, camera_.project(pelvis.cast<double>()).cast<float>());
+  entry.geometry.cropHalfSize = crop.halfSize;
+  entry.geometry.wristDepthOffsetMm = pelvis.z() - referenceDepth_;
+  return entry;
+}
+
+Result<DatabaseWriter> buildBodyDatabase(const BodyModel& model, const Garment& garment,
+                                         const BodyBuildOptions& options, const Progress& progress) {
+  if (Status s = options.validate(); !s) return s;
+  if (garment.kind != GarmentKind::kBody)
+    return Status::error("garment '" + garment.name + "' is a " + toString(garment.kind) +
+                         " garment; a body database needs 'kind body'");
+  const int threads = resolveThreads(options.threads);
+  const auto per = static_cast<std::size_t>(options.orientationsPerArticulation);
+  const std::size_t articulations = (options.entries + per - 1) / per;
+  if (progress) progress("collecting natural body poses", 0, 1);
+  const std::vector<BodyPose> pool = naturalBodyPoses(articulations * options.candidatesPerArticulation, options.seed);
+  const std::vector<std::size_t> chosen = lowDispersionBodySample(model, pool, articulations);
+
+  std::vector<std::optional<DatabaseEntry>> entries(options.entries);
+  std::atomic<std::size_t> next{0}, finished{0};
+  std::mutex errorMutex;
+  std::string firstError;
+  auto worker = [&] {
+    BodyEntryRenderer renderer(model, garment, options.camera, options.referenceDepthMm);
+    for (std::size_t e = next++; e < options.entries; e = next++) {
+      BodyPose q = pool[chosen[(e / per) % chosen.size()]];
+      setPoseRotation(q, orientation(options, prng::mixSeed(options.seed, 1000003u + e)));
+      Result<DatabaseEntry> entry = renderer.render(q);
+      if (entry) {
+        entries[e] = std::move(entry.value());
+      } else {
+        std::lock_guard lock(errorMutex);
+        if (firstError.empty()) firstError = "entry " + std::to_string(e) + ": " + entry.message();
+      }
+      ++finished;
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int t = 0; t < threads; ++t) workers.emplace_back(worker);
+  while (progress && finished.load() < options.entries) {
+    progress("rendering body entries", finished.load(), options.entries);
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  }
+  for (auto& t : workers) t.join();
+  if (!firstError.empty()) return Status::error(firstError);
+
+  DatabaseMetadata meta;
+  // The model-size field (the hand length for a glove) holds the shoulder width: a body
+  // database's scale (docs/DATABASE_FORMAT.md); the description names both parameters.
+  meta.handLengthMm = model.shape().shoulderWidthMm;
+  meta.garmentName = garment.name;
+  meta.garmentTableHash = garmentTableHash(garment.patchColour);
+  meta.renderCamera = options.camera;
+  meta.referenceDepthMm = options.referenceDepthMm;
+  meta.builderVersion = std::string("chromocap ") + CHROMOCAP_VERSION;
+  meta.builderSeed = options.seed;
+  meta.description = bodyDescription(model);
+  DatabaseWriter writer(meta);
+  writer.reserve(options.entries);
+  for (std::size_t e = 0; e < entries.size(); ++e)
+    if (Status s = writer.add(*entries[e]); !s) return Status::error("entry " + std::to_string(e) + ": " + s.message());
+  if (options.codeBits > 0) {
+    Result<std::vector<std::byte>> bytes = writer.serialise();
+    if (!bytes) return bytes.status();
+    Result<DatabaseView> view = DatabaseView::open(*bytes, "body database being built", Verify::HeaderOnly);
+    if (!view) return view.status();
+    CodeTrainingOptions training;
+    training.bits = options.codeBits;
+    training.seed = options.seed;
+    training.threads = threads;
+    Result<TrainedCodes> codes = trainCodes(*view, training, progress);
+    if (!codes) return codes.status();
+    if (Status s = writer.setCodes(codes->stumps, codes->stride, codes->rows); !s) return s;
+  }
+  return writer;
+}
+
+Status checkBodyDatabase(const DatabaseView& db, const Garment& garment) {
+  const DatabaseMetadata& m = db.metadata();
+  if (m.description.rfind(kBodyDescriptionPrefix, 0) != 0)
+    return Status::error(db.sourceName() + ": not a body database (built for the hand? rebuild with "
+                         "'chromocap body db build --garment shirt20.garment')");
+  if (m.garmentTableHash != garmentTableHash(garment.patchColour))
+    return Status::error(db.sourceName() + ": built for garment '" + m.garmentName +
+                         "', whose colouring differs from '" + garment.name + "'");
+  return Status::ok();
+}
+
+}  // namespace chromocap::dbbuild
