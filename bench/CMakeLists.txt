@@ -96,3 +96,11 @@ if(TARGET chromocap_daemon)
   add_executable(latency_pipeline latency_pipeline.cpp)
   target_link_libraries(latency_pipeline PRIVATE chromocap_daemon CLI11::CLI11 chromocap::warnings)
 endif()
+
+# The two-camera body tracker per frame (ch. 6, §6.3): both 640x480 views, CPU time.
+if(TARGET chromocap_body_eval)
+  add_executable(body_frame body_frame.cpp)
+  target_link_libraries(body_frame PRIVATE chromocap::body_eval chromocap::dbbuild chromocap::platform
+    benchmark::benchmark chromocap::warnings)
+  target_compile_definitions(body_frame PRIVATE CHROMOCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
