@@ -97,7 +97,7 @@ int runSimulate(const SimulateArgs& a) {
 struct EvaluateArgs {
   std::string garment, database, sequences = "reach,jumping-jacks";
   int frames = 0;
-  bool noLamp = false, ablation = false, quiet = false;
+  bool noLamp = false, ablation = false, quiet = false, noDelayModel = false;
   double delayMs = 0;
   std::uint64_t seed = 1;
   std::string jsonl, bvh, picture;
@@ -139,6 +139,7 @@ int runEvaluate(const EvaluateArgs& a) {
   options.frames = a.frames;
   options.lamp = !a.noLamp;
   options.view1DelaySeconds = a.delayMs / 1000.0;
+  options.modelDelay = !a.noDelayModel;
   options.seed = a.seed;
   std::string jsonl;
   std::vector<BodyPose> bvhPoses;
@@ -250,6 +251,8 @@ void addBodyCommand(CLI::App& app, int& exitCode) {
   evaluate->add_flag("--no-lamp", evalArgs->noLamp, "Plain light (no tungsten lamp)");
   evaluate->add_flag("--ablation", evalArgs->ablation, "Also prior only and white balance only");
   evaluate->add_option("--delay-ms", evalArgs->delayMs, "View 1 this much later than view 0 (0..50)");
+  evaluate->add_flag("--no-delay-model", evalArgs->noDelayModel,
+                     "Do not tell the tracker the --delay-ms offset (the views fused as if simultaneous)");
   evaluate->add_option("--seed", evalArgs->seed, "Seed")->capture_default_str();
   evaluate->add_option("--jsonl", evalArgs->jsonl, "Write our method's joints, one JSON line per frame");
   evaluate->add_option("--bvh", evalArgs->bvh, "Write our method's motion on the first sequence as BVH");

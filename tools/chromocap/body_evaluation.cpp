@@ -71,8 +71,11 @@ Result<std::vector<SequenceScore>> evaluate(const BodyModel& model, const Garmen
   simConfig.seed = options.seed;
   std::vector<std::unique_ptr<BodyTracker>> trackers;
   for (const NamedConfig& c : configs) {
+    BodyTrackerConfig config = c.config;
+    // The frame pairing knows the offset; it enters the IK as a lead in frame periods.
+    if (options.modelDelay) config.view1Lead = static_cast<float>(options.view1DelaySeconds * 30.0);
     Result<std::unique_ptr<BodyTracker>> t =
-        BodyTracker::create(model, garment, colours, Mat3f::Identity(), database, simConfig.rig, c.config);
+        BodyTracker::create(model, garment, colours, Mat3f::Identity(), database, simConfig.rig, config);
     if (!t) return Status::error("tracker '" + c.name + "': " + t.message());
     trackers.push_back(std::move(*t));
   }

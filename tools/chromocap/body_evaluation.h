@@ -58,6 +58,7 @@ struct EvaluationOptions {
   int frames = 0;            // 0: each sequence's length
   bool lamp = true;          // §6.3's mixed light (white balance matters)
   double view1DelaySeconds = 0.0;
+  bool modelDelay = true;    // tell the trackers the delay (BodyTrackerConfig::view1Lead)
   std::uint64_t seed = 1;
 };
 

@@ -55,6 +55,10 @@ struct BodyTrackerConfig {
   float constraintSigmaPx = 3.0f;
   float priorAngleRad = 0.5f;
   float retryRmsPx = 4.0f;            // above this fit, start again from the prior (posePrior)
+  // §6.1.2's unsynchronised webcams: how much later than view 0 view 1's frames are taken, in
+  // frame periods (the frame pairing's offset times the frame rate; 30 ms at 30 fps = 0.9).
+  // Its constraints then act on the pose extrapolated from the previous frame (body_ik.h).
+  float view1Lead = 0.0f;             // -2..2
   Status validate() const;            // names the field
 };
 

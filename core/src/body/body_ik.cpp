@@ -21,9 +21,26 @@ Vec3f rotationError(const BodyPose& q, const BodyPose& r) {
 BodyIk::BodyIk(const BodyModel& model, const StereoRig& rig, const BodyIkWeights& weights, int iterations)
     : model_(model), rig_(rig), weights_(weights), iterations_(iterations) {}
 
+void BodyIk::viewBones(const BodyPose& q, const BodyIkProblem& p,
+                       std::array<std::array<Eigen::Isometry3f, kBodyBoneCount>, kBodyViews>& bones) const {
+  model_.boneTransforms(q, bones[0]);
+  for (int v = 0; v < kBodyViews; ++v) {
+    const auto k = static_cast<std::size_t>(v);
+    const float lead = p.previous ? p.viewLead[k] : 0.0f;
+    if (lead == 0.0f) {
+      if (v > 0) bones[k] = bones[0];
+      continue;
+    }
+    BodyPose ahead = q;
+    ahead.head<3>() += lead * (q.head<3>() - p.previous->head<3>());
+    ahead.segment<kBodyIkDofs - 6>(6) += lead * (q.segment<kBodyIkDofs - 6>(6) - p.previous->segment<kBodyIkDofs - 6>(6));
+    model_.boneTransforms(model_.clampToLimits(ahead), bones[k]);
+  }
+}
+
 int BodyIk::residuals(const BodyPose& q, const BodyIkProblem& p, Residual& r, double& squaredPx) const {
-  std::array<Eigen::Isometry3f, kBodyBoneCount> bones;
-  model_.boneTransforms(q, bones);
+  std::array<std::array<Eigen::Isometry3f, kBodyBoneCount>, kBodyViews> bones;
+  viewBones(q, p, bones);
   const auto& local = model_.localVertices();
   const auto& boneOf = model_.mesh().vertexBone;
   int n = 0;
@@ -31,7 +48,7 @@ int BodyIk::residuals(const BodyPose& q, const BodyIkProblem& p, Residual& r, do
   const double inv = 1.0 / weights_.constraintSigmaPx;
   for (int i = 0; i < p.constraintCount; ++i) {
     const BodyConstraint& c = p.constraints[i];
-    const Vec3f stage = bones[boneOf[c.vertex]] * local[c.vertex];
+    const Vec3f stage = bones[c.view][boneOf[c.vertex]] * local[c.vertex];
     const Vec3f cam = rig_.stageToCamera[c.view] * stage;
     Vec2d e = Vec2d::Zero();
     if (cam.z() > 100.0f) e = rig_.cameras[c.view].project(cam.cast<double>()) - c.target.cast<double>();

@@ -42,6 +42,11 @@ struct BodyIkProblem {
   std::optional<BodyPose> previous;
   const BodyConstraint* constraints = nullptr;
   int constraintCount = 0;
+  // Unsynchronised views (§6.1.2): view v saw the body viewLead[v] frame periods after the
+  // frame's time, so its constraints are on q extrapolated from the previous frame,
+  // q + viewLead[v] (q - q_h) (translation and articulation; the root rotation is not
+  // extrapolated). Needs `previous`; zero when the cameras are synchronised.
+  std::array<float, kBodyViews> viewLead{};
 };
 
 struct BodyIkResult {
@@ -60,6 +65,8 @@ class BodyIk {
   static constexpr int kMaxRows = 2 * kMaxBodyConstraints + 2 * kBodyIkDofs;
   using Residual = Eigen::Matrix<double, kMaxRows, 1>;
   int residuals(const BodyPose& q, const BodyIkProblem& p, Residual& r, double& squaredPx) const;
+  void viewBones(const BodyPose& q, const BodyIkProblem& p,
+                 std::array<std::array<Eigen::Isometry3f, kBodyBoneCount>, kBodyViews>& bones) const;
   BodyPose retract(const BodyPose& q, const Eigen::Matrix<double, kBodyIkDofs, 1>& d) const;
 
   const BodyModel& model_;

@@ -18,6 +18,7 @@ Status BodyTrackerConfig::validate() const {
   if (!(constraintSigmaPx > 0.0f)) return Status::error("BodyTrackerConfig.constraintSigmaPx must be > 0");
   if (!(priorAngleRad > 0.0f)) return Status::error("BodyTrackerConfig.priorAngleRad must be > 0");
   if (!(retryRmsPx > 0.0f)) return Status::error("BodyTrackerConfig.retryRmsPx must be > 0");
+  if (!(view1Lead >= -2.0f && view1Lead <= 2.0f)) return Status::error("BodyTrackerConfig.view1Lead must be -2..2");
   return Status::ok();
 }
 
@@ -122,6 +123,7 @@ BodyTrackResult BodyTracker::track(const std::array<RgbImageView, kBodyViews>& f
   body::BodyIkProblem problem;
   if (s.config.posePrior) problem.prior = prior;
   problem.previous = s.previous;
+  problem.viewLead = {0.0f, s.config.view1Lead};
   problem.start = s.previous ? *s.previous : prior;
   std::array<int, kBodyViews> counts{};
   body::BodyIkResult solved = solveFrom(problem, s.constraints.data(), counts, result);

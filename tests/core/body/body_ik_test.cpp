@@ -36,9 +36,11 @@ BodyPose truePose() {
 }
 
 // One constraint per patch and view: the patch's first vertex, seen where the true pose puts it.
-int constraintsOf(const BodyModel& m, const StereoRig& r, const BodyPose& q, BodyConstraint* out) {
-  std::array<Eigen::Isometry3f, kBodyBoneCount> bones;
+int constraintsOf(const BodyModel& m, const StereoRig& r, const BodyPose& q, BodyConstraint* out,
+                  const BodyPose* view1Pose = nullptr) {
+  std::array<Eigen::Isometry3f, kBodyBoneCount> bones, bones1;
   m.boneTransforms(q, bones);
+  m.boneTransforms(view1Pose ? *view1Pose : q, bones1);
   std::array<int, kPatchCount + 1> firstVertex;
   firstVertex.fill(-1);
   for (std::size_t t = 0; t < m.mesh().triangles.size(); ++t) {
@@ -49,7 +51,7 @@ int constraintsOf(const BodyModel& m, const StereoRig& r, const BodyPose& q, Bod
   for (int v = 0; v < kBodyViews; ++v)
     for (int p = 1; p <= kPatchCount; ++p) {
       const auto vertex = static_cast<std::uint32_t>(firstVertex[static_cast<std::size_t>(p)]);
-      const Vec3f stage = bones[m.mesh().vertexBone[vertex]] * m.localVertices()[vertex];
+      const Vec3f stage = (v == 0 ? bones : bones1)[m.mesh().vertexBone[vertex]] * m.localVertices()[vertex];
       const Vec3f cam = r.stageToCamera[static_cast<std::size_t>(v)] * stage;
       out[n++] = {static_cast<std::uint8_t>(v), vertex,
                   r.cameras[static_cast<std::size_t>(v)].project(cam.cast<double>()).cast<float>()};
@@ -87,6 +89,31 @@ TEST(BodyIk, TwoViewsRecoverAPerturbedPoseIncludingDepth) {
   EXPECT_LT(res.finalRmsPx, 0.5);
   // The head carries no patch: its two DOFs follow the start, so the head top keeps a few mm.
   EXPECT_LT(jointError(*m, res.pose, truth), 15.0) << "start error " << jointError(*m, start, truth);
+}
+
+TEST(BodyIk, ALaggingViewIsFittedToThePoseExtrapolatedFromThePreviousFrame) {
+  Result<BodyModel> m = BodyModel::create();
+  ASSERT_TRUE(m.isOk());
+  const StereoRig r = rig();
+  const BodyPose truth = truePose();
+  BodyPose previous = truth;  // one frame earlier: the right arm 6 degrees lower, 20 mm left
+  previous[body_dof::arm(0, body_dof::kShoulderAbduction)] -= 6 * kDeg;
+  previous[0] -= 20.0f;
+  BodyPose view1 = truth;     // view 1 saw it 0.9 frame later
+  view1.head<3>() += 0.9f * (truth.head<3>() - previous.head<3>());
+  view1.segment<13>(6) += 0.9f * (truth.segment<13>(6) - previous.segment<13>(6));
+  std::array<BodyConstraint, kMaxBodyConstraints> c{};
+  const int n = constraintsOf(*m, r, truth, c.data(), &view1);
+  BodyIk ik(*m, r, {}, 15);
+  BodyIkProblem p;
+  p.start = previous;
+  p.previous = previous;
+  p.constraints = c.data();
+  p.constraintCount = n;
+  const double ignored = jointError(*m, ik.solve(p).pose, truth);
+  p.viewLead = {0.0f, 0.9f};
+  const double modelled = jointError(*m, ik.solve(p).pose, truth);
+  EXPECT_LT(modelled, 0.5 * ignored) << modelled << " vs " << ignored;
 }
 
 TEST(BodyIk, WithoutConstraintsThePriorHoldsThePose) {
