@@ -190,6 +190,13 @@ int runEvaluate(const EvaluateArgs& a) {
 
 }  // namespace
 
+int runBodyEvaluation(const std::string& database, const std::string& garment) {
+  EvaluateArgs a;
+  a.database = database;
+  a.garment = garment;
+  return runEvaluate(a);
+}
+
 int runBodyDatabaseBuild(const BodyDatabaseArgs& a) {
   const char* who = "chromocap body db build: ";
   Result<Garment> garment = loadShirt(a.garment);

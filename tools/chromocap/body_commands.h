@@ -20,5 +20,7 @@ struct BodyDatabaseArgs {
 int runBodyDatabaseBuild(const BodyDatabaseArgs& args);
 
 void addBodyCommand(CLI::App& app, int& exitCode);
+// `chromocap evaluate --db D --garment G` with a body garment: the body evaluation's defaults.
+int runBodyEvaluation(const std::string& database, const std::string& garment);
 
 }  // namespace chromocap::cli

@@ -1,4 +1,5 @@
 // chromocap evaluate: the §6.2 measures on simulated sequences with ground truth.
+#include "body_commands.h"
 #include "commands.h"
 #include "sim_options.h"
 
@@ -105,6 +106,11 @@ std::string ablationTable(const std::vector<std::string>& sequences,
 }
 
 int runEvaluate(EvaluateArgs& a) {
+  // The garment file says what is tracked: a shirt goes to the body's evaluation (ch. 6).
+  if (!a.session.garment.empty()) {
+    Result<Garment> g = eval::loadGarment(a.session.garment);
+    if (g && g->kind == GarmentKind::kBody) return runBodyEvaluation(a.session.database, a.session.garment);
+  }
   Result<std::unique_ptr<eval::Session>> session = eval::openSession(a.session);
   if (!session) {
     std::cerr << "chromocap evaluate: " << session.message() << "\n";

@@ -18,6 +18,10 @@ Result<std::unique_ptr<Session>> openSession(const SessionOptions& options) {
   const std::string garmentPath = options.garment.empty() ? defaultGarmentPath() : options.garment;
   Result<Garment> garment = loadGarment(garmentPath);
   if (!garment) return garment.status();
+  if (garment->kind != GarmentKind::kHand)
+    return Status::error(garmentPath + ": garment '" + garment->name + "' is a " + toString(garment->kind) +
+                         " garment; the hand tracker needs a glove (the upper body: 'chromocap body evaluate "
+                         "--db <body database> --garment " + garmentPath + "', docs/BODY.md)");
   const DatabaseMetadata& meta = db->view().metadata();
   if (meta.garmentTableHash != garmentTableHash(garment->patchColour))
     return Status::error(options.database + ": built for garment '" + meta.garmentName +

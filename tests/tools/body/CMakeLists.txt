@@ -21,6 +21,10 @@ add_test(NAME body_command
     test $(wc -l < \"$D/joints.jsonl\") -eq 8 && grep -q '\"RightWrist\"' \"$D/joints.jsonl\"
     grep -q 'Frames: 8' \"$D/body.bvh\" && test -s \"$D/views.png\"
     if \"$C\" body evaluate --db \"$D/shirt.chromodb\" --garment \"$G/glove20.garment\" 2> \"$D/err.txt\"; then exit 1; fi
-    grep -q 'is a hand garment' \"$D/err.txt\""
+    grep -q 'is a hand garment' \"$D/err.txt\"
+    \"$C\" evaluate --db \"$D/shirt.chromodb\" --garment \"$G/shirt20.garment\" > \"$D/dispatch.txt\"
+    grep -q 'prior+wb' \"$D/dispatch.txt\"
+    if \"$C\" track --db \"$D/shirt.chromodb\" --garment \"$G/shirt20.garment\" sim:open-close --frames 2 2> \"$D/track.txt\"; then exit 1; fi
+    grep -q 'is a body garment' \"$D/track.txt\""
     sh $<TARGET_FILE:chromocap> ${BODY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(body_command PROPERTIES LABELS tools TIMEOUT 900)
