@@ -5,6 +5,8 @@ add_library(chromocap_sim STATIC
   colour_space.cpp
   distractors.cpp
   frame_simulator.cpp
+  body_sequences.cpp
+  body_simulator.cpp
   painter.cpp
   stereo_simulator.cpp)
 add_library(chromocap::sim ALIAS chromocap_sim)
