@@ -2,6 +2,7 @@
 #include "commands.h"
 
 #include "assets.h"
+#include "body_commands.h"
 #include "database_builder.h"
 
 #include "chromocap/platform/atomic_file.h"
@@ -31,6 +32,17 @@ int runBuild(const BuildArgs& a) {
   if (!garment) {
     std::cerr << "chromocap db build: " << garment.message() << "\n";
     return 2;
+  }
+  if (garment->kind == GarmentKind::kBody) {  // the shirt of ch. 6: the body's sampling
+    BodyDatabaseArgs body;
+    body.output = a.output;
+    body.garment = a.garment;
+    body.options.entries = a.options.entries;
+    body.options.seed = a.options.seed;
+    body.options.threads = a.options.threads;
+    body.options.codeBits = a.options.codeBits;
+    body.quiet = a.quiet;
+    return runBodyDatabaseBuild(body);
   }
   const HandModel model = HandModel::create(a.handLength, a.hand);
   const auto start = std::chrono::steady_clock::now();
@@ -107,7 +119,7 @@ void addDatabaseCommands(CLI::App& app, int& exitCode) {
   build->add_option("--hand", args->hand, "left (the thesis' glove) or right (the mirrored model, two-hand tracking)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, HandSide>{{"left", HandSide::kLeft}, {"right", HandSide::kRight}}))
       ->capture_default_str();
-  build->add_option("--garment", args->garment, "Garment file (default: deploy/garments/glove20.garment)");
+  build->add_option("--garment", args->garment, "Garment file (default: deploy/garments/glove20.garment); a 'kind body' garment (shirt20) builds a body database");
   build->add_option("--max-tilt", args->options.orientations.maxTiltDeg, "Largest out-of-plane tilt, degrees")->capture_default_str();
   build->add_option("--max-roll", args->options.orientations.maxRollDeg, "Largest in-plane roll, degrees")->capture_default_str();
   build->add_option("--threads", args->options.threads, "Worker threads (0: all cores)")->capture_default_str();

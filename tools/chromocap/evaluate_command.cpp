@@ -1,9 +1,11 @@
 // chromocap evaluate: the §6.2 measures on simulated sequences with ground truth.
+#include "body_commands.h"
 #include "commands.h"
 #include "evaluate_two_hands.h"
 #include "sim_options.h"
 
 #include "assets.h"
+#include "evaluate_stereo.h"
 #include "sequence_run.h"
 #include "session.h"
 #include "video_file.h"
@@ -32,6 +34,7 @@ struct EvaluateArgs {
   bool ablation = false;
   int hands = 1;
   TwoHandEvaluateArgs twoHands;
+  StereoEvaluateOptions stereo;  // --stereo (evaluate_stereo.h)
 };
 
 double ms(std::uint64_t ns) { return static_cast<double>(ns) * 1e-6; }
@@ -108,6 +111,11 @@ std::string ablationTable(const std::vector<std::string>& sequences,
 }
 
 int runEvaluate(EvaluateArgs& a) {
+  // The garment file says what is tracked: a shirt goes to the body's evaluation (ch. 6).
+  if (!a.session.garment.empty()) {
+    Result<Garment> g = eval::loadGarment(a.session.garment);
+    if (g && g->kind == GarmentKind::kBody) return runBodyEvaluation(a.session.database, a.session.garment);
+  }
   if (a.hands == 2) return runTwoHandEvaluate(a.session, a.twoHands, a.sequences, a.sim, a.perFrame, a.markdown);
   Result<std::unique_ptr<eval::Session>> session = eval::openSession(a.session);
   if (!session) {
@@ -117,6 +125,10 @@ int runEvaluate(EvaluateArgs& a) {
   eval::Session& s = **session;
   if (!a.sim.poses.empty()) a.sequences = {a.sim.poses};
   if (a.sequences.empty()) a.sequences = poses::Sequence::names();
+  if (a.stereo.enabled) {
+    a.stereo.profile = a.session.profile;
+    return runStereoEvaluate(s, a.stereo, a.sequences, a.sim, a.perFrame, a.strip, a.markdown, a.session.database);
+  }
   eval::SequenceRunner runner(s.model, s.garment, a.session.camera);
   if (a.ablation) {
     std::vector<std::pair<std::string, std::vector<eval::SequenceMetrics>>> rows;
@@ -241,6 +253,7 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--challenge", args->twoHands.challenge,
                   "--hands 2: a lost hand looks at every glove each N frames (0: never; multi_hand_tracker.h)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  addStereoOptions(*cmd, args->stereo);
   args->sim.addTo(*cmd);
   cmd->callback([args, &exitCode] { exitCode = runEvaluate(*args); });
 }

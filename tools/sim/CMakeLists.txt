@@ -5,7 +5,10 @@ add_library(chromocap_sim STATIC
   colour_space.cpp
   distractors.cpp
   frame_simulator.cpp
+  body_sequences.cpp
+  body_simulator.cpp
   painter.cpp
+  stereo_simulator.cpp
   two_hand_simulator.cpp)
 add_library(chromocap::sim ALIAS chromocap_sim)
 target_include_directories(chromocap_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -48,6 +48,8 @@ namespace chromocap {
 // database has codes, else brute force. Hamming on a database without codes fails create().
 enum class LookupMethod { Auto, BruteForce, Hamming };
 
+inline constexpr int kMaxLocatorCandidates = 4;  // TrackerConfig::locatorCandidates
+
 // The optional stages (the ablations of Figures 6-7 and 6-10). Switching one off changes what
 // track() computes, not how the other stages work.
 struct TrackerStages {
@@ -71,6 +73,17 @@ struct TrackerConfig {
   MeanShiftParams crop;
   HistogramLocatorConfig locator;
   float locatorMargin = kDefaultRegionMargin;  // classified region = margin x the located side
+  // A whole-frame search (on loss and every fullSearchInterval frames) tries the first
+  // locatorCandidates modes of §5.1's colourfulness and keeps the one whose crop the database
+  // matches best (lookup distance): §5.1 finds what is colourful, the lookup says what looks
+  // like a hand. 1: §5.1's answer alone. Costs a classification and a lookup per mode, on
+  // those frames only.
+  int locatorCandidates = 3;
+  // IK rounds a frame: the first solves from the prior's rendering; each later one renders the
+  // last answer, pairs the observed patch centroids with it again and solves from there
+  // (same prior, same observed patches). 2 rounds: alphabet 12.1 -> 10.3 mm, jitter down by a
+  // third (docs/RESULTS.md), for one more render and solve. 1: one solve.
+  int ikRounds = 2;
   PoseAssistedConfig poseAssisted;
   CorrespondenceConfig correspondences;
   IkSolverConfig ik;
@@ -128,6 +141,7 @@ struct TrackerDiagnostics {
   bool fullFrame = true;  // region is the whole frame (first frame, after a loss, periodic)
   int glovePixels = 0;    // classified glove pixels inside the region
   LocatorResult located;  // §5.1 (when the stage ran)
+  int locatorMode = 0;    // which of a whole-frame search's modes was chosen (0: §5.1's first)
   bool recoverySearched = false;  // §5.3.1: too few pixels classified, the W cache was searched
   IkConstraintSet constraints;    // §4.3 IK constraints of the last solve
   IkResult ik;                    // the last solve (when the stage ran)
@@ -173,6 +187,10 @@ class Tracker {
   const TrackerDiagnostics& diagnostics() const { return diagnostics_; }
   // The classified colour ids of the last frame (background outside diagnostics().region).
   ConstIdImageView classified() const;
+  // The §5.3.3 patch ids of the last frame that the IK's centroids were taken from (frame-sized,
+  // read inside diagnostics().refined; empty without the IK stage). StereoTracker corresponds its
+  // own renders against them.
+  ConstIdImageView refinedPatches() const;
   const CameraIntrinsics& camera() const { return camera_; }
   const HandModel& model() const { return model_; }
   const TrackerConfig& config() const { return config_; }
@@ -187,6 +205,9 @@ class Tracker {
   TrackedPose notFound(const Frame& frame, TrackStatus why);
   bool findGlove(const Frame& frame, std::uint64_t start);
   bool keepTrack() const;
+  ImageRegion locateHand(const Frame& frame, const ImageRegion& search);
+  float candidateDistance(const Frame& frame, const LocatorResult& located, const ImageRegion& region);
+  bool cropAround(const ImageRegion& region, const LocatorResult& located, Crop& crop, ImageRegion& hand);
   HandPose refine(const Frame& frame, const HandPose& prior);
 
   TrackerConfig config_;
