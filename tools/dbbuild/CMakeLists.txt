@@ -2,6 +2,7 @@
 add_library(chromocap_dbbuild STATIC
   natural_poses.cpp
   orientation_sampler.cpp
+  entry_batch.cpp
   entry_renderer.cpp
   database_builder.cpp
   code_trainer.cpp

@@ -1,6 +1,7 @@
 #include "body_database.h"
 
 #include "code_trainer.h"
+#include "entry_batch.h"
 
 #include "chromocap/code_features.h"
 #include "chromocap/config.h"
@@ -25,9 +26,6 @@ constexpr float kDeg = std::numbers::pi_v<float> / 180.0f;
 
 using Rng = prng::Xoshiro256StarStar;
 
-int resolveThreads(int requested) {
-  return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
 
 std::string bodyDescription(const BodyModel& model) {
   return std::string(kBodyDescriptionPrefix) + "arm_mm " + std::to_string(model.shape().armLengthMm) +
@@ -177,34 +175,15 @@ Result<DatabaseWriter> buildBodyDatabase(const BodyModel& model, const Garment& 
   const std::vector<BodyPose> pool = naturalBodyPoses(articulations * options.candidatesPerArticulation, options.seed);
   const std::vector<std::size_t> chosen = lowDispersionBodySample(model, pool, articulations);
 
-  std::vector<std::optional<DatabaseEntry>> entries(options.entries);
-  std::atomic<std::size_t> next{0}, finished{0};
-  std::mutex errorMutex;
-  std::string firstError;
-  auto worker = [&] {
-    BodyEntryRenderer renderer(model, garment, options.camera, options.referenceDepthMm);
-    for (std::size_t e = next++; e < options.entries; e = next++) {
-      BodyPose q = pool[chosen[(e / per) % chosen.size()]];
-      setPoseRotation(q, orientation(options, prng::mixSeed(options.seed, 1000003u + e)));
-      Result<DatabaseEntry> entry = renderer.render(q);
-      if (entry) {
-        entries[e] = std::move(entry.value());
-      } else {
-        std::lock_guard lock(errorMutex);
-        if (firstError.empty()) firstError = "entry " + std::to_string(e) + ": " + entry.message();
-      }
-      ++finished;
-    }
-  };
-  std::vector<std::thread> workers;
-  for (int t = 0; t < threads; ++t) workers.emplace_back(worker);
-  while (progress && finished.load() < options.entries) {
-    progress("rendering body entries", finished.load(), options.entries);
-    std::this_thread::sleep_for(std::chrono::milliseconds(250));
-  }
-  for (auto& t : workers) t.join();
-  if (!firstError.empty()) return Status::error(firstError);
-
+  Result<std::vector<DatabaseEntry>> entries = renderEntries(
+      options.entries, threads, "rendering body entries", progress,
+      [&] { return BodyEntryRenderer(model, garment, options.camera, options.referenceDepthMm); },
+      [&](std::size_t e) {
+        BodyPose q = pool[chosen[(e / per) % chosen.size()]];
+        setPoseRotation(q, orientation(options, prng::mixSeed(options.seed, 1000003u + e)));
+        return q;
+      });
+  if (!entries) return entries.status();
   DatabaseMetadata meta;
   // The model-size field (the hand length for a glove) holds the shoulder width: a body
   // database's scale (docs/DATABASE_FORMAT.md); the description names both parameters.
@@ -216,24 +195,7 @@ Result<DatabaseWriter> buildBodyDatabase(const BodyModel& model, const Garment& 
   meta.builderVersion = std::string("chromocap ") + CHROMOCAP_VERSION;
   meta.builderSeed = options.seed;
   meta.description = bodyDescription(model);
-  DatabaseWriter writer(meta);
-  writer.reserve(options.entries);
-  for (std::size_t e = 0; e < entries.size(); ++e)
-    if (Status s = writer.add(*entries[e]); !s) return Status::error("entry " + std::to_string(e) + ": " + s.message());
-  if (options.codeBits > 0) {
-    Result<std::vector<std::byte>> bytes = writer.serialise();
-    if (!bytes) return bytes.status();
-    Result<DatabaseView> view = DatabaseView::open(*bytes, "body database being built", Verify::HeaderOnly);
-    if (!view) return view.status();
-    CodeTrainingOptions training;
-    training.bits = options.codeBits;
-    training.seed = options.seed;
-    training.threads = threads;
-    Result<TrainedCodes> codes = trainCodes(*view, training, progress);
-    if (!codes) return codes.status();
-    if (Status s = writer.setCodes(codes->stumps, codes->stride, codes->rows); !s) return s;
-  }
-  return writer;
+  return writeDatabase(meta, *entries, options.codeBits, options.seed, threads, progress);
 }
 
 Status checkBodyDatabase(const DatabaseView& db, const Garment& garment) {

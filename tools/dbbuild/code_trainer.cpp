@@ -1,6 +1,8 @@
 // §4.2 GentleBoost code learning; the method and its contract are in code_trainer.h.
 #include "code_trainer.h"
 
+#include "parallel_for.h"
+
 #include "prng.h"
 
 #include "chromocap/code_features.h"
@@ -57,34 +59,6 @@ constexpr SquaredLevels kLevels = [] {
   return l;
 }();
 static_assert(kLevels.count == 146);
-
-int resolveThreads(int requested) {
-  if (requested > 0) return requested;
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-// Runs body(worker, i) for every i < n on `threads` workers; the calling thread reports progress.
-template <class Body>
-void parallelFor(std::size_t n, int threads, const char* stage, const Progress& progress, Body body) {
-  std::atomic<std::size_t> next{0}, finished{0};
-  auto worker = [&](int w) {
-    for (std::size_t i = next++; i < n; i = next++) {
-      body(w, i);
-      ++finished;
-    }
-  };
-  // With progress and several threads, the calling thread only reports; otherwise it works.
-  const bool callerWorks = !progress || threads == 1;
-  std::vector<std::thread> pool;
-  for (int t = callerWorks ? 1 : 0; t < threads; ++t) pool.emplace_back(worker, t);
-  if (callerWorks) worker(0);
-  while (!callerWorks && finished.load() < n) {
-    progress(stage, finished.load(), n);
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  for (auto& t : pool) t.join();
-  if (progress) progress(stage, n, n);
-}
 
 std::vector<std::uint32_t> sampleDistinct(std::size_t n, std::size_t count, Rng& rng) {
   std::vector<std::uint32_t> all(n);

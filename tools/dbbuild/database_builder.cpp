@@ -1,6 +1,7 @@
 #include "database_builder.h"
 
 #include "code_trainer.h"
+#include "entry_batch.h"
 #include "entry_renderer.h"
 
 #include "chromocap/pose_math.h"
@@ -36,10 +37,6 @@ Status BuildOptions::validate() const {
 
 namespace {
 
-int resolveThreads(int requested) {
-  if (requested > 0) return requested;
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
 
 DatabaseMetadata makeMetadata(const HandModel& model, const Garment& garment,
                               const BuildOptions& options) {
@@ -58,20 +55,6 @@ DatabaseMetadata makeMetadata(const HandModel& model, const Garment& garment,
 
 // §4.2: learns the codes on the finished entries (read back through a view of the serialised
 // file, so training sees exactly what the tracker will) and stores stumps and rows.
-Status addCodes(DatabaseWriter& writer, const BuildOptions& options, int threads,
-                const Progress& progress) {
-  Result<std::vector<std::byte>> bytes = writer.serialise();
-  if (!bytes) return bytes.status();
-  Result<DatabaseView> view = DatabaseView::open(*bytes, "database being built", Verify::HeaderOnly);
-  if (!view) return view.status();
-  CodeTrainingOptions training;
-  training.bits = options.codeBits;
-  training.seed = options.seed;
-  training.threads = threads;
-  Result<TrainedCodes> codes = trainCodes(*view, training, progress);
-  if (!codes) return codes.status();
-  return writer.setCodes(codes->stumps, codes->stride, codes->rows);
-}
 
 }  // namespace
 
@@ -89,44 +72,17 @@ Result<DatabaseWriter> buildDatabase(const HandModel& model, const Garment& garm
       lowDispersionSample(model, collection, articulations, libraryPoseCount(), threads, progress);
 
   // Entry e renders articulation e / perArticulation at orientation e of the sequence.
-  std::vector<std::optional<DatabaseEntry>> entries(options.entries);
-  std::atomic<std::size_t> nextEntry{0}, finished{0};
-  std::mutex errorMutex;
-  std::string firstError;
-  auto worker = [&] {
-    EntryRenderer renderer(model, garment, options.camera, options.referenceDepthMm);
-    for (std::size_t e = nextEntry++; e < options.entries; e = nextEntry++) {
-      HandPose q = collection[chosen[(e / perArticulation) % chosen.size()]];
-      setPoseRotation(q, sampleOrientation(options.orientations, options.seed * 1000003u + e));
-      Result<DatabaseEntry> entry = renderer.render(q);
-      if (entry) {
-        entries[e] = std::move(entry.value());
-      } else {
-        std::lock_guard lock(errorMutex);
-        if (firstError.empty()) firstError = "entry " + std::to_string(e) + ": " + entry.message();
-      }
-      ++finished;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  while (progress && finished.load() < options.entries) {
-    progress("rendering entries", finished.load(), options.entries);
-    std::this_thread::sleep_for(std::chrono::milliseconds(250));
-  }
-  for (auto& t : pool) t.join();
-  if (progress) progress("rendering entries", options.entries, options.entries);
-  if (!firstError.empty()) return Status::error(firstError);
-
-  DatabaseWriter writer(makeMetadata(model, garment, options));
-  writer.reserve(options.entries);
-  for (std::size_t e = 0; e < entries.size(); ++e)
-    if (Status s = writer.add(*entries[e]); !s)
-      return Status::error("entry " + std::to_string(e) + ": " + s.message());
-  // A one-entry database has no neighbour pairs to learn from; it is searched exhaustively.
-  if (options.codeBits > 0 && options.entries >= 2)
-    if (Status s = addCodes(writer, options, threads, progress); !s) return s;
-  return writer;
+  Result<std::vector<DatabaseEntry>> entries = renderEntries(
+      options.entries, threads, "rendering entries", progress,
+      [&] { return EntryRenderer(model, garment, options.camera, options.referenceDepthMm); },
+      [&](std::size_t e) {
+        HandPose q = collection[chosen[(e / perArticulation) % chosen.size()]];
+        setPoseRotation(q, sampleOrientation(options.orientations, options.seed * 1000003u + e));
+        return q;
+      });
+  if (!entries) return entries.status();
+  return writeDatabase(makeMetadata(model, garment, options), *entries, options.codeBits, options.seed, threads,
+                       progress);
 }
 
 }  // namespace chromocap::dbbuild
