@@ -103,11 +103,8 @@ int fingertipRuleViolations(const Pairing& pairing) {
   return violations;
 }
 
-ColourLabelling labelPairs(const PatchDistances& amd, const Pairing& pairing,
-                           const DistanceMatrix& colours, double adjacentBelowPx) {
-  struct SlotPair {
-    int a, b;
-  };
+std::vector<SlotPair> adjacentSlotPairs(const PatchDistances& amd, const Pairing& pairing,
+                                        double adjacentBelowPx) {
   std::vector<SlotPair> adjacent;
   for (int p = 0; p < kPatchCount; ++p)
     for (int q = p + 1; q < kPatchCount; ++q) {
@@ -115,6 +112,12 @@ ColourLabelling labelPairs(const PatchDistances& amd, const Pairing& pairing,
       if (a != b && amd[static_cast<std::size_t>(p)][static_cast<std::size_t>(q)] < adjacentBelowPx)
         adjacent.push_back({a, b});
     }
+  return adjacent;
+}
+
+ColourLabelling labelPairs(const PatchDistances& amd, const Pairing& pairing,
+                           const DistanceMatrix& colours, double adjacentBelowPx) {
+  const std::vector<SlotPair> adjacent = adjacentSlotPairs(amd, pairing, adjacentBelowPx);
   std::array<std::uint8_t, kColourCount> perm;
   std::iota(perm.begin(), perm.end(), std::uint8_t{0});
   ColourLabelling best;

@@ -64,6 +64,14 @@ struct ColourLabelling {
   std::array<std::uint8_t, kColourCount> colourOfSlot{};
   double minAdjacentSeparation = 0.0;
 };
+// The slot pairs (a, b), a != b, of every two patches closer than adjacentBelowPx in the
+// patch distances: the pairs whose colours labelPairs (and the twin glove's search) keep apart.
+struct SlotPair {
+  int a, b;
+};
+std::vector<SlotPair> adjacentSlotPairs(const PatchDistances& amd, const Pairing& pairing,
+                                        double adjacentBelowPx);
+
 ColourLabelling labelPairs(const PatchDistances& amd, const Pairing& pairing,
                            const DistanceMatrix& colourDistances, double adjacentBelowPx = 2.5);
 

@@ -10,16 +10,7 @@ namespace chromocap::garment {
 TwinLabelling labelTwinPairs(const PatchDistances& amd, const Pairing& pairing,
                              const DistanceMatrix& colours, const Garment& twin,
                              double adjacentBelowPx) {
-  struct SlotPair {
-    int a, b;
-  };
-  std::vector<SlotPair> adjacent;
-  for (int p = 0; p < kPatchCount; ++p)
-    for (int q = p + 1; q < kPatchCount; ++q) {
-      const int a = pairing[static_cast<std::size_t>(p)], b = pairing[static_cast<std::size_t>(q)];
-      if (a != b && amd[static_cast<std::size_t>(p)][static_cast<std::size_t>(q)] < adjacentBelowPx)
-        adjacent.push_back({a, b});
-    }
+  const std::vector<SlotPair> adjacent = adjacentSlotPairs(amd, pairing, adjacentBelowPx);
   std::array<std::uint8_t, kColourCount> perm;
   std::iota(perm.begin(), perm.end(), std::uint8_t{0});
   TwinLabelling best;
