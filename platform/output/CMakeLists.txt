@@ -1,6 +1,9 @@
 # platform/output: pose sinks (USB HID gadget, SocketCAN, uinput, JSON lines) and the pure
 # wire formats they share with the host client and the tests.
 target_sources(chromocap_platform PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/body_can.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/body_json.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/body_sink_factory.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/can_messages.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/hid_gadget_sink.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/hid_report_sink.cpp

@@ -1,5 +1,6 @@
 #include "chromocap/platform/output/json_lines_sink.h"
 
+#include "chromocap/platform/output/body_json.h"
 #include "chromocap/platform/output/pose_json.h"
 #include "unique_fd.h"
 
@@ -29,6 +30,16 @@ JsonLinesSink::~JsonLinesSink() {
 int JsonLinesSink::publish(const TrackedPose& pose) {
   line_.clear();  // keeps its capacity: no allocation after the first frame
   appendPoseJson(pose, line_);
+  return writeLine();
+}
+
+int JsonLinesSink::publishBody(const TrackedBody& body) {
+  line_.clear();
+  appendBodyJson(body, line_);
+  return writeLine();
+}
+
+int JsonLinesSink::writeLine() {
   line_ += '\n';
   std::size_t done = 0;
   while (done < line_.size()) {

@@ -150,6 +150,11 @@ int SocketCanSink::publish(const TrackedPose& pose) {
     can::packClassic(pose, counters, options_.baseId, frames_);
     frames = frames_;
   }
+  return sendAll(frames, counters);
+}
+
+// Sends one pose's frames; the first failure drops the rest of the pose (counted).
+int SocketCanSink::sendAll(std::span<const can::Frame> frames, can::Counters& counters) {
   ++counters.alive;
   for (const can::Frame& f : frames) {
     const int rc = sendFrame(f);
@@ -168,6 +173,22 @@ int SocketCanSink::publish(const TrackedPose& pose) {
   }
   ++stats_.posesSent;
   return 0;
+}
+
+int SocketCanSink::publishBody(const TrackedBody& body) {
+  if (fd_ < 0) {
+    if (Status s = connect(); !s) {
+      ++stats_.noDevice;
+      ++stats_.posesDropped;
+      ++bodyCounters_.dropped;
+      ++bodyCounters_.alive;
+      lastError_ = s.message();
+      return kErrNoDevice;
+    }
+  }
+  drainErrorFrames();
+  can::packBody(body, bodyCounters_, options_.baseId, bodyFrames_);
+  return sendAll(bodyFrames_, bodyCounters_);
 }
 
 }  // namespace chromocap::platform

@@ -9,6 +9,11 @@ add_library(chromocap_session STATIC
   colour_calibration.cpp
   coverage.cpp
   hand_tile.cpp
+  live_body_mode.cpp
+  live_hand_modes.cpp
+  live_outputs.cpp
+  live_session.cpp
+  live_sim_sources.cpp
   ik_training.cpp
   metrics.cpp
   overlay.cpp

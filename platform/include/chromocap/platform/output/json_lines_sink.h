@@ -4,6 +4,7 @@
 #pragma once
 
 #include "chromocap/io.h"
+#include "chromocap/platform/output/body_sink.h"
 #include "chromocap/status.h"
 
 #include <memory>
@@ -11,16 +12,19 @@
 
 namespace chromocap::platform {
 
-class JsonLinesSink : public PoseSink {
+// A body (body_sink.h) is written as one formatBodyJson() line (body_json.h).
+class JsonLinesSink : public PoseSink, public BodySink {
  public:
   static Result<std::unique_ptr<JsonLinesSink>> open(const std::string& path);
   ~JsonLinesSink() override;
 
   int publish(const TrackedPose& pose) override;
+  int publishBody(const TrackedBody& body) override;
   std::string name() const override { return "json " + path_; }
   std::string lastError() const override { return lastError_; }
 
  private:
+  int writeLine();
   JsonLinesSink(int fd, bool owned, std::string path)
       : fd_(fd), owned_(owned), path_(std::move(path)) {}
   int fd_;

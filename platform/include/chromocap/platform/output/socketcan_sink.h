@@ -12,6 +12,8 @@
 #pragma once
 
 #include "chromocap/io.h"
+#include "chromocap/platform/output/body_can.h"
+#include "chromocap/platform/output/body_sink.h"
 #include "chromocap/platform/output/can_messages.h"
 #include "chromocap/status.h"
 
@@ -43,7 +45,9 @@ struct CanSinkStats {
   bool inBusOff = false;           // set by a bus-off error frame, cleared by a restart
 };
 
-class SocketCanSink : public PoseSink {
+// A body (body_sink.h) goes out as the body message set (body_can.h), classic frames, every
+// frame pair (the rate limit is the hands'), with its own counters.
+class SocketCanSink : public PoseSink, public BodySink {
  public:
   static Result<std::unique_ptr<SocketCanSink>> open(const CanSinkOptions& options);
   ~SocketCanSink() override;
@@ -51,6 +55,7 @@ class SocketCanSink : public PoseSink {
   // 0 when sent or skipped by the rate limit, else the negative errno of the first frame
   // that failed (the pose is then dropped and counted).
   int publish(const TrackedPose& pose) override;
+  int publishBody(const TrackedBody& body) override;
   std::string name() const override { return "can " + options_.interface; }
   std::string lastError() const override { return lastError_; }
   const CanSinkStats& stats() const { return stats_; }
@@ -60,6 +65,7 @@ class SocketCanSink : public PoseSink {
   Status connect();
   void drainErrorFrames();
   int sendFrame(const can::Frame& f);
+  int sendAll(std::span<const can::Frame> frames, can::Counters& counters);
   void countError(int err);
 
   CanSinkOptions options_;
@@ -70,6 +76,8 @@ class SocketCanSink : public PoseSink {
   std::array<bool, 2> haveLast_{};
   std::array<std::uint64_t, 2> lastSentNs_{};
   std::array<can::Frame, can::kClassicFramesPerPose> frames_{};
+  can::Counters bodyCounters_{};
+  std::array<can::Frame, can::kBodyFrameCount> bodyFrames_{};
 };
 
 }  // namespace chromocap::platform
