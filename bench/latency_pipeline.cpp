@@ -9,6 +9,8 @@
 //
 //   latency_pipeline --db hand.chromodb [--frames 900] [--fps 30 --fps 60] [--sequence medley]
 #include "paced_source.h"
+#include "live_outputs.h"
+#include "live_session.h"
 #include "session.h"
 #include "sim_source.h"
 #include "tracking_pipeline.h"
@@ -43,14 +45,15 @@ int run(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (rates.empty()) rates = {30.0, 60.0};
 
-  eval::SessionOptions options;
-  options.database = database;
-  auto session = eval::openSession(options);
+  eval::LiveOptions options;
+  options.session.database = database;
+  auto session = eval::openLiveSession(options);
   if (!session) {
     std::fprintf(stderr, "latency_pipeline: %s\n", session.message().c_str());
     return 2;
   }
-  eval::Session& s = **session;
+  eval::LiveSession& live = **session;
+  const eval::LiveScene scene = live.scene();
 
   // The camera: the sequence rendered once into a raw recording (replay costs a read + CRC,
   // before the pacing wait, so outside the measured interval as a camera's exposure is).
@@ -62,7 +65,7 @@ int run(int argc, char** argv) {
       std::fprintf(stderr, "latency_pipeline: %s\n", sequence.message().c_str());
       return 2;
     }
-    eval::SimulatedFrameSource sim(s.model, s.garment, sim::SimulationConfig{}, std::move(sequence.value()));
+    eval::SimulatedFrameSource sim(*scene.hands[0], *scene.handGarments[0], sim::SimulationConfig{}, std::move(sequence.value()));
     std::unique_ptr<platform::RecordingWriter> writer;
     Frame f;
     while (sim.next(f, 0) == 0) {
@@ -85,7 +88,7 @@ int run(int argc, char** argv) {
     }
   }
 
-  auto out = platform::openPoseSink(sink);
+  auto out = eval::LiveSink::open(live.mode(), sink);
   if (!out) {
     std::fprintf(stderr, "latency_pipeline: %s\n", out.message().c_str());
     return 2;
@@ -103,8 +106,8 @@ int run(int argc, char** argv) {
     firmware::PacedSource paced(std::move(recording.value()), fps, clock);
     firmware::TrackingPipeline pipeline;
     firmware::PipelineParts parts;
-    parts.source = &paced;
-    parts.tracker = s.tracker.get();
+    parts.sources = {&paced, nullptr};
+    parts.session = &live;
     parts.sinks = {out->get()};
     parts.clock = &clock;
     parts.monotonicTimestamps = true;  // PacedSource stamps CLOCK_MONOTONIC release times

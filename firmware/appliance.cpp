@@ -1,12 +1,13 @@
 #include "appliance.h"
 
+#include "live_outputs.h"
+#include "live_session.h"
+#include "live_sim_sources.h"
 #include "paced_source.h"
 #include "session.h"
-#include "sim_source.h"
 
 #include "chromocap/platform/capture/frame_source_factory.h"
 #include "chromocap/platform/capture/v4l2_source.h"
-#include "chromocap/platform/output/pose_sink_factory.h"
 #include "chromocap/platform/steady_clock.h"
 
 #include <pthread.h>
@@ -22,7 +23,8 @@ namespace {
 
 const platform::SteadyClock kClock;
 
-using NamedSink = std::pair<std::string, std::unique_ptr<PoseSink>>;
+using NamedSink = std::pair<std::string, std::unique_ptr<eval::LiveSink>>;
+using Sources = std::array<std::unique_ptr<FrameSource>, 2>;
 
 constexpr int kSimulatedFrames = 150;  // sim:NAME loops over this many frames of the sequence
 
@@ -35,22 +37,39 @@ std::string resolveSource(const ApplianceConfig& config) {
   return cameras.empty() ? "sim:" + config.sequence : "v4l2:" + cameras.front().path;
 }
 
-Result<std::unique_ptr<FrameSource>> openSource(const std::string& uri, const ApplianceConfig& config,
-                                                eval::Session& session) {
+std::unique_ptr<FrameSource> paced(std::unique_ptr<FrameSource> source, double fps) {
+  return std::make_unique<PacedSource>(std::move(source), fps, kClock);
+}
+
+// The cameras the session needs: sim:NAME renders every camera of its mode (source2 repeats
+// it); other URIs open one source each.
+Result<Sources> openSources(const std::string& uri, const ApplianceConfig& config, const eval::LiveSession& session) {
+  Sources out;
   if (startsWith(uri, "sim:")) {
-    Result<poses::Sequence> sequence = poses::Sequence::make(uri.substr(4), kSimulatedFrames, 1);
-    if (!sequence) return Status::error("source " + uri + ": " + sequence.message());
-    const double fps = config.pace > 0 ? config.pace : sequence->fps();
-    auto sim = std::make_unique<eval::SimulatedFrameSource>(session.model, session.garment,
-                                                            sim::SimulationConfig{},
-                                                            std::move(sequence.value()), true);
-    return std::unique_ptr<FrameSource>(std::make_unique<PacedSource>(std::move(sim), fps, kClock));
+    if (session.views() == 2 && config.source2 != uri)
+      return Status::error("source2 " + config.source2 + ": with source " + uri +
+                           " the simulator renders both cameras; set source2 = " + uri);
+    eval::SimSourceOptions o;
+    o.sequence = uri.substr(4);
+    o.frames = kSimulatedFrames;
+    o.loop = true;
+    const double fps = config.pace > 0 ? config.pace : 30.0;
+    const bool oneGlove = session.mode() == eval::LiveMode::kOneHand;
+    if (!oneGlove) o.paceFps = fps;  // the shared renderer paces its cameras together
+    Result<Sources> sim = eval::openSimulatedSources(session.scene(), o);
+    if (!sim) return Status::error("source " + uri + ": " + sim.message());
+    if (oneGlove) (*sim)[0] = paced(std::move((*sim)[0]), fps);
+    return sim;
   }
-  Result<std::unique_ptr<FrameSource>> source = platform::openFrameSource(uri);
-  if (!source) return Status::error("source " + uri + ": " + source.message());
-  if (config.pace > 0)
-    return std::unique_ptr<FrameSource>(std::make_unique<PacedSource>(std::move(source.value()), config.pace, kClock));
-  return source;
+  const std::string uris[2] = {uri, config.source2};
+  for (int v = 0; v < session.views(); ++v) {
+    const char* key = v == 0 ? "source " : "source2 ";
+    if (startsWith(uris[v], "sim:")) return Status::error(key + uris[v] + ": a simulated second camera needs source = sim:NAME");
+    Result<std::unique_ptr<FrameSource>> source = platform::openFrameSource(uris[v]);
+    if (!source) return Status::error(key + uris[v] + ": " + source.message());
+    out[static_cast<std::size_t>(v)] = config.pace > 0 ? paced(std::move(source.value()), config.pace) : std::move(source.value());
+  }
+  return out;
 }
 
 std::unique_ptr<RotatingRecorder> makeRecorder(const ApplianceConfig& config, const std::string& uri) {
@@ -72,8 +91,8 @@ bool sameRecording(const ApplianceConfig& a, const ApplianceConfig& b) {
   return a.record == b.record && a.recordMaxMb == b.recordMaxMb && a.recordKeep == b.recordKeep;
 }
 
-void sendNeutral(PoseSink& sink) {
-  const int rc = sink.publish(TrackedPose{});
+void sendNeutral(eval::LiveSink& sink) {
+  const int rc = sink.publishNeutral();
   if (rc < 0 && rc != kErrAgain)
     std::fprintf(stderr, "chromocapd: %s: neutral report: %s\n", sink.name().c_str(), sink.lastError().c_str());
 }
@@ -127,14 +146,36 @@ Result<std::unique_ptr<eval::Session>> openSessionFor(const ApplianceConfig& con
   return eval::openSession(options);
 }
 
+Result<std::unique_ptr<eval::LiveSession>> openLiveSessionFor(const ApplianceConfig& config, bool simulated) {
+  eval::LiveOptions o;
+  o.session.database = config.database;
+  o.session.garment = config.garment;
+  o.session.colours = config.colours;
+  o.session.profile = config.profile;
+  o.session.scaleHand = config.scaleHand;
+  o.session.tracker.neighbours = config.neighbours;
+  o.session.tracker.lookup = config.lookup;
+  o.session.tracker.rerank = config.rerank;
+  o.database2 = config.database2;
+  o.garment2 = config.garment2;
+  o.secondSource = !config.source2.empty();
+  o.simulatedSources = simulated;
+  o.keys = {"database", "garment", "database2", "garment2", "source2", "profile"};
+  if (config.database.empty()) return Status::error("database: a database file is required");
+  return eval::openLiveSession(o);
+}
+
 struct Appliance::Parts {
   ApplianceConfig config;
-  std::unique_ptr<eval::Session> session;
+  std::unique_ptr<eval::LiveSession> session;
   std::vector<NamedSink> sinks;
   std::string sourceUri;
-  std::unique_ptr<FrameSource> source;
+  Sources source;  // camera 1, camera 2 (when the session has two views)
   std::unique_ptr<RotatingRecorder> recorder;
-  FileStamp databaseStamp;  // the database file when last opened or tried
+  std::array<FileStamp, 2> databaseStamp;  // database, database2 when last opened or tried
+  std::string describeSources() const {
+    return source[1] ? source[0]->name() + " + " + source[1]->name() : source[0]->name();
+  }
 };
 
 Appliance::Appliance() : parts_(std::make_unique<Parts>()) {}
@@ -155,40 +196,43 @@ Result<std::unique_ptr<Appliance>> Appliance::open(const ApplianceConfig& config
 
 bool Appliance::apply(const ApplianceConfig& next, std::string& why, bool reopenDatabase) {
   Parts& cur = *parts_;
+  const std::string uri = resolveSource(next);
   // 1. Open what changed, beside what runs; nothing running is touched until all of it opened.
-  std::unique_ptr<eval::Session> session;
+  std::unique_ptr<eval::LiveSession> session;
   if (!cur.session || !sameSessionSettings(cur.config, next) || reopenDatabase) {
-    cur.databaseStamp = stampOf(next.database);
-    Result<std::unique_ptr<eval::Session>> opened = openSessionFor(next);
+    cur.databaseStamp = {stampOf(next.database), stampOf(next.database2)};
+    Result<std::unique_ptr<eval::LiveSession>> opened = openLiveSessionFor(next, startsWith(uri, "sim:"));
     if (!opened) {
       why = opened.message();
       return false;
     }
     session = std::move(opened.value());
   }
-  eval::Session& active = session ? *session : *cur.session;
+  eval::LiveSession& active = session ? *session : *cur.session;
+  const bool body = active.mode() == eval::LiveMode::kBody;
   std::vector<NamedSink> sinks;  // a null sink: reuse the running one of that URI
   std::vector<bool> reused(cur.sinks.size(), false);
-  for (const std::string& uri : next.sinks) {
+  for (const std::string& sinkUri : next.sinks) {
     bool found = false;
     for (std::size_t i = 0; i < cur.sinks.size() && !found; ++i)
-      if (!reused[i] && cur.sinks[i].first == uri) found = reused[i] = true;
+      if (!reused[i] && cur.sinks[i].first == sinkUri && cur.sinks[i].second->isBody() == body &&
+          (body || !session || cur.session->mode() == active.mode()))  // a hand sink knows its hand count
+        found = reused[i] = true;
     if (found) {
-      sinks.emplace_back(uri, nullptr);
+      sinks.emplace_back(sinkUri, nullptr);
       continue;
     }
-    Result<std::unique_ptr<PoseSink>> sink = platform::openPoseSink(uri);
+    Result<std::unique_ptr<eval::LiveSink>> sink = eval::LiveSink::open(active.mode(), sinkUri);
     if (!sink) {
-      why = "sink " + uri + ": " + sink.message();
+      why = "sink " + sinkUri + ": " + sink.message();
       return false;
     }
-    sinks.emplace_back(uri, std::move(sink.value()));
+    sinks.emplace_back(sinkUri, std::move(sink.value()));
   }
-  const std::string uri = resolveSource(next);
-  std::unique_ptr<FrameSource> source;
-  if (!cur.source || uri != cur.sourceUri || next.pace != cur.config.pace ||
-      (session && startsWith(uri, "sim:"))) {  // the simulator renders with the session's model
-    Result<std::unique_ptr<FrameSource>> opened = openSource(uri, next, active);
+  Sources source;
+  if (!cur.source[0] || uri != cur.sourceUri || next.source2 != cur.config.source2 || next.pace != cur.config.pace ||
+      (session && startsWith(uri, "sim:"))) {  // the simulator renders with the session's models
+    Result<Sources> opened = openSources(uri, next, active);
     if (!opened) {
       why = opened.message();
       return false;
@@ -197,10 +241,10 @@ bool Appliance::apply(const ApplianceConfig& next, std::string& why, bool reopen
   }
 
   // 2. Swap, with the pipeline paused.
-  const bool wasRunning = cur.source != nullptr;
-  const bool newSource = source != nullptr;
+  const bool wasRunning = cur.source[0] != nullptr;
+  const bool newSource = source[0] != nullptr;
   pipeline_.stop();
-  if (source) {
+  if (newSource) {
     cur.source = std::move(source);  // before the session: a sim: source borrowed the old one
     cur.sourceUri = uri;
   }
@@ -228,24 +272,15 @@ bool Appliance::apply(const ApplianceConfig& next, std::string& why, bool reopen
 void Appliance::startPipeline() {
   Parts& p = *parts_;
   PipelineParts parts;
-  parts.source = p.source.get();
-  parts.tracker = p.session->tracker.get();
-  eval::Session* session = p.session.get();
-  const std::string sourceName = p.source->name();
-  parts.trackerFor = [session, sourceName](const Frame& frame, std::string& error) -> Tracker* {
-    if (Status s = eval::matchCameraToSource(*session, frame, sourceName); !s) {
-      error = s.message();
-      return nullptr;
-    }
-    return session->tracker.get();
-  };
+  parts.sources = {p.source[0].get(), p.source[1].get()};
+  parts.session = p.session.get();
   for (auto& [uri, sink] : p.sinks) parts.sinks.push_back(sink.get());
   parts.recorder = p.recorder.get();
   parts.clock = &kClock;
   parts.monotonicTimestamps =
       (startsWith(p.sourceUri, "v4l2:") || startsWith(p.sourceUri, "libcamera:")) && p.config.pace == 0;
   parts.frameLimit = p.config.frames;
-  parts.database = &p.session->database.file();
+  parts.databases = p.session->databases();
   pipeline_.start(parts);
 }
 
@@ -261,24 +296,27 @@ void Appliance::reload(const ConfigLoader& loader, const ServiceNotifier& notifi
                  why.c_str());
     notifier.notify("READY=1\nSTATUS=reload refused: " + why);
   } else {
-    std::printf("chromocapd: configuration reloaded; tracking %s\n", parts_->source->name().c_str());
+    std::printf("chromocapd: configuration reloaded; tracking %s from %s\n", eval::toString(parts_->session->mode()),
+                parts_->describeSources().c_str());
     std::fflush(stdout);
-    notifier.notify("READY=1\nSTATUS=reloaded; tracking " + parts_->source->name());
+    notifier.notify("READY=1\nSTATUS=reloaded; tracking " + parts_->describeSources());
   }
 }
 
 void Appliance::watchDatabase(const ServiceNotifier& notifier) {
   Parts& p = *parts_;
   const std::string fault = pipeline_.databaseFault();
-  if (fault.empty() && !p.session->database.file().replacedOnDisk()) return;
-  const FileStamp now = stampOf(p.config.database);
-  if (now == p.databaseStamp) return;  // tried this version of the file already
+  bool replaced = false;
+  for (const platform::MappedFile* db : p.session->databases()) replaced = replaced || (db && db->replacedOnDisk());
+  if (fault.empty() && !replaced) return;
+  const std::array<FileStamp, 2> now = {stampOf(p.config.database), stampOf(p.config.database2)};
+  if (now == p.databaseStamp) return;  // tried this version of the files already
   notifier.notify("WATCHDOG=1");  // opening and verifying the new database may take a moment
   std::string why;
   if (apply(p.config, why, true)) {
     std::printf("chromocapd: database %s changed on disk; reopened it, tracking again\n", p.config.database.c_str());
     std::fflush(stdout);
-    notifier.notify("STATUS=database reopened; tracking " + p.source->name());
+    notifier.notify("STATUS=database reopened; tracking " + p.describeSources());
     return;
   }
   if (fault.empty()) {
@@ -296,10 +334,10 @@ int Appliance::run(const ConfigLoader& loader, const ServiceNotifier& notifier) 
   const sigset_t signals = serviceSignals();
   Parts& p = *parts_;
   startPipeline();
-  std::printf("chromocapd: tracking %s%s%s\n", p.source->name().c_str(),
+  std::printf("chromocapd: tracking %s from %s%s%s\n", eval::toString(p.session->mode()), p.describeSources().c_str(),
               p.recorder ? ", recording to " : "", p.config.record.c_str());
   std::fflush(stdout);
-  notifier.notify("READY=1\nSTATUS=tracking " + p.source->name());
+  notifier.notify("READY=1\nSTATUS=tracking " + p.describeSources());
 
   const std::uint64_t pingEveryNs = notifier.watchdogUsec() * 1000 / 2;
   std::uint64_t lastPing = kClock.nowNs();

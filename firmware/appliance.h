@@ -33,13 +33,18 @@
 
 namespace chromocap::eval {
 struct Session;
+class LiveSession;
 }
 
 namespace chromocap::firmware {
 
-// The tracking session (database, garment, colours, profile, tracker) `config` names; the
-// error names the file or field at fault. The service and the scored demo both open theirs here.
+// The one-glove tracking session (database, garment, colours, profile, tracker) `config`
+// names, for the scored demo; the error names the file or field at fault.
 Result<std::unique_ptr<eval::Session>> openSessionFor(const ApplianceConfig& config);
+// The live session the service runs (eval::LiveSession: one glove, two gloves, one glove in two
+// cameras or the body, from the garment file and `database2` / `source2`); errors name the
+// configuration key, file or field at fault. `simulated`: the sources are sim:NAME.
+Result<std::unique_ptr<eval::LiveSession>> openLiveSessionFor(const ApplianceConfig& config, bool simulated);
 
 // Reads the configuration file and applies the command line's overrides: at start and on
 // every SIGHUP.

@@ -41,7 +41,9 @@ bool parseBool(std::string_view text, bool& out) {
 }  // namespace
 
 bool sameSessionSettings(const ApplianceConfig& a, const ApplianceConfig& b) {
-  return a.database == b.database && a.garment == b.garment && a.colours == b.colours &&
+  const auto sim = [](const std::string& s) { return s.rfind("sim:", 0) == 0; };
+  return a.database == b.database && a.garment == b.garment && a.database2 == b.database2 &&
+         a.garment2 == b.garment2 && a.source2.empty() == b.source2.empty() && sim(a.source) == sim(b.source) && a.colours == b.colours &&
          a.profile == b.profile && a.scaleHand == b.scaleHand && a.neighbours == b.neighbours && a.lookup == b.lookup && a.rerank == b.rerank;
 }
 
@@ -87,6 +89,9 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
         return Status::error(where + "scale_hand: '" + value + "' is not true or false");
     }
     else if (key == "source") config.source = value;
+    else if (key == "database2") config.database2 = value;
+    else if (key == "garment2") config.garment2 = value;
+    else if (key == "source2") config.source2 = value;
     else if (key == "sink") config.sinks.push_back(value);
     else if (key == "sequence") config.sequence = value;
     else if (key == "strip") config.strip = value;
@@ -119,7 +124,7 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
         return Status::error(where + "stats: '" + value + "' is not a period in seconds within 0..86400");
     } else {
       return Status::error(where + "unknown key '" + std::string(key) +
-                           "' (known: database, garment, colours, profile, scale_hand, source, sink, sequence, frames, "
+                           "' (known: database, garment, database2, garment2, colours, profile, scale_hand, source, source2, sink, sequence, frames, "
                            "neighbours, lookup, rerank, strip, overlay, record, record_max_mb, record_keep, "
                            "pace, stats)");
     }

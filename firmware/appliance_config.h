@@ -21,6 +21,13 @@ struct ApplianceConfig {
   // placement is scaled by their ratio). Off, such a profile is refused with a message.
   bool scaleHand = false;
   std::string source = "auto";          // auto: first V4L2 camera, else the synthetic sequence
+  // Issue 11 (eval::LiveSession chooses the mode from these and the garment file's kind):
+  std::string database2;                // a second glove's database (the other hand): two hands
+  std::string garment2;                 // its garment; empty: glove20-right
+  // A second camera, paired with `source` by timestamp (up to 30 ms apart): one glove in two
+  // cameras (the profile's stereo extrinsics), or the body (a 'kind body' garment). With a
+  // sim:NAME source it repeats sim:NAME (the simulator renders both cameras).
+  std::string source2;
   std::vector<std::string> sinks;       // pose outputs (platform::openPoseSink URIs)
   std::string sequence = "medley";      // synthetic sequence when there is no camera
   int frames = 0;                       // stop after this many frames (0: run until stopped)
@@ -44,8 +51,9 @@ struct ApplianceConfig {
   int statsSeconds = 0;                 // print a --stats line this often (0: never)
 };
 
-// The keys that need a new tracking session when they change: database, garment, colours,
-// profile, hand scaling and the tracker settings.
+// The keys that need a new tracking session when they change: database(2), garment(2),
+// colours, profile, hand scaling, the tracker settings, and whether there is a second camera
+// or a simulated one (they choose the mode and the rig).
 bool sameSessionSettings(const ApplianceConfig& a, const ApplianceConfig& b);
 
 // Parses `text` (from `sourceName`) over `config`, keeping values the text does not set.

@@ -123,6 +123,11 @@ int run(int argc, char** argv) {
   app.add_flag("--scale-hand", cli.scaleHand,
                "Track the profile's hand length with a database built for another (depth placement scaled, §6.1.1)");
   app.add_option("--source", cli.source, "auto | sim (the scored demo) | sim:NAME (the sequence, live) | v4l2:/dev/videoN | libcamera:N | video:F | folder:D | recording:F");
+  app.add_option("--db2", cli.database2, "The second glove's database (the other hand): two hands");
+  app.add_option("--garment2", cli.garment2, "The second glove's garment (default: glove20-right)");
+  app.add_option("--source2", cli.source2,
+                 "A second camera, paired by timestamp: one glove in two cameras (the profile's stereo\n"
+                 "extrinsics) or the body (a 'kind body' garment); with sim:NAME, repeat sim:NAME");
   app.add_option("--sink", sinks, "Pose output (repeatable): hid:..., hidraw:/dev/hidg0, can:can0, uinput:gamepad, json:-");
   app.add_option("--sequence", cli.sequence, "Synthetic sequence when there is no camera");
   app.add_option("--frames", cli.frames, "Stop after this many frames (0: until stopped)");
@@ -164,6 +169,9 @@ int run(int argc, char** argv) {
     if (app.count("--profile")) config.profile = cli.profile;
     if (app.count("--scale-hand")) config.scaleHand = cli.scaleHand;
     if (app.count("--source")) config.source = cli.source;
+    if (app.count("--db2")) config.database2 = cli.database2;
+    if (app.count("--garment2")) config.garment2 = cli.garment2;
+    if (app.count("--source2")) config.source2 = cli.source2;
     if (app.count("--sequence")) config.sequence = cli.sequence;
     if (app.count("--frames")) config.frames = cli.frames;
     if (app.count("--strip")) config.strip = cli.strip;
@@ -190,6 +198,12 @@ int run(int argc, char** argv) {
   // The demo: the synthetic sequence scored against its ground truth (./run.sh). The
   // appliance proper (any other source, sim:NAME among them) runs as a service.
   if (chooseSource(config->source) == "sim") {
+    if (!config->database2.empty() || !config->source2.empty()) {
+      std::fprintf(stderr, "chromocapd: %s: the scored demo (source = sim) tracks one glove in one camera; "
+                   "track two gloves or two cameras live with source = sim:NAME\n",
+                   config->database2.empty() ? "source2" : "database2");
+      return 2;
+    }
     Result<std::unique_ptr<eval::Session>> session = openSessionFor(*config);
     if (!session) {
       std::fprintf(stderr, "chromocapd: %s\n", session.message().c_str());

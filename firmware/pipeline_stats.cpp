@@ -41,6 +41,21 @@ std::string PipelineSnapshot::describe() const {
   }
   std::snprintf(line, sizeof line, " ms, %llu frames tracked", static_cast<unsigned long long>(total.tracked));
   out += line;
+  if (total.lostSecond > 0 || total.lost > 0) {
+    out += ", " + std::to_string(total.lost) + " without the garment";
+    if (total.lostSecond > 0) out += " (hand 0), " + std::to_string(total.lostSecond) + " without hand 1";
+  }
+  if (total.cameras == 2) {  // --stats per camera
+    for (int c = 0; c < 2; ++c) {
+      const CameraCounters& k = total.camera[static_cast<std::size_t>(c)];
+      std::snprintf(line, sizeof line, "; camera %d: %llu captured, %llu dropped, %llu skipped by the source, %llu unpaired",
+                    c + 1, static_cast<unsigned long long>(k.captured), static_cast<unsigned long long>(k.dropped),
+                    static_cast<unsigned long long>(k.sourceGaps), static_cast<unsigned long long>(k.unpaired));
+      out += line;
+    }
+    std::snprintf(line, sizeof line, "; pair offset p50 %.2f ms", ms(pairOffsetP50));
+    out += line;
+  }
   if (total.sinkDropped > 0)
     out += ", " + std::to_string(total.sinkDropped) + " poses dropped by a sink (its reader is not reading)";
   if (total.refused > 0)

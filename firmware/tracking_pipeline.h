@@ -1,9 +1,16 @@
-// The appliance's two threads (issue 10 point 4). The capture thread waits on the source,
-// copies each frame into the latest-frame exchange (frame_exchange.h) and, when recording,
-// appends it to the recording; the tracking thread takes the newest frame, tracks it, sends
-// the pose to every sink and measures capture -> report latency. A slow tracker therefore
-// drops frames (counted) instead of falling behind, and the pose reported is always for the
-// newest frame the tracker could have had.
+// The appliance's threads (issue 10 point 4). A capture thread per camera waits on its source,
+// copies each frame into that camera's latest-frame exchange (frame_exchange.h) and, for camera
+// 1 when recording, appends it to the recording; the tracking thread takes the newest frame of
+// each camera, tracks it (the live session, eval::LiveSession: one glove, two gloves, one glove
+// in two cameras, the body), sends the poses to every sink and measures capture -> report
+// latency. A slow tracker therefore drops frames (counted per camera) instead of falling
+// behind, and the poses reported are always for the newest frames the tracker could have had.
+//
+// Two cameras (issue 11): the newest frame of each is paired by the sources' timestamps with
+// TimestampPairer (platform/capture/frame_pairing.h): within maxPairOffsetNs (30 ms, §6.1.2's
+// free-running webcams) they are tracked as a pair, their offset passed to the session;
+// otherwise the older frame can never find a closer partner and is dropped (counted as
+// unpaired) for its camera's next one.
 //
 // The pipeline borrows everything it runs on. stop() joins both threads; start() may be called
 // again afterwards, on the same or other parts (the configuration reload swaps the tracker or
@@ -13,6 +20,9 @@
 #include "frame_exchange.h"
 #include "pipeline_stats.h"
 #include "rotating_recorder.h"
+
+#include "live_outputs.h"
+#include "live_session.h"
 
 #include "chromocap/io.h"
 #include "chromocap/platform/mapped_file.h"
@@ -28,25 +38,25 @@
 
 namespace chromocap::firmware {
 
+inline constexpr int kMaxCameras = 2;
+
 struct PipelineParts {
-  FrameSource* source = nullptr;
-  Tracker* tracker = nullptr;
-  // Optional, called with each frame before tracking it: the tracker to use (the camera model
-  // follows the source's negotiated format, so the first frame may rebuild it), or nullptr
-  // with `error` set, which stops the pipeline with that failure.
-  std::function<Tracker*(const Frame&, std::string& error)> trackerFor;
-  std::vector<PoseSink*> sinks;
-  RotatingRecorder* recorder = nullptr;  // optional
+  // Camera 1, and camera 2 when the session tracks two views (session->views() of them).
+  std::array<FrameSource*, kMaxCameras> sources{};
+  eval::LiveSession* session = nullptr;
+  std::vector<eval::LiveSink*> sinks;
+  RotatingRecorder* recorder = nullptr;  // optional; camera 1's frames
   const Clock* clock = nullptr;
-  // True when the source's timestamps are CLOCK_MONOTONIC capture times (V4L2, libcamera):
+  // True when the sources' timestamps are CLOCK_MONOTONIC capture times (V4L2, libcamera):
   // latency is then measured from them. Otherwise (files, recordings, the simulator) from the
   // moment the capture thread received the frame.
   bool monotonicTimestamps = false;
-  int frameLimit = 0;  // stop after tracking this many frames (0: until stopped)
-  // Optional: the tracker's mapped database, checked before every frame (one fstat). When it
-  // was truncated or written in place the frame is not tracked: every sink gets the neutral
-  // pose instead, the frame is counted as refused and databaseFault() says why.
-  const platform::MappedFile* database = nullptr;
+  int frameLimit = 0;  // stop after tracking this many frames or pairs (0: until stopped)
+  // Optional: the session's mapped databases, checked before every frame (one fstat each).
+  // When one was truncated or written in place the frame is not tracked: every sink gets the
+  // neutral pose instead, the frame is counted as refused and databaseFault() says why.
+  std::array<const platform::MappedFile*, 2> databases{};
+  std::uint64_t maxPairOffsetNs = 30'000'000;
 };
 
 class TrackingPipeline {
@@ -66,29 +76,39 @@ class TrackingPipeline {
   // Counts since construction, and the window since the previous call.
   PipelineSnapshot snapshot();
   // Advance while each thread is alive and not stuck (the watchdog pings only while they do).
-  std::uint64_t captureHeartbeat() const { return captureBeat_.load(); }
+  // With two cameras the capture heartbeat advances only while both threads do.
+  std::uint64_t captureHeartbeat() const;
   std::uint64_t trackingHeartbeat() const { return trackingBeat_.load(); }
   // Non-empty (naming the file) once the database check failed since start().
   std::string databaseFault() const;
 
  private:
-  void captureLoop();
+  void captureLoop(int camera);
   void trackingLoop();
-  void publish(const TrackedPose& pose);
+  bool pair(std::array<const CapturedFrame*, kMaxCameras>& frames);
+  void track(const std::array<const CapturedFrame*, kMaxCameras>& frames);
+  void publish(const eval::LivePoses& poses);
+  void publishNeutral();
+  int cameras() const { return parts_.sources[1] ? 2 : 1; }
 
   PipelineParts parts_;
-  LatestFrameExchange exchange_;
-  std::thread capture_, tracking_;
+  std::array<LatestFrameExchange, kMaxCameras> exchange_;
+  std::array<std::thread, kMaxCameras> capture_;
+  std::thread tracking_;
   std::atomic<bool> stop_{false}, finished_{false};
-  std::atomic<std::uint64_t> captureBeat_{0}, trackingBeat_{0};
+  std::array<std::atomic<std::uint64_t>, kMaxCameras> captureBeat_{};
+  std::atomic<std::uint64_t> trackingBeat_{0};
+  eval::LivePoses poses_;  // the tracking thread's, reused every frame
+  std::array<std::string, kMaxCameras> names_;  // the sources' names, for the session's errors
 
   mutable std::mutex statsMutex_;
   PipelineCounters counters_;
   SampleWindow latency_;
   std::array<SampleWindow, kStageTimeFields.size()> stages_;  // kStageTimeFields' order
   std::uint64_t windowStartNs_ = 0, windowTracked_ = 0, windowDropped_ = 0;
-  std::uint64_t lastSequence_ = 0;
-  bool haveSequence_ = false;
+  std::array<std::uint64_t, kMaxCameras> lastSequence_{};
+  std::array<bool, kMaxCameras> haveSequence_{};
+  SampleWindow pairOffset_;  // |camera 2 - camera 1| of the tracked pairs
   std::string failure_;
   std::string databaseFault_;
   bool recordErrorReported_ = false;

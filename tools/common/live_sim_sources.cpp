@@ -7,7 +7,10 @@
 #include "sim_source.h"
 #include "two_hand_sequence.h"
 
+#include <chrono>
+#include <condition_variable>
 #include <functional>
+#include <thread>
 #include <limits>
 #include <mutex>
 
@@ -22,13 +25,26 @@ using Render = std::function<void(int index, Views& out)>;
 // the other by a frame skips to the newest (a gap in its sequence numbers, as a real drop).
 class SharedSimulation {
  public:
-  SharedSimulation(Render render, int frameCount, double fps, bool loop, double offsetMs, std::string name)
+  SharedSimulation(Render render, int frameCount, double fps, bool loop, double offsetMs, std::string name,
+                   double paceFps)
       : render_(std::move(render)), frameCount_(frameCount), fps_(fps), loop_(loop),
-        offsetNs_(static_cast<std::uint64_t>(offsetMs * 1e6)), name_(std::move(name)) {}
+        offsetNs_(static_cast<std::uint64_t>(offsetMs * 1e6)), name_(std::move(name)), paceFps_(paceFps) {}
 
-  int next(int view, Frame& out, RgbImage& own, std::string& error) {
-    std::lock_guard lock(mutex_);
+  int next(int view, Frame& out, RgbImage& own, std::string& error, int timeoutMs) {
+    std::unique_lock lock(mutex_);
     std::uint64_t n = next_[static_cast<std::size_t>(view)];
+    if (paceFps_ > 0) {
+      if (view == 0) {  // camera 1 releases frame n at n / paceFps after the first
+        if (n == 0) start_ = std::chrono::steady_clock::now();
+        const auto due = start_ + std::chrono::nanoseconds(static_cast<std::int64_t>(static_cast<double>(n) * 1e9 / paceFps_));
+        lock.unlock();
+        std::this_thread::sleep_until(due);
+        lock.lock();
+      } else if (!rendered_ready(n)) {  // camera 2 follows camera 1's renders, as a synchronised rig
+        if (!rendered_cv_.wait_for(lock, std::chrono::milliseconds(timeoutMs), [&] { return rendered_ready(n); }))
+          return kErrAgain;
+      }
+    }
     if (rendered_ != kNone && n < rendered_) n = rendered_;
     if (!loop_ && n >= static_cast<std::uint64_t>(frameCount_)) {
       error = name_ + ": end of sequence";
@@ -37,6 +53,7 @@ class SharedSimulation {
     if (rendered_ == kNone || n > rendered_) {
       render_(static_cast<int>(n % static_cast<std::uint64_t>(frameCount_)), images_);
       rendered_ = n;
+      rendered_cv_.notify_all();
     }
     own = images_[static_cast<std::size_t>(view)];
     next_[static_cast<std::size_t>(view)] = n + 1;
@@ -48,6 +65,8 @@ class SharedSimulation {
   const std::string& name() const { return name_; }
 
  private:
+  bool rendered_ready(std::uint64_t n) const { return rendered_ != kNone && rendered_ >= n; }
+
   static constexpr std::uint64_t kNone = std::numeric_limits<std::uint64_t>::max();
   std::mutex mutex_;
   Render render_;
@@ -56,6 +75,9 @@ class SharedSimulation {
   bool loop_;
   std::uint64_t offsetNs_;
   std::string name_;
+  double paceFps_;
+  std::chrono::steady_clock::time_point start_;
+  std::condition_variable rendered_cv_;
   std::uint64_t rendered_ = kNone;
   std::array<std::uint64_t, 2> next_{};
   Views images_;
@@ -64,7 +86,7 @@ class SharedSimulation {
 class SimulatedCamera final : public FrameSource {
  public:
   SimulatedCamera(std::shared_ptr<SharedSimulation> shared, int view) : shared_(std::move(shared)), view_(view) {}
-  int next(Frame& out, int) override { return shared_->next(view_, out, own_, error_); }
+  int next(Frame& out, int timeoutMs) override { return shared_->next(view_, out, own_, error_, timeoutMs); }
   std::string name() const override { return shared_->name() + (view_ == 1 ? " (camera 2)" : ""); }
   std::string lastError() const override { return error_; }
 
@@ -114,7 +136,7 @@ Result<Sources> openSimulatedSources(const LiveScene& scene, const SimSourceOpti
       auto sequence = std::make_shared<poses::TwoHandSequence>(std::move(seq.value()));
       Render render = [simulator, sequence](int i, Views& v) { v[0] = simulator->render(*sequence, i).image; };
       return fromShared(std::make_shared<SharedSimulation>(render, sequence->frameCount(), sequence->fps(), o.loop, 0.0,
-                                                           "sim:" + sequence->name()),
+                                                           "sim:" + sequence->name(), o.paceFps),
                         1);
     }
     case LiveMode::kStereoHand: {
@@ -129,7 +151,7 @@ Result<Sources> openSimulatedSources(const LiveScene& scene, const SimSourceOpti
         v[1] = std::move(f.second.image);
       };
       return fromShared(std::make_shared<SharedSimulation>(render, sequence->frameCount(), sequence->fps(), o.loop,
-                                                           o.offsetMs, "sim:" + sequence->name()),
+                                                           o.offsetMs, "sim:" + sequence->name(), o.paceFps),
                         2);
     }
     case LiveMode::kBody: {
@@ -148,7 +170,7 @@ Result<Sources> openSimulatedSources(const LiveScene& scene, const SimSourceOpti
         v[1] = std::move(f.images[1]);
       };
       return fromShared(std::make_shared<SharedSimulation>(render, sequence->frameCount(), sequence->fps(), o.loop,
-                                                           o.offsetMs, "sim:" + sequence->name()),
+                                                           o.offsetMs, "sim:" + sequence->name(), o.paceFps),
                         2);
     }
   }

@@ -31,6 +31,10 @@ struct SimSourceOptions {
   bool loop = false;
   double offsetMs = 0.0;         // camera 2 this much after camera 1 (0..30; the pairing's offset)
   bool lamp = false;             // the body: §6.3's tungsten lamp
+  // Two-camera and two-glove simulators: release camera 1's frames in real time at this rate
+  // (camera 2's follow each render, their stamps `offsetMs` later); 0: as fast as asked. The
+  // one-glove source is paced by the caller (firmware/paced_source.h).
+  double paceFps = 0.0;
 };
 
 // Sources for scene.mode: [0] camera 1, [1] camera 2 (null with one camera). Errors name the
