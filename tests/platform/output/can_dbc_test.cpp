@@ -1,6 +1,7 @@
 // The CAN packer and firmware/chromocap.dbc describe the same bits: this test reads the DBC
 // file itself (BO_/SG_/BA_ lines), decodes every frame we pack with it, and compares each
 // signal with the value it is documented to carry.
+#include "chromocap/platform/output/body_can.h"
 #include "chromocap/platform/output/can_messages.h"
 #include "test_poses.h"
 
@@ -141,7 +142,8 @@ std::vector<can::Frame> packAll(const TrackedPose& p, const can::Counters& c,
 // Both hands' message blocks (can_messages.h: hand 1 at base + kHandIdStride).
 void checkAgainstDbc(TrackedPose pose, const can::Counters& c) {
   pose.hand = HandSide::kLeft;
-  const auto db = loadDbc();
+  auto db = loadDbc();
+  std::erase_if(db, [](const auto& m) { return m.second.name.rfind("CHROMOCAP_BODY_", 0) == 0; });  // below
   ASSERT_EQ(db.size(), static_cast<std::size_t>(2 * can::kOffsetCount));
   std::set<std::uint32_t> seen;
   std::array<TrackedPose, 2> hands{pose, pose};
@@ -212,6 +214,92 @@ TEST(CanDbc, TheRightHandSendsItsOwnBlockWithTheHandBitSet) {
   const auto left = packAll(p, {}, can::kDefaultBaseId);
   EXPECT_EQ(left[0].id, can::kDefaultBaseId);
   EXPECT_EQ(can::getBits(std::span<const std::uint8_t>(left[0].data.data(), 8), 1, 1), 0u);
+}
+
+// The body's message set (body_can.h) against the DBC's CHROMOCAP_BODY_* messages.
+std::optional<double> expectedBody(const std::string& msg, const std::string& sig, const TrackedBody& b,
+                                   const can::Counters& c) {
+  using namespace body_dof;
+  const BodyPose q = b.found ? b.pose : BodyPose::Zero();
+  if (sig == "Found") return b.found ? 1 : 0;
+  if (sig == "AliveCounter") return c.alive;
+  if (sig == "Dropped") return c.dropped;
+  if (sig == "Frame") return static_cast<double>(b.frame & 0xFFFFFFFFu);
+  for (int a = 0; a < 3; ++a) {
+    if (sig == std::string("Pelvis") + "XYZ"[a]) return q[a];
+    if (sig == std::string("Rot") + "XYZ"[a]) return q[3 + a];
+  }
+  const std::map<std::string, int> torso = {{"NeckTurn", kNeckTurn}, {"SpineFlex", kSpineFlex},
+                                            {"SpineLateral", kSpineLateral}, {"SpineTwist", kSpineTwist},
+                                            {"NeckFlex", kNeckFlex}};
+  if (torso.count(sig)) return q[torso.at(sig)];
+  const std::map<std::string, int> arm = {{"ShoulderFlex", kShoulderFlex}, {"ShoulderAbduction", kShoulderAbduction},
+                                          {"ShoulderTwist", kShoulderTwist}, {"ElbowFlex", kElbow}};
+  if (arm.count(sig)) {
+    if (msg == "CHROMOCAP_BODY_RightArm") return q[body_dof::arm(0, arm.at(sig))];
+    if (msg == "CHROMOCAP_BODY_LeftArm") return q[body_dof::arm(1, arm.at(sig))];
+  }
+  return std::nullopt;
+}
+
+TrackedBody sampleBody() {
+  TrackedBody b;
+  b.frame = 0x1234567890ull;
+  b.timestampNs = 3'000'000'000ull;
+  b.found = true;
+  b.pose[0] = -412.6f;
+  b.pose[1] = 95.2f;
+  b.pose[2] = 3012.4f;  // metres away: beyond the hands' 0.1 mm int16
+  b.pose[3] = 0.12f;
+  b.pose[4] = -2.9f;
+  b.pose[5] = 0.33f;
+  for (int i = 6; i < body_dof::kUsed; ++i) b.pose[i] = -1.2f + 0.17f * static_cast<float>(i - 6);
+  return b;
+}
+
+void checkBodyAgainstDbc(const TrackedBody& b, const can::Counters& c) {
+  auto db = loadDbc();
+  std::erase_if(db, [](const auto& m) { return m.second.name.rfind("CHROMOCAP_BODY_", 0) != 0; });
+  ASSERT_EQ(db.size(), static_cast<std::size_t>(can::kBodyFrameCount));
+  std::array<can::Frame, can::kBodyFrameCount> frames;
+  can::packBody(b, c, can::kDefaultBaseId, frames);
+  for (const can::Frame& f : frames) {
+    ASSERT_TRUE(db.count(f.id)) << "body frame 0x" << std::hex << f.id << " missing from the DBC";
+    const DbcMessage& m = db.at(f.id);
+    EXPECT_EQ(m.dlc, f.length) << m.name;
+    EXPECT_FALSE(f.fd) << m.name;
+    std::vector<bool> used(static_cast<std::size_t>(m.dlc) * 8, false);
+    for (const DbcSignal& s : m.signals) {
+      for (int bit = s.start; bit < s.start + s.length; ++bit) {
+        EXPECT_FALSE(used[static_cast<std::size_t>(bit)]) << s.name << " overlaps at bit " << bit;
+        used[static_cast<std::size_t>(bit)] = true;
+      }
+      const auto want = expectedBody(m.name, s.name, b, c);
+      ASSERT_TRUE(want.has_value()) << "no documented meaning for " << m.name << "." << s.name;
+      EXPECT_NEAR(decode(s, f), *want, s.factor / 2 + 1e-6) << m.name << "." << s.name;
+    }
+  }
+}
+
+TEST(CanBodyDbc, EveryPackedBodySignalDecodesToItsValue) { checkBodyAgainstDbc(sampleBody(), can::Counters{200, 3}); }
+
+TEST(CanBodyDbc, ABodyNotFoundSendsZerosWithFoundClear) {
+  TrackedBody b = sampleBody();
+  b.found = false;
+  checkBodyAgainstDbc(b, can::Counters{1, 0});
+  std::array<can::Frame, can::kBodyFrameCount> frames;
+  can::packBody(b, {}, can::kDefaultBaseId, frames);
+  for (int i = 1; i < can::kBodyFrameCount; ++i)  // every signal but the counters: zero
+    for (int byte = 0; byte < 7; ++byte) EXPECT_EQ(frames[static_cast<std::size_t>(i)].data[static_cast<std::size_t>(byte)], 0) << i;
+}
+
+TEST(CanBodyDbc, TheBodyBlockFollowsTheHandsAndTheBaseId) {
+  std::array<can::Frame, can::kBodyFrameCount> frames;
+  can::packBody(sampleBody(), {}, 0x120, frames);
+  for (int i = 0; i < can::kBodyFrameCount; ++i)
+    EXPECT_EQ(frames[static_cast<std::size_t>(i)].id, 0x120u + can::kBodyBlock + static_cast<std::uint32_t>(i));
+  EXPECT_GE(can::kBodyBlock, can::kIdSpan);  // after both hands' blocks
+  EXPECT_EQ(can::kMaxBodyBaseId + can::kBodyBlock + can::kBodyFrameCount - 1, can::kMaxStandardId);
 }
 
 TEST(CanBits, SignedFieldsRoundTripAtOddOffsets) {

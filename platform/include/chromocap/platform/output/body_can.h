@@ -28,12 +28,12 @@ enum BodyOffset : std::uint32_t {
   kBodyOrientation = 2,
   kBodyTorso = 3,
   kBodyFirstArm = 4,  // + a for arm a (0 right, 1 left), as body_dof::arm
-  kBodyFrameCount = 6,
 };
+inline constexpr int kBodyFrameCount = 6;
 inline constexpr float kBodyLengthLsbMm = 1.0f;
 inline constexpr float kBodyAngleLsbRad = 1e-3f;
 // The highest base ID whose body block still fits the 11-bit ID space.
-inline constexpr std::uint32_t kMaxBodyBaseId = kMaxStandardId - kBodyBlock - (kBodyFrameCount - 1);
+inline constexpr std::uint32_t kMaxBodyBaseId = kMaxStandardId - kBodyBlock - (kBodyFrameCount - 1u);
 
 void packBody(const TrackedBody& body, const Counters& counters, std::uint32_t baseId,
               std::span<Frame, kBodyFrameCount> out);
