@@ -21,6 +21,27 @@ if(TARGET chromocapd)
     ENVIRONMENT "CHROMOCAP_TEST_DB=${FIRMWARE_TEST_DB};CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
 
+# chromocapd in the live modes of issue 11 (two gloves, two cameras, the body), on small
+# databases of the right glove and the shirt built here by the CLI.
+if(TARGET chromocapd)
+  set(FIRMWARE_TEST_DB_RIGHT ${CMAKE_CURRENT_BINARY_DIR}/firmware-test-right.chromodb)
+  set(FIRMWARE_TEST_BODY_DB ${CMAKE_CURRENT_BINARY_DIR}/firmware-test-body.chromodb)
+  add_test(NAME build_firmware_test_database_right
+    COMMAND chromocap db build -q -n 300 --seed 5 --hand right
+            --garment ${PROJECT_SOURCE_DIR}/deploy/garments/glove20-right.garment -o ${FIRMWARE_TEST_DB_RIGHT})
+  add_test(NAME build_firmware_test_body_database
+    COMMAND chromocap body db build -q -n 300 -o ${FIRMWARE_TEST_BODY_DB})
+  set_tests_properties(build_firmware_test_database_right build_firmware_test_body_database PROPERTIES
+    FIXTURES_SETUP firmware_live_databases LABELS firmware TIMEOUT 900)
+  chromocap_add_test(NAME chromocapd_live_test SOURCES chromocapd_live_test.cpp
+    LIBS chromocap::platform nlohmann_json::nlohmann_json LABELS firmware)
+  target_compile_definitions(chromocapd_live_test PRIVATE CHROMOCAPD_PATH="$<TARGET_FILE:chromocapd>")
+  add_dependencies(chromocapd_live_test chromocapd)
+  set_tests_properties(chromocapd_live_test PROPERTIES
+    FIXTURES_REQUIRED "firmware_test_database;firmware_live_databases"
+    ENVIRONMENT "CHROMOCAP_TEST_DB=${FIRMWARE_TEST_DB};CHROMOCAP_TEST_DB_RIGHT=${FIRMWARE_TEST_DB_RIGHT};CHROMOCAP_TEST_BODY_DB=${FIRMWARE_TEST_BODY_DB};CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
+
 # The root set-up / unprivileged service split on dummy_hcd (tests/firmware/vm).
 if(TARGET chromocapd AND TARGET chromocap-host AND CHROMOCAP_HAVE_LIBUSBGX)
   include(${PROJECT_SOURCE_DIR}/tests/vm/vm_test.cmake)
