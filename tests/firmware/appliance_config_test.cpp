@@ -119,5 +119,41 @@ TEST(ApplianceConfig, ADuplicateKeyIsAnErrorNamingFileLineAndKey) {
   EXPECT_EQ(config.sinks.size(), 2u);
 }
 
+// Issue 11: the second glove's database and garment and the second camera; a change of any of
+// them (or between a simulated and a real source) needs a new live session.
+TEST(ApplianceConfig, TheSecondGloveAndTheSecondCameraKeys) {
+  ApplianceConfig config;
+  ASSERT_TRUE(parseApplianceConfig("database = l.chromodb\ndatabase2 = r.chromodb\ngarment2 = r.garment\n"
+                                   "source = v4l2:/dev/video0\nsource2 = v4l2:/dev/video2\n",
+                                   "live.conf", config));
+  EXPECT_EQ(config.database2, "r.chromodb");
+  EXPECT_EQ(config.garment2, "r.garment");
+  EXPECT_EQ(config.source2, "v4l2:/dev/video2");
+  for (const char* key : {"database2", "garment2", "source2"}) {
+    ApplianceConfig twice;
+    const Status s = parseApplianceConfig(std::string(key) + " = a\n" + key + " = b\n", "dup.conf", twice);
+    ASSERT_FALSE(s) << key;
+    EXPECT_NE(s.message().find("dup.conf:2: duplicate key '" + std::string(key) + "'"), std::string::npos) << s.message();
+  }
+  ApplianceConfig b = config;
+  EXPECT_TRUE(sameSessionSettings(config, b));
+  b.source2 = "v4l2:/dev/video4";  // another second camera: the same session
+  EXPECT_TRUE(sameSessionSettings(config, b));
+  b.source2.clear();  // one camera: another mode
+  EXPECT_FALSE(sameSessionSettings(config, b));
+  b = config;
+  b.database2.clear();
+  EXPECT_FALSE(sameSessionSettings(config, b));
+  b = config;
+  b.garment2 = "other.garment";
+  EXPECT_FALSE(sameSessionSettings(config, b));
+  b = config;
+  b.source = "sim:medley";  // the simulator's rig instead of the profile's
+  EXPECT_FALSE(sameSessionSettings(config, b));
+  const Status unknown = parseApplianceConfig("camera2 = x\n", "k.conf", b);
+  ASSERT_FALSE(unknown);
+  EXPECT_NE(unknown.message().find("source2"), std::string::npos) << unknown.message();
+}
+
 }  // namespace
 }  // namespace chromocap::firmware

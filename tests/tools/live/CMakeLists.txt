@@ -13,3 +13,10 @@ add_dependencies(live_track_cli_test chromocap)
 set_tests_properties(live_track_cli_test PROPERTIES
   FIXTURES_REQUIRED "test_database;test_database_right;live_body_database"
   ENVIRONMENT "CHROMOCAP_TEST_DB=${TEST_DB};CHROMOCAP_TEST_DB_RIGHT=${TEST_DB_RIGHT};CHROMOCAP_TEST_BODY_DB=${TEST_BODY_DB};CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
+# The seam itself: every mode's track() allocation-free after the first frame.
+chromocap_add_test(NAME live_session_test SOURCES live_session_test.cpp
+  LIBS chromocap::session chromocap_allocation_counter LABELS tools)
+set_tests_properties(live_session_test PROPERTIES
+  FIXTURES_REQUIRED "test_database;test_database_right;live_body_database"
+  ENVIRONMENT "CHROMOCAP_TEST_DB=${TEST_DB};CHROMOCAP_TEST_DB_RIGHT=${TEST_DB_RIGHT};CHROMOCAP_TEST_BODY_DB=${TEST_BODY_DB};CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

@@ -95,6 +95,8 @@ TEST(LiveTrack, TwoGlovesKeepTheirIdentitiesThroughACrossing) {
       kept[static_cast<std::size_t>(hand)] += own < other;
     }
   }
+  std::printf("crossing, 60 frames: hand 0 found %d, identity kept %d; hand 1 found %d, kept %d\n", found[0], kept[0],
+              found[1], kept[1]);
   for (int h = 0; h < 2; ++h) {
     SCOPED_TRACE("hand " + std::to_string(h));
     EXPECT_GE(found[static_cast<std::size_t>(h)], 45);  // 3 frames in 4

@@ -1,0 +1,132 @@
+// eval::LiveSession in each mode (issue 11): after the first frame (pair), track() allocates
+// nothing, on frames of the mode's own simulated sources (live_sim_sources.h).
+#include "live_session.h"
+#include "live_sim_sources.h"
+
+#include "../../support/allocation_counter.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace chromocap {
+namespace {
+
+std::string env(const char* name) {
+  const char* v = std::getenv(name);
+  return v ? v : "";
+}
+
+RgbImage copyOf(const RgbImageView& view) {
+  RgbImage image(view.width, view.height);
+  for (int y = 0; y < view.height; ++y) std::memcpy(image.pixel(0, y), view.row(y), static_cast<std::size_t>(3 * view.width));
+  return image;
+}
+
+struct Captured {
+  std::array<RgbImage, 2> images;
+  std::array<std::uint64_t, 2> stamps{};
+  std::uint64_t sequence = 0;
+};
+
+// Opens the session, renders `frames` frames (pairs) of `sequence` from its simulated sources,
+// tracks them and returns the allocations of every track() after the first.
+long allocationsAfterTheFirst(const eval::LiveOptions& options, const std::string& sequence, int frames,
+                              eval::LiveMode expected, int& found) {
+  Result<std::unique_ptr<eval::LiveSession>> live = eval::openLiveSession(options);
+  EXPECT_TRUE(live) << live.message();
+  if (!live) return -1;
+  eval::LiveSession& s = **live;
+  EXPECT_EQ(s.mode(), expected);
+  eval::SimSourceOptions o;
+  o.sequence = sequence;
+  o.frames = frames;
+  o.offsetMs = s.views() == 2 ? 15.0 : 0.0;
+  Result<std::array<std::unique_ptr<FrameSource>, 2>> sources = eval::openSimulatedSources(s.scene(), o);
+  EXPECT_TRUE(sources) << sources.message();
+  if (!sources) return -1;
+  std::vector<Captured> captured(static_cast<std::size_t>(frames));
+  for (Captured& c : captured)
+    for (int v = 0; v < s.views(); ++v) {
+      Frame f;
+      EXPECT_EQ((*sources)[static_cast<std::size_t>(v)]->next(f, 100), 0);
+      c.images[static_cast<std::size_t>(v)] = copyOf(f.image);
+      c.stamps[static_cast<std::size_t>(v)] = f.timestampNs;
+      c.sequence = f.sequence;
+    }
+  const std::string names[2] = {"camera 1", "camera 2"};
+  eval::LivePoses poses;
+  long allocations = 0;
+  found = 0;
+  for (std::size_t i = 0; i < captured.size(); ++i) {
+    const Captured& c = captured[i];
+    const std::array<Frame, 2> views = {Frame{c.images[0].view(), c.sequence, c.stamps[0]},
+                                        Frame{c.images[1].view(), c.sequence, c.stamps[1]}};
+    const auto offset = static_cast<std::int64_t>(c.stamps[1]) - static_cast<std::int64_t>(c.stamps[0]);
+    const long before = testing::allocationCount();
+    const Status st = s.track(std::span<const Frame>(views.data(), static_cast<std::size_t>(s.views())),
+                              s.views() == 2 ? offset : 0, std::span<const std::string>(names, 2), poses);
+    if (i > 0) allocations += testing::allocationCount() - before;
+    EXPECT_TRUE(st) << st.message();
+    found += poses.isBody ? poses.body.found : poses.hand[0].found;
+  }
+  return allocations;
+}
+
+eval::LiveOptions gloveOptions() {
+  eval::LiveOptions o;
+  o.session.database = env("CHROMOCAP_TEST_DB");
+  o.simulatedSources = true;
+  return o;
+}
+
+TEST(LiveSession, OneGloveTracksWithoutAllocating) {
+  int found = 0;
+  EXPECT_EQ(allocationsAfterTheFirst(gloveOptions(), "medley", 5, eval::LiveMode::kOneHand, found), 0);
+  EXPECT_GE(found, 4);
+}
+
+TEST(LiveSession, TwoGlovesTrackWithoutAllocating) {
+  eval::LiveOptions o = gloveOptions();
+  o.database2 = env("CHROMOCAP_TEST_DB_RIGHT");
+  int found = 0;
+  EXPECT_EQ(allocationsAfterTheFirst(o, "apart", 5, eval::LiveMode::kTwoHands, found), 0);
+  EXPECT_GE(found, 4);
+}
+
+TEST(LiveSession, OneGloveInTwoCamerasTracksWithoutAllocating) {
+  eval::LiveOptions o = gloveOptions();
+  o.secondSource = true;
+  int found = 0;
+  EXPECT_EQ(allocationsAfterTheFirst(o, "medley", 5, eval::LiveMode::kStereoHand, found), 0);
+  EXPECT_GE(found, 4);
+}
+
+TEST(LiveSession, TheBodyTracksWithoutAllocatingAfterTheFirstPair) {
+  eval::LiveOptions o;
+  o.session.database = env("CHROMOCAP_TEST_BODY_DB");
+  o.session.garment = env("CHROMOCAP_SOURCE_DIR") + "/deploy/garments/shirt20.garment";
+  o.secondSource = true;
+  o.simulatedSources = true;
+  int found = 0;
+  EXPECT_EQ(allocationsAfterTheFirst(o, "reach", 5, eval::LiveMode::kBody, found), 0);
+  EXPECT_GE(found, 4);
+}
+
+TEST(LiveSession, ARealSecondCameraWithoutAProfileIsRefusedNamingTheKeys) {
+  eval::LiveOptions o = gloveOptions();
+  o.simulatedSources = false;
+  o.secondSource = true;
+  o.keys.source2 = "source2";
+  o.keys.profile = "profile";
+  Result<std::unique_ptr<eval::LiveSession>> live = eval::openLiveSession(o);
+  ASSERT_FALSE(live);
+  EXPECT_NE(live.message().find("source2: two cameras need their stereo extrinsics: give profile"), std::string::npos)
+      << live.message();
+}
+
+}  // namespace
+}  // namespace chromocap
