@@ -19,13 +19,19 @@ BodySinkResult upcast(Result<std::unique_ptr<T>> r) {
 }
 
 BodySinkResult openCan(const SinkUri& u) {
-  if (Status s = u.checkKeys({"base"}); !s) return s;
+  if (Status s = u.checkKeys({"fd", "base", "rate"}); !s) return s;
   CanSinkOptions o;
   o.interface = u.path();
   if (o.interface.empty()) return BodySinkResult::error("can: interface: empty (e.g. can:vcan0)");
   auto base = u.getInt("base", can::kDefaultBaseId, 0, can::kMaxBodyBaseId);
   if (!base) return base.status();
+  auto fd = u.getBool("fd", false);  // the body's frames are classic either way (body_can.h)
+  if (!fd) return fd.status();
+  auto rate = u.getDouble("rate", 0.0, 0.0, 10000.0);
+  if (!rate) return rate.status();
   o.baseId = static_cast<std::uint32_t>(*base);
+  o.fd = *fd;
+  o.rateHz = *rate;
   return upcast(SocketCanSink::open(o));
 }
 

@@ -176,6 +176,13 @@ int SocketCanSink::sendAll(std::span<const can::Frame> frames, can::Counters& co
 }
 
 int SocketCanSink::publishBody(const TrackedBody& body) {
+  if (options_.rateHz > 0.0 && haveLastBody_ && body.timestampNs >= lastBodyNs_ &&
+      static_cast<double>(body.timestampNs - lastBodyNs_) < 1e9 / options_.rateHz) {
+    ++stats_.posesSkipped;
+    return 0;
+  }
+  haveLastBody_ = true;
+  lastBodyNs_ = body.timestampNs;
   if (fd_ < 0) {
     if (Status s = connect(); !s) {
       ++stats_.noDevice;

@@ -81,9 +81,13 @@ TEST(BodySink, JsonWritesOneLinePerBodyAndHidIsRefusedWithTheReason) {
     ASSERT_FALSE(refused) << uri;
     EXPECT_NE(refused.message().find("no HID"), std::string::npos) << refused.message();
   }
-  auto base = platform::openBodySink("can:vcan0?base=0x7F0");  // the body block would pass 0x7FF
-  ASSERT_FALSE(base);
-  EXPECT_NE(base.message().find("base"), std::string::npos) << base.message();
+  // The hands' CAN parameters, checked as strictly; the body block must fit the 11-bit IDs.
+  for (auto [uri, field] : {std::pair{"can:vcan0?base=0x7F0", "base"}, {"can:vcan0?rate=fast", "rate"},
+                            {"can:vcan0?fd=maybe", "fd"}, {"can:vcan0?baud=5", "baud"}, {"can:", "interface"}}) {
+    auto refused = platform::openBodySink(uri);
+    ASSERT_FALSE(refused) << uri;
+    EXPECT_NE(refused.message().find(field), std::string::npos) << uri << ": " << refused.message();
+  }
 }
 
 }  // namespace

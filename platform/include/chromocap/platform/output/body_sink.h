@@ -3,7 +3,8 @@
 //
 // A body sink gets one TrackedBody per frame pair. Two outputs carry it (docs/BODY.md):
 //   json:- | json:<file>   one formatBodyJson() line per frame (body_json.h)
-//   can:<if>?base=0x300    the body message set at base + 0x20 (body_can.h), classic frames
+//   can:<if>?base=0x300&rate=<Hz>&fd=0|1
+//                          the body message set at base + 0x20 (body_can.h), classic frames
 // The HID outputs (hid:, hidraw:, uinput:) are refused with the reason: the vendor pose report
 // and the gamepad / mouse / keyboard mappings are laid out for a hand's 26 DOFs and fingers.
 #pragma once

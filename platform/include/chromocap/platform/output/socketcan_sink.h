@@ -45,8 +45,8 @@ struct CanSinkStats {
   bool inBusOff = false;           // set by a bus-off error frame, cleared by a restart
 };
 
-// A body (body_sink.h) goes out as the body message set (body_can.h), classic frames, every
-// frame pair (the rate limit is the hands'), with its own counters.
+// A body (body_sink.h) goes out as the body message set (body_can.h) in classic frames (also
+// on an FD link), with its own counters and rate limit.
 class SocketCanSink : public PoseSink, public BodySink {
  public:
   static Result<std::unique_ptr<SocketCanSink>> open(const CanSinkOptions& options);
@@ -77,6 +77,8 @@ class SocketCanSink : public PoseSink, public BodySink {
   std::array<std::uint64_t, 2> lastSentNs_{};
   std::array<can::Frame, can::kClassicFramesPerPose> frames_{};
   can::Counters bodyCounters_{};
+  bool haveLastBody_ = false;
+  std::uint64_t lastBodyNs_ = 0;
   std::array<can::Frame, can::kBodyFrameCount> bodyFrames_{};
 };
 
