@@ -215,9 +215,8 @@ bool Appliance::apply(const ApplianceConfig& next, std::string& why, bool reopen
   for (const std::string& sinkUri : next.sinks) {
     bool found = false;
     for (std::size_t i = 0; i < cur.sinks.size() && !found; ++i)
-      if (!reused[i] && cur.sinks[i].first == sinkUri && cur.sinks[i].second->isBody() == body &&
-          (body || !session || cur.session->mode() == active.mode()))  // a hand sink knows its hand count
-        found = reused[i] = true;
+      if (!reused[i] && cur.sinks[i].first == sinkUri && cur.sinks[i].second->isBody() == body)
+        found = reused[i] = true;  // a hand sink takes one hand or two alike (LiveSink::setMode)
     if (found) {
       sinks.emplace_back(sinkUri, nullptr);
       continue;
@@ -252,8 +251,9 @@ bool Appliance::apply(const ApplianceConfig& next, std::string& why, bool reopen
   for (auto& [sinkUri, sink] : sinks) {
     if (sink) continue;
     for (std::size_t i = 0; i < cur.sinks.size(); ++i)
-      if (cur.sinks[i].second && cur.sinks[i].first == sinkUri) {
+      if (cur.sinks[i].second && cur.sinks[i].first == sinkUri && cur.sinks[i].second->isBody() == body) {
         sink = std::move(cur.sinks[i].second);
+        sink->setMode(cur.session->mode());
         break;
       }
   }

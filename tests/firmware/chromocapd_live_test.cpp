@@ -114,27 +114,38 @@ TEST(ChromocapdLive, TheBodyGoesOutAsJointsAndANeutralLastLine) {
   for (const auto& [name, p] : lines.back().at("joints").items()) EXPECT_EQ(p.at(2).get<double>(), 0.0) << name;
 }
 
-TEST(ChromocapdLive, SighupSwitchesFromOneGloveToTwo) {
+// The sink stays open across the reload (its URI is unchanged, as the USB gadget's would be):
+// one glove's lines, then both hands', then each hand id's neutral pose on the way out.
+TEST(ChromocapdLive, SighupSwitchesFromOneGloveToTwoOnTheSameSink) {
   TempDir dir;
-  const std::string path = dir.file("chromocapd.conf"), log = dir.file("log");
-  const std::string one = dir.file("one.jsonl"), two = dir.file("two.jsonl");
-  writeText(path, "database = " + env("CHROMOCAP_TEST_DB") + "\nsource = sim:medley\npace = 30\nsink = json:" + one + "\n");
+  const std::string path = dir.file("chromocapd.conf"), log = dir.file("log"), out = dir.file("poses.jsonl");
+  writeText(path, "database = " + env("CHROMOCAP_TEST_DB") + "\nsource = sim:medley\npace = 30\nsink = json:" + out + "\n");
   NotifySocket notify(dir.file("notify"));
   Daemon daemon({"--config", path}, notify.path(), log, 0);
   ASSERT_TRUE(notify.waitFor("READY=1", kStartMs)) << readAll(log);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   writeText(path, "database = " + env("CHROMOCAP_TEST_DB") + "\ndatabase2 = " + env("CHROMOCAP_TEST_DB_RIGHT") +
-                      "\nsource = sim:crossing\npace = 30\nsink = json:" + two + "\n");
+                      "\nsource = sim:crossing\npace = 30\nsink = json:" + out + "\n");
   daemon.signal(SIGHUP);
   ASSERT_TRUE(notify.waitFor("STATUS=reloaded", kStartMs)) << readAll(log);
   std::this_thread::sleep_for(std::chrono::seconds(2));
   daemon.signal(SIGTERM);
   ASSERT_EQ(daemon.wait(30'000), 0) << readAll(log);
-  for (const auto& line : readLines(one)) EXPECT_EQ(line.at("hand").get<int>(), 0);
-  const std::vector<nlohmann::json> lines = readLines(two);
-  ASSERT_GE(lines.size(), 4u) << readAll(log);
-  int right = 0;
-  for (const auto& line : lines) right += line.at("hand").get<int>() == 1;
-  EXPECT_EQ(2 * right, static_cast<int>(lines.size())) << readAll(log);  // every frame has both hands
+  const std::vector<nlohmann::json> lines = readLines(out);  // parses: the file was never reopened
+  ASSERT_GE(lines.size(), 6u) << readAll(log);
+  EXPECT_EQ(lines.front().at("hand").get<int>(), 0);
+  std::size_t firstRight = lines.size();
+  for (std::size_t i = 0; i < lines.size() && firstRight == lines.size(); ++i)
+    if (lines[i].at("hand").get<int>() == 1) firstRight = i;
+  ASSERT_LT(firstRight, lines.size() - 2) << readAll(log);
+  for (std::size_t i = firstRight; i < lines.size(); ++i)  // from then on, both hands in turn
+    EXPECT_EQ(lines[i].at("hand").get<int>(), static_cast<int>((i - firstRight + 1) % 2)) << i;
+  const nlohmann::json& last0 = lines[lines.size() - 2];
+  const nlohmann::json& last1 = lines.back();
+  EXPECT_EQ(last0.at("hand").get<int>(), 0);
+  EXPECT_EQ(last1.at("hand").get<int>(), 1);
+  EXPECT_FALSE(last0.at("found").get<bool>());
+  EXPECT_FALSE(last1.at("found").get<bool>());
 }
 
 TEST(ChromocapdLive, BadConfigurationsAreRefusedNamingTheKey) {

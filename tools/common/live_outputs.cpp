@@ -28,7 +28,7 @@ Result<std::unique_ptr<LiveSink>> LiveSink::open(LiveMode mode, std::string_view
   Result<std::unique_ptr<PoseSink>> s = platform::openPoseSink(uri);
   if (!s) return s.status();
   sink->pose_ = std::move(s.value());
-  sink->hands_ = mode == LiveMode::kTwoHands ? 2 : 1;
+  sink->setMode(mode);
   return sink;
 }
 

@@ -31,6 +31,9 @@ class LiveSink {
   int publishNeutral();
 
   bool isBody() const { return body_ != nullptr; }
+  // A hand sink kept across a reload into another hand mode (the appliance keeps a sink whose
+  // URI stays, e.g. the USB gadget): the hand ids its neutral poses cover.
+  void setMode(LiveMode mode) { hands_ = mode == LiveMode::kTwoHands ? 2 : 1; }
   std::string name() const;
   std::string lastError() const;
 
