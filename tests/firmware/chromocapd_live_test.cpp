@@ -148,6 +148,39 @@ TEST(ChromocapdLive, SighupSwitchesFromOneGloveToTwoOnTheSameSink) {
   EXPECT_FALSE(last1.at("found").get<bool>());
 }
 
+// The database watch covers the second glove's database too: cut, every hand is sent 'no
+// glove'; renamed over by a valid one, the session reopens and both hands track again.
+TEST(ChromocapdLive, TheSecondGlovesDatabaseIsWatchedToo) {
+  TempDir dir;
+  NotifySocket notify(dir.file("notify"));
+  const std::string db2 = dir.file("right.chromodb"), poses = dir.file("poses.jsonl"), log = dir.file("log");
+  fs::copy_file(env("CHROMOCAP_TEST_DB_RIGHT"), db2);
+  Daemon daemon({"--db", env("CHROMOCAP_TEST_DB"), "--db2", db2, "--source", "sim:apart", "--pace", "30", "--sink",
+                 "json:" + poses},
+                notify.path(), log, 0);
+  ASSERT_TRUE(notify.waitFor("READY=1", kStartMs)) << readAll(log);
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  fs::resize_file(db2, 1000);
+  const auto until = Clock::now() + std::chrono::seconds(10);
+  while (Clock::now() < until && readAll(log).find("not tracking on it") == std::string::npos)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_NE(readAll(log).find("chromocapd: database " + db2 + ": truncated while mapped"), std::string::npos) << readAll(log);
+  const std::size_t mark = readAll(poses).size();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const std::string during = readAll(poses).substr(mark);
+  EXPECT_NE(during.find("\"hand\":1"), std::string::npos) << during;  // both hand ids still reported ...
+  EXPECT_EQ(during.find("\"found\":true"), std::string::npos) << during;  // ... as 'no glove'
+
+  fs::copy_file(env("CHROMOCAP_TEST_DB_RIGHT"), db2 + ".new");
+  fs::rename(db2 + ".new", db2);
+  ASSERT_TRUE(notify.waitFor("STATUS=database reopened", kStartMs)) << readAll(log);
+  const std::size_t mark2 = readAll(poses).size();
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  EXPECT_NE(readAll(poses).substr(mark2).find("\"found\":true"), std::string::npos) << readAll(log);
+  daemon.signal(SIGTERM);
+  EXPECT_EQ(daemon.wait(10'000), 0) << readAll(log);
+}
+
 TEST(ChromocapdLive, BadConfigurationsAreRefusedNamingTheKey) {
   const std::string db = "database = " + env("CHROMOCAP_TEST_DB") + "\n";
   const std::string profile = env("CHROMOCAP_SOURCE_DIR") + "/fuzz/corpus/profile/simulated.profile";
