@@ -16,6 +16,7 @@ add_executable(chromocap
   colours_fit.cpp
   colours_capture.cpp
   db_command.cpp
+  evaluate_breakdown.cpp
   evaluate_command.cpp
   evaluate_two_hands.cpp
   evaluate_stereo.cpp

@@ -1,6 +1,7 @@
 // chromocap evaluate: the §6.2 measures on simulated sequences with ground truth.
 #include "body_commands.h"
 #include "commands.h"
+#include "evaluate_breakdown.h"
 #include "evaluate_two_hands.h"
 #include "sim_options.h"
 
@@ -27,6 +28,7 @@ struct EvaluateArgs {
   std::vector<std::string> sequences;
   SimOptions sim;
   bool perFrame = false;
+  bool breakdown = false;  // --breakdown (evaluate_breakdown.h)
   std::string strip;     // PNG path prefix: <prefix>-<sequence>.png
   bool stripFrames = false;
   std::string overlay;   // video path prefix: <prefix>-<sequence>.mp4
@@ -169,6 +171,8 @@ int runEvaluate(EvaluateArgs& a) {
     return 0;
   }
   std::vector<eval::SequenceMetrics> all;
+  std::vector<std::pair<std::string, ErrorBreakdown>> breakdowns;
+  std::vector<HandPose> priors;
   for (const std::string& name : a.sequences) {
     Result<poses::Sequence> seq = a.sim.sequence(name);
     if (!seq) {
@@ -192,8 +196,31 @@ int runEvaluate(EvaluateArgs& a) {
       video = std::move(opened.value());
       options.overlayFrame = [&](const RgbImage& picture) { return video->write(picture.view()); };
     }
+    priors.clear();
+    if (a.breakdown)
+      options.onPose = [&](const TrackedPose&) { priors.push_back(s.tracker->diagnostics().prior); };
     eval::SequenceRun run = runner.run(*s.tracker, source, options);
     all.push_back(run.metrics);
+    if (a.breakdown) {
+      ErrorBreakdown tracked, prior;
+      for (std::size_t i = 0; i < run.records.size(); ++i) {
+        if (!run.records[i].found) continue;
+        addToBreakdown(s.model, run.records[i].estimate, run.records[i].truth, tracked);
+        addToBreakdown(s.model, priors[i], run.records[i].truth, prior);
+        if (a.perFrame) {
+          ErrorBreakdown e, p;
+          addToBreakdown(s.model, run.records[i].estimate, run.records[i].truth, e);
+          addToBreakdown(s.model, priors[i], run.records[i].truth, p);
+          std::printf("%s frame %4zu  joint %5.1f (prior %5.1f) mm  rotation %5.1f (%5.1f) deg  "
+                      "fingers-only %5.1f (%5.1f) mm\n", shortName.c_str(), i, e.jointMm, p.jointMm,
+                      e.rotationDeg, p.rotationDeg, e.fingersOnlyMm, p.fingersOnlyMm);
+        }
+      }
+      finishBreakdown(tracked);
+      finishBreakdown(prior);
+      breakdowns.emplace_back(shortName, tracked);
+      breakdowns.emplace_back(shortName + " prior", prior);
+    }
     if (video) {
       Status st = run.overlayStatus;
       if (st) st = video->close();
@@ -216,6 +243,7 @@ int runEvaluate(EvaluateArgs& a) {
   std::cout << "database " << a.session.database << " (" << s.database.view().size()
             << " entries), k = " << a.session.tracker.neighbours << ", seed " << a.sim.seed
             << ", background " << a.sim.background << "\n" << text;
+  if (a.breakdown) std::cout << "\n" << breakdownTable(breakdowns);
   if (!a.markdown.empty())
     if (Status st = eval::writeTextFile(a.markdown, text); !st) {
       std::cerr << "chromocap evaluate: " << st.message() << "\n";
@@ -234,6 +262,12 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   addSessionOptions(*cmd, args->session);
   cmd->add_option("--sequence", args->sequences, "Sequences (default: all of rigid, open-close, jiggle, alphabet, medley)");
   cmd->add_flag("--per-frame", args->perFrame, "Print one line per frame");
+  cmd->add_option("--prior-spread-gain", args->session.tracker.priorSpreadGain,
+                  "§4.3 Q per frame = Q + this x the blended neighbours' spread (1: the Eq. 4.1\n"
+                  "mixture's covariance; 0: Q alone; ik_prior_spread.h)")->capture_default_str();
+  cmd->add_flag("--breakdown", args->breakdown,
+                "Split each sequence's joint error into global rotation and finger angles, per finger\n"
+                "and per finger DOF, for the tracked pose and for the prior q_p (before IK)");
   cmd->add_option("--strip", args->strip,
                   "Write <prefix>-<sequence>.png: six frames cropped around the glove (truth, estimate,\n"
                   "classified colours)");

@@ -41,6 +41,9 @@ struct IkProblem {
   std::optional<HandPose> previous;             // q_h
   std::optional<HandPose> start;                // where Gauss-Newton starts; none: at q_p
   std::span<const IkConstraint> constraints;    // any number (CorrespondenceBuilder: <= 20)
+  // Q^-1 for this problem (e.g. ik_prior_spread.h: widened where the blended neighbours
+  // disagree); none: the solver's, from its IkCovariances. Must outlive solve().
+  const PoseCovariance* priorInformation = nullptr;
 };
 
 enum class IkStatus {
@@ -82,6 +85,9 @@ class IkSolver {
     int used = 0;
   };
   Energy energy(const HandPose& q, const IkProblem& problem);
+  const PoseCovariance& priorInformation(const IkProblem& problem) const {
+    return problem.priorInformation ? *problem.priorInformation : priorInformation_;
+  }
   bool step(const HandPose& q, const IkProblem& problem, PoseTangent& delta);
 
   IkKinematics kinematics_;

@@ -88,6 +88,9 @@ struct TrackerConfig {
   CorrespondenceConfig correspondences;
   IkSolverConfig ik;
   IkCovariances ikCovariances = defaultIkCovariances();
+  // §4.3 Q per frame: Q + priorSpreadGain x the k neighbours' spread about their blend (the
+  // moment-matched covariance of the Eq. 4.1 mixture at 1; ik_prior_spread.h). 0: Q alone.
+  float priorSpreadGain = 0.0f;
   WhiteBalanceTrackerConfig whiteBalance;
   // While tracking, the search region's half side is (1 + regionMargin) times the previous
   // crop's, at least regionMinHalfSize pixels; the whole frame is searched again on loss and

@@ -6,6 +6,7 @@ target_sources(chromocap_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/ik_covariances.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ik_covariances_text.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ik_kinematics.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/ik_prior_spread.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ik_solver.cpp)
 # As in core/vision: no fused multiply-add contraction, so the solver rounds the same on x86
 # (no FMA in the baseline) and on aarch64/armhf (FMA by default), and its tests' thresholds hold

@@ -65,7 +65,7 @@ IkSolver::Energy IkSolver::energy(const HandPose& q, const IkProblem& problem) {
     ++e.used;
   }
   const PoseTangent ep = poseDifference(q, problem.prior);
-  e.cost += ep.dot(priorInformation_ * ep);
+  e.cost += ep.dot(priorInformation(problem) * ep);
   if (problem.previous) {
     const PoseTangent eh = poseDifference(q, *problem.previous);
     e.cost += eh.dot(temporalInformation_ * eh);
@@ -87,7 +87,7 @@ bool IkSolver::step(const HandPose& q, const IkProblem& problem, PoseTangent& de
     h.noalias() += jw * j;
     g.noalias() += jw * r;
   }
-  addPoseTerm(q, problem.prior, priorInformation_, h, g);
+  addPoseTerm(q, problem.prior, priorInformation(problem), h, g);
   if (problem.previous) addPoseTerm(q, *problem.previous, temporalInformation_, h, g);
   const Eigen::LLT<Normal> llt(h);
   if (llt.info() != Eigen::Success) return false;

@@ -1,16 +1,31 @@
 #include "tracker/ik_stage.h"
 
+#include <algorithm>
+
 namespace chromocap::tracking {
 
 Result<IkStage> IkStage::create(const HandModel& model, const CameraIntrinsics& camera,
                                 const CorrespondenceConfig& correspondences,
                                 const IkSolverConfig& solver, const IkCovariances& covariances,
-                                bool temporal) {
+                                bool temporal, double priorSpreadGain) {
   Result<CorrespondenceBuilder> b = CorrespondenceBuilder::create(model.mesh(), camera, correspondences);
   if (!b) return Status::error("tracker.correspondences: " + b.message());
   Result<IkSolver> s = IkSolver::create(model, camera, covariances, solver);
   if (!s) return Status::error("tracker.ik: " + s.message());
-  return IkStage(std::move(b.value()), std::move(s.value()), temporal);
+  return IkStage(std::move(b.value()), std::move(s.value()), temporal, covariances.prior,
+                 priorSpreadGain);
+}
+
+void IkStage::setPriorSpread(const DatabaseView& database, std::span<const Neighbour> neighbours,
+                             const HandPose& blend, const HandPose& placed) {
+  const std::size_t n = std::min(neighbours.size(), kMaxNeighbours);
+  framePrior_ = priorSpreadGain_ > 0.0 && n > 1;
+  if (!framePrior_) return;
+  for (std::size_t i = 0; i < n; ++i) neighbourPoses_[i] = database.pose(neighbours[i].index);
+  blendWeights(neighbours.first(n), std::span<float>(neighbourWeights_).first(n));
+  const PoseCovariance s = neighbourSpread(std::span<const HandPose>(neighbourPoses_).first(n),
+                                           std::span<const float>(neighbourWeights_).first(n), blend, placed);
+  priorInformation_ = priorInformation(prior_, s, priorSpreadGain_);
 }
 
 const IkResult& IkStage::solve(const PredictedRender& predicted, ConstIdImageView observed,
@@ -23,6 +38,7 @@ const IkResult& IkStage::solve(const PredictedRender& predicted, ConstIdImageVie
   problem.start = start;
   if (temporal_) problem.previous = previous_;
   problem.constraints = constraints_.view();
+  problem.priorInformation = framePrior_ ? &priorInformation_ : nullptr;
   result_ = solver_.solve(problem);
   return result_;
 }

@@ -6,9 +6,12 @@
 
 #include "chromocap/ik_correspondences.h"
 #include "chromocap/ik_solver.h"
+#include "chromocap/ik_prior_spread.h"
+#include "chromocap/lookup.h"
 #include "chromocap/status.h"
 
 #include <optional>
+#include <span>
 
 namespace chromocap::tracking {
 
@@ -17,7 +20,7 @@ class IkStage {
   static Result<IkStage> create(const HandModel& model, const CameraIntrinsics& camera,
                                 const CorrespondenceConfig& correspondences,
                                 const IkSolverConfig& solver, const IkCovariances& covariances,
-                                bool temporal);
+                                bool temporal, double priorSpreadGain = 0.0);
 
   // Refines `prior` (q_p) from the patch centroids of `observed` (frame-sized patch ids)
   // against `predicted` (q_p rasterized), inside `region`.
@@ -25,18 +28,34 @@ class IkStage {
   const IkResult& solve(const PredictedRender& predicted, ConstIdImageView observed,
                         const ImageRegion& region, const HandPose& prior,
                         const std::optional<HandPose>& start = std::nullopt);
+  // §4.3 Q for this frame's solves: Q + priorSpreadGain * the neighbours' spread about their
+  // blend (ik_prior_spread.h). Without a call (or with gain 0) the solves use Q.
+  // `neighbours` are those `blend` was made of (Eq. 4.1 weights), `placed` is it in the camera.
+  void setPriorSpread(const DatabaseView& database, std::span<const Neighbour> neighbours,
+                      const HandPose& blend, const HandPose& placed);
   // The final pose of this frame becomes q_h of the next one.
   void remember(const HandPose& q) { previous_ = q; }
   void forget() { previous_.reset(); }
   const IkConstraintSet& constraints() const { return constraints_; }
 
  private:
-  IkStage(CorrespondenceBuilder builder, IkSolver solver, bool temporal)
-      : builder_(std::move(builder)), solver_(std::move(solver)), temporal_(temporal) {}
+  IkStage(CorrespondenceBuilder builder, IkSolver solver, bool temporal, const PoseCovariance& prior,
+          double priorSpreadGain)
+      : builder_(std::move(builder)),
+        solver_(std::move(solver)),
+        temporal_(temporal),
+        prior_(prior),
+        priorSpreadGain_(priorSpreadGain) {}
 
   CorrespondenceBuilder builder_;
   IkSolver solver_;
   bool temporal_;
+  PoseCovariance prior_;            // Q
+  double priorSpreadGain_;
+  bool framePrior_ = false;         // setPriorSpread() was called for this frame
+  PoseCovariance priorInformation_; // (Q + gain S)^-1 of this frame
+  std::array<HandPose, kMaxNeighbours> neighbourPoses_;
+  std::array<float, kMaxNeighbours> neighbourWeights_{};
   std::optional<HandPose> previous_;
   IkConstraintSet constraints_;
   IkResult result_;

@@ -74,7 +74,8 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
     if (!r) return Status::error("tracker.pose_assisted: " + r.message());
     p->refine.emplace(std::move(r.value()));
     Result<tracking::IkStage> ik = tracking::IkStage::create(
-        model, camera, config.correspondences, config.ik, config.ikCovariances, on.temporal);
+        model, camera, config.correspondences, config.ik, config.ikCovariances, on.temporal,
+        config.priorSpreadGain);
     if (!ik) return ik.status();
     p->ik.emplace(std::move(ik.value()));
   }
@@ -344,6 +345,9 @@ TrackedPose Tracker::track(const Frame& frame) {
   diagnostics_.prior = model_.clampToLimits(
       tracking::placeInCamera(estimate, crop, camera_, database_.metadata().referenceDepthMm,
                               model_.handLengthMm() / database_.metadata().handLengthMm));
+  if (p_->ik)
+    p_->ik->setPriorSpread(database_, std::span<const Neighbour>(diagnostics_.neighbours.data(), blended),
+                           estimate.pose, diagnostics_.prior);
   times.blend = now() - t4;
 
   TrackedPose out;

@@ -275,6 +275,22 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
   }
   EXPECT_EQ(testing::allocationCount() - before, 0);
   EXPECT_EQ(found, static_cast<int>(frames.size()) - 4);
+  // The same with the prior's per-frame covariance from the neighbours (ik_prior_spread.h).
+  TrackerConfig spread = s.tracker->config();
+  spread.priorSpreadGain = 1.0f;
+  ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
+  for (int i = 0; i < 3; ++i) {
+    f.image = frames[static_cast<std::size_t>(i)].view();
+    s.tracker->track(f);
+  }
+  const long spreadBefore = testing::allocationCount();
+  for (std::size_t i = 3; i < frames.size(); ++i) {
+    f.image = frames[i].view();
+    s.tracker->track(f);
+  }
+  EXPECT_EQ(testing::allocationCount() - spreadBefore, 0);
+  spread.priorSpreadGain = TrackerConfig{}.priorSpreadGain;
+  ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
 }
 
 TEST_F(TrackerEndToEnd, RefusesADatabaseBuiltForAnotherGarment) {
