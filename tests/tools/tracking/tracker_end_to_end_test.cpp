@@ -110,10 +110,11 @@ eval::SequenceRun runSequence(eval::Session& s, const char* name, const sim::Sim
 // frame found, the box on the hand, and the pose far better than the v0 tracker's (which was
 // 1.1-1.8x the mean-pose baseline on alphabet and medley and 9-11 px in 2-D): the bounds below
 // fail on it. They hold what this small database reaches with margin (docs/RESULTS.md has the
-// numbers and the larger databases; the 0.5x target is not met everywhere).
+// numbers and the larger databases; the 0.5x target is not met everywhere: rigid and
+// medley are held to it, 0.42x and 0.39x here).
 TEST_F(TrackerEndToEnd, TracksSimulatedSequences) {
   eval::Session& s = *session_;
-  for (const SequenceBound bound : {SequenceBound{"rigid", 0.55}, SequenceBound{"open-close", 0.9},
+  for (const SequenceBound bound : {SequenceBound{"rigid", 0.5}, SequenceBound{"open-close", 0.9},
                                     SequenceBound{"alphabet", 0.7}, SequenceBound{"medley", 0.5}}) {
     const eval::SequenceRun run = runSequence(s, bound.name, sim::SimulationConfig{});
     const eval::SequenceMetrics& m = run.metrics;
