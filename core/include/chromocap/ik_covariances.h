@@ -38,6 +38,15 @@ Status validateIkCovariances(const IkCovariances& c);
 // per finger angle; P 10 mm, 0.1 rad, 0.15 rad. All diagonal.
 IkCovariances defaultIkCovariances();
 
+// The inverses the solvers weigh with (§4.3): R^-1, Q^-1 and P^-1, the last two symmetrised
+// (the inverse of a symmetric matrix is symmetric only to rounding). `c` must be valid.
+struct IkInformation {
+  Eigen::Matrix2d constraint = Eigen::Matrix2d::Identity();
+  PoseCovariance prior = PoseCovariance::Identity();
+  PoseCovariance temporal = PoseCovariance::Identity();
+};
+IkInformation ikInformation(const IkCovariances& c);
+
 // --- Learning (§4.3, §5.3.4) ---------------------------------------------------------------
 
 // Variance floors: no learned term ever gets an unbounded weight, however consistent the

@@ -76,20 +76,10 @@ class IkSolver {
  private:
   IkSolver(const HandModel& model, const CameraIntrinsics& camera,
            const IkCovariances& covariances, const IkSolverConfig& config);
-  struct Energy {
-    double cost = 0.0;
-    double squaredPx = 0.0;
-    int used = 0;
-  };
-  Energy energy(const HandPose& q, const IkProblem& problem);
-  bool step(const HandPose& q, const IkProblem& problem, PoseTangent& delta);
-
   IkKinematics kinematics_;
   CameraIntrinsics camera_;
   IkSolverConfig config_;
-  Eigen::Matrix2d constraintInformation_;  // R^-1
-  PoseCovariance priorInformation_;         // Q^-1
-  PoseCovariance temporalInformation_;      // P^-1
+  IkInformation information_;  // R^-1, Q^-1, P^-1
 };
 
 }  // namespace chromocap

@@ -84,18 +84,9 @@ class StereoIkSolver {
  private:
   StereoIkSolver(const HandModel& model, const CameraIntrinsics& first, const StereoCamera& second,
                  const IkCovariances& covariances, const IkSolverConfig& config);
-  struct Energy {
-    double cost = 0.0, squaredPx = 0.0;
-    int used = 0;
-  };
-  Energy energy(const HandPose& q, const StereoIkProblem& problem);
-  bool step(const HandPose& q, const StereoIkProblem& problem, PoseTangent& delta);
-
   TwoViewKinematics kinematics_;
   IkSolverConfig config_;
-  Eigen::Matrix2d constraintInformation_;  // R^-1
-  PoseCovariance priorInformation_;         // Q^-1
-  PoseCovariance temporalInformation_;      // P^-1
+  IkInformation information_;  // R^-1, Q^-1, P^-1
 };
 
 }  // namespace chromocap

@@ -67,6 +67,16 @@ Status validateIkCovariances(const IkCovariances& c) {
   return validateMatrix<kDofCount>(c.temporal, "temporal");
 }
 
+IkInformation ikInformation(const IkCovariances& c) {
+  IkInformation info;
+  info.constraint = c.constraint.inverse();
+  info.prior = c.prior.llt().solve(PoseCovariance::Identity());
+  info.temporal = c.temporal.llt().solve(PoseCovariance::Identity());
+  info.prior = 0.5 * (info.prior + info.prior.transpose()).eval();
+  info.temporal = 0.5 * (info.temporal + info.temporal.transpose()).eval();
+  return info;
+}
+
 IkCovariances defaultIkCovariances() {
   IkCovariances c;
   c.constraint = 9.0 * Eigen::Matrix2d::Identity();
