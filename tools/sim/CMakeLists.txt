@@ -5,9 +5,11 @@ add_library(chromocap_sim STATIC
   colour_space.cpp
   distractors.cpp
   frame_simulator.cpp
+  image_formation.cpp
   body_sequences.cpp
   body_simulator.cpp
   painter.cpp
+  simulation_config.cpp
   stereo_simulator.cpp
   two_hand_simulator.cpp)
 add_library(chromocap::sim ALIAS chromocap_sim)

@@ -25,8 +25,8 @@
 #include "chromocap/rasterizer.h"
 #include "chromocap/status.h"
 #include "chromocap/types.h"
-#include "sim/colour_space.h"
-#include "sim/scene_2d.h"
+#include "sim/image_formation.h"
+#include "sim/simulation_config.h"
 
 #include <cstdint>
 #include <optional>
@@ -34,35 +34,6 @@
 #include <vector>
 
 namespace chromocap::sim {
-
-struct Light {
-  Vec3f direction = Vec3f(0, 0, -1);  // camera frame, from the surface toward the light
-  Vec3f colour{1, 1, 1};
-  float intensity = 1.0f;
-};
-
-// One key light above and to the left of the camera.
-inline Light defaultKeyLight() { return {Vec3f(-0.3f, -0.6f, -1.0f).normalized(), {1, 1, 1}, 0.75f}; }
-
-struct SimulationConfig {
-  using Background = BackgroundKind;
-
-  CameraIntrinsics camera;                          // 640x480 default
-  std::vector<Light> lights{defaultKeyLight()};     // mixed lights = several colours
-  Vec3f ambient{0.25f, 0.25f, 0.25f};
-  float noiseSigma = 2.0f;      // sensor read noise, 8-bit units (standard deviation)
-  float shotNoise = 0.02f;      // signal-dependent noise: variance added per 8-bit unit of value
-  int motionBlurSamples = 1;    // sub-frame poses averaged over the exposure
-  float exposureFraction = 0.5f;  // of the frame period
-  int antialiasing = 1;         // sub-pixel jittered renders per sub-frame (4: smooth glove edges)
-  Background background = Background::Desk;
-  bool distractors = false;     // a Rubik's-cube-like block and a striped mousepad, glove colours
-  int occluders = 0;            // objects in front of the hand (alternately a pen and a mug)
-  std::uint64_t seed = 1;
-};
-
-// Names the first invalid field, e.g. "SimulationConfig.motionBlurSamples must be 1..64 (got 0)".
-Status validate(const SimulationConfig& config);
 
 // Ground truth of the sharp (centre-of-exposure) pose. Occluded pixels are background in both
 // id maps.
@@ -95,8 +66,8 @@ class FrameSimulator {
   template <typename SequenceLike>
   SimulatedFrame render(const SequenceLike& seq, int frameIndex) {
     const double fps = static_cast<double>(seq.fps());
-    std::vector<double> times(static_cast<std::size_t>(config_.motionBlurSamples));
-    exposureTimes(frameIndex, fps, config_.exposureFraction, times);
+    std::vector<double> times(static_cast<std::size_t>(config().motionBlurSamples));
+    exposureTimes(frameIndex, fps, config().exposureFraction, times);
     std::vector<HandPose> poses;
     for (double t : times) poses.push_back(seq.at(t));
     const double centre = frameIndex / fps;
@@ -111,37 +82,27 @@ class FrameSimulator {
   SimulatedFrame renderExposure(std::span<const HandPose> samples, const HandPose& sharp,
                                 int frameIndex, double timeSeconds);
 
-  const SimulationConfig& config() const { return config_; }
+  const SimulationConfig& config() const { return formation_.config(); }
   // The static background's reflectance (without distractors), for tests and tools.
-  const LinearImage& backgroundReflectance() const { return background_; }
+  const LinearImage& backgroundReflectance() const { return formation_.backgroundReflectance(); }
   // The garment albedo of each patch in linear light (index 0 unused).
   const std::array<Vec3f, kPatchCount + 1>& patchAlbedo() const { return albedo_; }
   // Irradiance on a camera-facing surface with normal n under the configured lights.
-  Vec3f irradiance(const Vec3f& normal) const;
+  Vec3f irradiance(const Vec3f& normal) const { return formation_.irradiance(normal); }
 
  private:
   void rasterize(const HandPose& pose, const Vec2f& pixelOffset);
-  PixelRect visibleHandBounds() const;
-  void addShadedHand(LinearImage& accumulator, const LinearImage& scene, float weight);
-  void encode(const LinearImage& radiance, int frameIndex, RgbImage& out) const;
 
   HandModel model_;
   Garment garment_;
-  SimulationConfig config_;
+  ImageFormation formation_;  // the config, scene, shading, occluders and encoding
   Rasterizer rasterizer_;
   PosedMesh posed_;
   std::vector<Vec2f> projected_;
   Image<std::uint8_t> patchIds_;
   Image<std::int32_t> triangles_;
-  LinearImage background_;
-  LinearImage scene_;      // per frame: background + distractors, lit (reused buffer)
-  LinearImage radiance_;   // per frame: the exposure's mean radiance (reused buffer)
-  Image<std::uint8_t> occluded_;
-  std::optional<Distractors> distractors_;
   std::array<Vec3f, kPatchCount + 1> albedo_{};
   std::array<std::uint8_t, kPatchCount + 1> colourOfPatch_{};
-  Vec3f backgroundIrradiance_ = Vec3f::Ones();
-  SrgbEncoder encoder_;
 };
 
 }  // namespace chromocap::sim

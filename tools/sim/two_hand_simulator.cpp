@@ -1,21 +1,11 @@
 #include "sim/two_hand_simulator.h"
 
-#include "sim/random.h"
-
 #include <algorithm>
-#include <cmath>
-#include <limits>
+#include <utility>
+#include <vector>
 
 namespace chromocap::sim {
 namespace {
-
-// The same R2 jitter as FrameSimulator (frame_simulator.cpp).
-Vec2f jitterOffset(int j, int count) {
-  if (count <= 1) return Vec2f::Zero();
-  constexpr double kA1 = 0.7548776662466927, kA2 = 0.5698402909980532;
-  const double u = std::fmod(0.5 + kA1 * j, 1.0), v = std::fmod(0.5 + kA2 * j, 1.0);
-  return {static_cast<float>(u - 0.5), static_cast<float>(v - 0.5)};
-}
 
 Mesh combine(const Mesh& a, const Mesh& b) {
   Mesh m = a;
@@ -28,50 +18,22 @@ Mesh combine(const Mesh& a, const Mesh& b) {
   return m;
 }
 
-PixelRect boundsOf(const Image<std::uint8_t>& ids) {
-  PixelRect r{1e9f, 1e9f, -1e9f, -1e9f};
-  for (int y = 0; y < ids.height(); ++y)
-    for (int x = 0; x < ids.width(); ++x) {
-      if (ids.at(x, y) == kBackground) continue;
-      r.x0 = std::min(r.x0, static_cast<float>(x)), r.x1 = std::max(r.x1, static_cast<float>(x));
-      r.y0 = std::min(r.y0, static_cast<float>(y)), r.y1 = std::max(r.y1, static_cast<float>(y));
-    }
-  return r.empty() ? PixelRect{} : r;
-}
-
 }  // namespace
 
 TwoHandSimulator::TwoHandSimulator(std::array<SimulatedHand, 2> hands, SimulationConfig config)
     : hands_(std::move(hands)),
-      config_(std::move(config)),
+      formation_(config, linearPalette(hands_[0].garment)),  // hand 0's colours for distractors
       mesh_(combine(hands_[0].model->mesh(), hands_[1].model->mesh())),
       split_(hands_[0].model->mesh().vertices.size()),
       projected_(mesh_.vertices.size()),
-      rasterizer_(config_.camera.width, config_.camera.height, static_cast<int>(mesh_.vertices.size())),
-      patchIds_(config_.camera.width, config_.camera.height),
-      triangles_(config_.camera.width, config_.camera.height),
-      background_(makeBackground(config_.background, config_.camera.width, config_.camera.height, config_.seed)),
-      occluded_(config_.camera.width, config_.camera.height) {
-  config_.motionBlurSamples = std::clamp(config_.motionBlurSamples, 1, 64);
-  config_.antialiasing = std::clamp(config_.antialiasing, 1, 64);
-  for (Light& l : config_.lights) l.direction = l.direction.norm() > 0.0f ? l.direction.normalized() : Vec3f(0, 0, -1);
+      rasterizer_(formation_.config().camera.width, formation_.config().camera.height,
+                  static_cast<int>(mesh_.vertices.size())),
+      patchIds_(formation_.config().camera.width, formation_.config().camera.height),
+      triangles_(formation_.config().camera.width, formation_.config().camera.height) {
   posed_.vertices.resize(mesh_.vertices.size());
   posed_.normals.resize(mesh_.normals.size());
-  std::vector<Vec3f> palette;
-  for (const auto& rgb : hands_[0].garment.albedo) palette.push_back(srgb8ToLinear(rgb));
-  for (int h = 0; h < 2; ++h) {
-    const Garment& g = hands_[static_cast<std::size_t>(h)].garment;
-    for (int p = 1; p <= kPatchCount; ++p) {
-      const std::uint8_t colour = g.patchColour[static_cast<std::size_t>(p - 1)];
-      colourOfPatch_[static_cast<std::size_t>(h)][static_cast<std::size_t>(p)] = colour;
-      albedo_[static_cast<std::size_t>(p + h * kPatchCount)] =
-          colour >= 1 && colour <= kColourCount ? srgb8ToLinear(g.albedo[colour - 1u]) : Vec3f::Constant(0.5f);
-    }
-  }
-  if (config_.distractors) distractors_.emplace(config_.camera.width, config_.camera.height, config_.seed, palette);
-  Vec3f e = config_.ambient;
-  for (const Light& l : config_.lights) e += l.colour * (l.intensity * std::max(0.0f, -l.direction.z()));
-  backgroundIrradiance_ = e;
+  for (std::size_t h = 0; h < 2; ++h)
+    garmentAlbedo(hands_[h].garment, albedo_, h * kPatchCount, colourOfPatch_[h]);
 }
 
 void TwoHandSimulator::rasterize(const std::array<HandPose, 2>& poses, const Vec2f& pixelOffset) {
@@ -81,67 +43,17 @@ void TwoHandSimulator::rasterize(const std::array<HandPose, 2>& poses, const Vec
     std::copy(posedHand_[k].vertices.begin(), posedHand_[k].vertices.end(), posed_.vertices.begin() + static_cast<std::ptrdiff_t>(h ? split_ : 0));
     std::copy(posedHand_[k].normals.begin(), posedHand_[k].normals.end(), posed_.normals.begin() + static_cast<std::ptrdiff_t>(h ? split_ : 0));
   }
-  CameraIntrinsics cam = config_.camera;
+  CameraIntrinsics cam = config().camera;
   cam.cx += pixelOffset.x();
   cam.cy += pixelOffset.y();
-  for (std::size_t i = 0; i < posed_.vertices.size(); ++i) {
-    const Vec3f& v = posed_.vertices[i];
-    projected_[i] = v.z() >= kNearPlaneMm ? Vec2f(cam.project(v.cast<double>()).cast<float>())
-                                          : Vec2f::Constant(std::numeric_limits<float>::quiet_NaN());
-  }
+  projectVertices(posed_.vertices, cam, projected_);
   rasterizer_.render(mesh_, posed_, cam, {patchIds_.view(), triangles_.view(), {}});
-}
-
-// FrameSimulator::addShadedHand over the combined mesh (frame_simulator.h's image formation).
-void TwoHandSimulator::addShadedHands(LinearImage& accumulator, const LinearImage& scene, float weight) {
-  for (int y = 0; y < triangles_.height(); ++y) {
-    for (int x = 0; x < triangles_.width(); ++x) {
-      const std::int32_t t = triangles_.at(x, y);
-      if (t == kNoTriangle) continue;
-      const auto& tri = mesh_.triangles[static_cast<std::size_t>(t)];
-      const Vec2f& a = projected_[tri[0]];
-      const Vec2f& b = projected_[tri[1]];
-      const Vec2f& c = projected_[tri[2]];
-      const Vec2f p(static_cast<float>(x), static_cast<float>(y));
-      const float area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-      Vec3f n = posed_.normals[tri[0]];
-      if (std::abs(area) > 1e-6f) {
-        const float wb = ((p - a).x() * (c - a).y() - (p - a).y() * (c - a).x()) / area;
-        const float wc = ((b - a).x() * (p - a).y() - (b - a).y() * (p - a).x()) / area;
-        const Vec3f blended = (1.0f - wb - wc) * posed_.normals[tri[0]] + wb * posed_.normals[tri[1]] +
-                              wc * posed_.normals[tri[2]];
-        if (blended.norm() > 1e-6f) n = blended.normalized();
-      }
-      Vec3f e = config_.ambient;
-      for (const Light& l : config_.lights) e += l.colour * (l.intensity * std::max(0.0f, n.dot(l.direction)));
-      const std::uint8_t patch = mesh_.trianglePatch[static_cast<std::size_t>(t)];
-      const Vec3f radiance = albedo_[patch <= 2 * kPatchCount ? patch : 0].cwiseProduct(e);
-      accumulator.at(x, y) += weight * (radiance - scene.at(x, y));
-    }
-  }
-}
-
-void TwoHandSimulator::encode(const LinearImage& radiance, int frameIndex, RgbImage& out) const {
-  Rng rng(mixSeed(config_.seed, static_cast<std::uint64_t>(frameIndex) * 2 + 1));
-  const float read2 = config_.noiseSigma * config_.noiseSigma;
-  const bool noisy = read2 > 0.0f || config_.shotNoise > 0.0f;
-  for (int y = 0; y < out.height(); ++y) {
-    for (int x = 0; x < out.width(); ++x) {
-      const Vec3f& l = radiance.at(x, y);
-      std::uint8_t* px = out.pixel(x, y);
-      for (int ch = 0; ch < 3; ++ch) {
-        float v = encoder_.encode255(l[ch]);
-        if (noisy) v += std::sqrt(read2 + config_.shotNoise * v) * rng.gaussian();
-        px[ch] = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
-      }
-    }
-  }
 }
 
 TwoHandFrame TwoHandSimulator::renderExposure(std::span<const std::array<HandPose, 2>> samples,
                                               const std::array<HandPose, 2>& sharp, int frameIndex,
                                               double timeSeconds) {
-  const CameraIntrinsics& cam = config_.camera;
+  const CameraIntrinsics& cam = config().camera;
   TwoHandFrame frame;
   frame.index = frameIndex;
   frame.timeSeconds = timeSeconds;
@@ -156,24 +68,20 @@ TwoHandFrame TwoHandSimulator::renderExposure(std::span<const std::array<HandPos
 
   rasterize(sharp, Vec2f::Zero());
   const Image<std::uint8_t> sharpIds = patchIds_;
-  const PixelRect hands = boundsOf(sharpIds);
-  scene_ = background_;
-  if (distractors_) distractors_->paint(scene_, hands);
-  for (Vec3f& px : scene_.pixels) px = px.cwiseProduct(backgroundIrradiance_);
+  const PixelRect hands = idBounds(sharpIds);
+  formation_.beginExposure(hands);
 
   const std::span<const std::array<HandPose, 2>> poses =
       samples.empty() ? std::span<const std::array<HandPose, 2>>(&sharp, 1) : samples;
-  const int jitters = config_.antialiasing;
+  const int jitters = config().antialiasing;
   const float weight = 1.0f / static_cast<float>(poses.size() * static_cast<std::size_t>(jitters));
-  radiance_ = scene_;
   for (const auto& q : poses)
     for (int j = 0; j < jitters; ++j) {
       rasterize(q, jitterOffset(j, jitters));
-      addShadedHands(radiance_, scene_, weight);
+      formation_.addShadedMesh(mesh_, posed_, projected_, triangles_, albedo_, weight);
     }
 
-  occluded_.fill(0);
-  paintOccluders(radiance_, occluded_, config_.occluders, hands, config_.seed, backgroundIrradiance_);
+  formation_.finishExposure(hands, frameIndex, frame.image);
   for (int h = 0; h < 2; ++h) {
     GroundTruth& truth = frame.truth[static_cast<std::size_t>(h)];
     truth.patchIds = Image<std::uint8_t>(cam.width, cam.height);
@@ -182,14 +90,12 @@ TwoHandFrame TwoHandSimulator::renderExposure(std::span<const std::array<HandPos
     for (int y = 0; y < cam.height; ++y)
       for (int x = 0; x < cam.width; ++x) {
         const int id = sharpIds.at(x, y);
-        const bool mine = id > lo && id <= lo + kPatchCount && !occluded_.at(x, y);
+        const bool mine = id > lo && id <= lo + kPatchCount && !formation_.occluded().at(x, y);
         const auto patch = static_cast<std::uint8_t>(mine ? id - lo : 0);
         truth.patchIds.at(x, y) = patch;
         truth.colourIds.at(x, y) = colourOfPatch_[static_cast<std::size_t>(h)][patch];
       }
   }
-  frame.image = RgbImage(cam.width, cam.height);
-  encode(radiance_, frameIndex, frame.image);
   return frame;
 }
 

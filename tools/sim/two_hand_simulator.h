@@ -5,9 +5,9 @@
 //
 // The two meshes are rendered as one: hand 1's patch ids are offset by kPatchCount in the
 // combined id map, so one depth test decides every pixel between and within the hands. The
-// shading, lights, backgrounds, distractors, occluders and noise are those of FrameSimulator
-// (same SimulationConfig, same formulas); a frame depends only on the models, garments, config
-// and the poses and frame index.
+// shading, lights, backgrounds, distractors, occluders and noise are FrameSimulator's own
+// (image_formation.h, the same SimulationConfig); a frame depends only on the models, garments,
+// config and the poses and frame index.
 #pragma once
 
 #include "sim/frame_simulator.h"
@@ -41,8 +41,8 @@ class TwoHandSimulator {
   template <typename SequenceLike>
   TwoHandFrame render(const SequenceLike& seq, int frameIndex) {
     const double fps = static_cast<double>(seq.fps());
-    std::vector<double> times(static_cast<std::size_t>(config_.motionBlurSamples));
-    exposureTimes(frameIndex, fps, config_.exposureFraction, times);
+    std::vector<double> times(static_cast<std::size_t>(config().motionBlurSamples));
+    exposureTimes(frameIndex, fps, config().exposureFraction, times);
     std::vector<std::array<HandPose, 2>> poses;
     for (double t : times) poses.push_back(seq.at(t));
     const double centre = frameIndex / fps;
@@ -53,15 +53,13 @@ class TwoHandSimulator {
                               const std::array<HandPose, 2>& sharp, int frameIndex,
                               double timeSeconds);
 
-  const SimulationConfig& config() const { return config_; }
+  const SimulationConfig& config() const { return formation_.config(); }
 
  private:
   void rasterize(const std::array<HandPose, 2>& poses, const Vec2f& pixelOffset);
-  void addShadedHands(LinearImage& accumulator, const LinearImage& scene, float weight);
-  void encode(const LinearImage& radiance, int frameIndex, RgbImage& out) const;
 
   std::array<SimulatedHand, 2> hands_;
-  SimulationConfig config_;
+  ImageFormation formation_;  // the config, scene, shading, occluders and encoding
   Mesh mesh_;                 // both hands; hand 1's triangles and patch ids offset
   std::size_t split_ = 0;     // first vertex of hand 1
   std::array<PosedMesh, 2> posedHand_;
@@ -70,15 +68,8 @@ class TwoHandSimulator {
   Rasterizer rasterizer_;
   Image<std::uint8_t> patchIds_;     // 0, 1..20 hand 0, 21..40 hand 1
   Image<std::int32_t> triangles_;
-  LinearImage background_;
-  LinearImage scene_;
-  LinearImage radiance_;
-  Image<std::uint8_t> occluded_;
-  std::optional<Distractors> distractors_;
   std::array<Vec3f, 2 * kPatchCount + 1> albedo_{};
   std::array<std::array<std::uint8_t, kPatchCount + 1>, 2> colourOfPatch_{};
-  Vec3f backgroundIrradiance_ = Vec3f::Ones();
-  SrgbEncoder encoder_;
 };
 
 }  // namespace chromocap::sim
