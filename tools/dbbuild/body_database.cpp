@@ -6,13 +6,11 @@
 #include "chromocap/code_features.h"
 #include "chromocap/config.h"
 #include "chromocap/pose_math.h"
-#include "chromocap/tiny_normalise.h"
 #include "prng.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <mutex>
 #include <numbers>
@@ -109,57 +107,6 @@ std::vector<std::size_t> lowDispersionBodySample(const BodyModel& model, const s
     next = far;
   }
   return chosen;
-}
-
-BodyEntryRenderer::BodyEntryRenderer(const BodyModel& model, const Garment& garment,
-                                     const CameraIntrinsics& camera, float referenceDepthMm,
-                                     const MeanShiftParams& crop)
-    : model_(model),
-      camera_(camera),
-      referenceDepth_(referenceDepthMm),
-      cropParams_(crop),
-      rasterizer_(camera.width, camera.height, static_cast<int>(model.mesh().vertices.size())),
-      patchIds_(camera.width, camera.height),
-      colourIds_(camera.width, camera.height) {
-  for (int p = 1; p <= kPatchCount; ++p)
-    patchToColour_[static_cast<std::size_t>(p)] = garment.patchColour[static_cast<std::size_t>(p - 1)];
-}
-
-Result<DatabaseEntry> BodyEntryRenderer::render(const BodyPose& q) {
-  DatabaseEntry entry;
-  BodyPose placed = q;
-  placed.head<3>().setZero();
-  model_.pose(placed, posed_);
-  Vec3f centre = Vec3f::Zero();
-  for (const Vec3f& v : posed_.vertices) centre += v;
-  centre /= static_cast<float>(posed_.vertices.size());
-  placed.head<3>() = Vec3f(0.0f, 0.0f, referenceDepth_) - centre;
-  entry.pose = placed;
-  model_.pose(placed, posed_);
-  RenderTargets targets;
-  targets.patchIds = patchIds_.view();
-  if (RenderStatus s = rasterizer_.render(model_.mesh(), posed_, camera_, targets); s != RenderStatus::kOk)
-    return Status::error(std::string("rendering a body entry failed: ") + toString(s));
-  std::memcpy(colourIds_.data(), patchIds_.data(), static_cast<std::size_t>(camera_.width * camera_.height));
-  remapIds(colourIds_.view(), patchToColour_);
-  Crop crop;
-  if (!meanShiftCrop(colourIds_.view(), cropParams_, crop)) return Status::error("a body entry's shirt is too small to crop");
-  normaliseToTiny(colourIds_.view(), crop, entry.tiny);
-  const PatchCentroids image = computePatchCentroids(patchIds_.view());
-  entry.centroids = image;
-  for (std::size_t p = 0; p < kPatchCount; ++p) {
-    if (image.pixelCount[p] == 0) continue;
-    const Vec2f tiny = imageToTiny(crop, image.position[p]);
-    const bool inside = tiny.x() >= 0.0f && tiny.y() >= 0.0f && tiny.x() < kTinySize - 0.25f &&
-                        tiny.y() < kTinySize - 0.25f;
-    entry.centroids.position[p] = inside ? tiny : Vec2f::Zero();
-    if (!inside) entry.centroids.pixelCount[p] = 0;
-  }
-  const Vec3f pelvis = placed.head<3>();
-  entry.geometry.wristTiny = imageToTiny(crop, camera_.project(pelvis.cast<double>()).cast<float>());
-  entry.geometry.cropHalfSize = crop.halfSize;
-  entry.geometry.wristDepthOffsetMm = pelvis.z() - referenceDepth_;
-  return entry;
 }
 
 Result<DatabaseWriter> buildBodyDatabase(const BodyModel& model, const Garment& garment,

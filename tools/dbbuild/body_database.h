@@ -16,6 +16,7 @@
 #include "chromocap/mean_shift_crop.h"
 #include "chromocap/rasterizer.h"
 #include "chromocap/status.h"
+#include "entry_renderer.h"
 #include "natural_poses.h"
 
 #include <cstddef>
@@ -51,26 +52,10 @@ std::vector<BodyPose> naturalBodyPoses(std::size_t count, std::uint64_t seed);
 std::vector<std::size_t> lowDispersionBodySample(const BodyModel& model, const std::vector<BodyPose>& poses,
                                                  std::size_t count);
 
-// Renders one body entry: the body placed with its mean vertex on the optical axis at the
-// reference depth, then the hand entry's recipe (tiny image, patch centroids, geometry with the
-// pelvis for the wrist).
-class BodyEntryRenderer {
- public:
-  BodyEntryRenderer(const BodyModel& model, const Garment& garment, const CameraIntrinsics& camera,
-                    float referenceDepthMm, const MeanShiftParams& crop = {});
-  Result<DatabaseEntry> render(const BodyPose& q);
-  const Image<std::uint8_t>& colourIds() const { return colourIds_; }
-
- private:
-  const BodyModel& model_;
-  CameraIntrinsics camera_;
-  float referenceDepth_;
-  MeanShiftParams cropParams_;
-  std::array<std::uint8_t, kPatchCount + 1> patchToColour_{};
-  Rasterizer rasterizer_;
-  PosedMesh posed_;
-  Image<std::uint8_t> patchIds_, colourIds_;
-};
+// One body entry: the body placed with its mean vertex on the optical axis at the reference
+// depth, then the hand entry's recipe (entry_renderer.h: tiny image, patch centroids, geometry
+// with the pelvis for the wrist).
+using BodyEntryRenderer = ModelEntryRenderer<BodyModel>;
 
 Result<DatabaseWriter> buildBodyDatabase(const BodyModel& model, const Garment& garment,
                                          const BodyBuildOptions& options, const Progress& progress = {});

@@ -2,45 +2,27 @@
 
 #include "chromocap/tiny_normalise.h"
 
-#include <algorithm>
 #include <cstring>
+#include <string>
 
 namespace chromocap::dbbuild {
 
-HandPose placeAtReference(const HandModel& model, const HandPose& q, float referenceDepthMm,
-                          PosedMesh& scratch) {
-  HandPose placed = q;
-  placed.head<3>().setZero();
-  model.pose(placed, scratch);
-  Vec3f centre = Vec3f::Zero();
-  for (const Vec3f& v : scratch.vertices) centre += v;
-  centre /= static_cast<float>(scratch.vertices.size());
-  placed.head<3>() = Vec3f(0.0f, 0.0f, referenceDepthMm) - centre;
-  return placed;
-}
-
-EntryRenderer::EntryRenderer(const HandModel& model, const Garment& garment,
-                             const CameraIntrinsics& camera, float referenceDepthMm,
-                             const MeanShiftParams& crop)
-    : model_(model),
-      camera_(camera),
+EntryImager::EntryImager(const Garment& garment, const CameraIntrinsics& camera, int vertexCount,
+                         float referenceDepthMm, const MeanShiftParams& crop)
+    : camera_(camera),
       referenceDepth_(referenceDepthMm),
       cropParams_(crop),
-      rasterizer_(camera.width, camera.height,
-                  static_cast<int>(model.mesh().vertices.size())),
+      rasterizer_(camera.width, camera.height, vertexCount),
       patchIds_(camera.width, camera.height),
       colourIds_(camera.width, camera.height) {
   for (int p = 1; p <= kPatchCount; ++p)
     patchToColour_[static_cast<std::size_t>(p)] = garment.patchColour[static_cast<std::size_t>(p - 1)];
 }
 
-Result<DatabaseEntry> EntryRenderer::render(const HandPose& q) {
-  DatabaseEntry entry;
-  entry.pose = placeAtReference(model_, q, referenceDepth_, posed_);
-  model_.pose(entry.pose, posed_);
+Status EntryImager::image(const Mesh& mesh, const PosedMesh& posed, DatabaseEntry& entry) {
   RenderTargets targets;
   targets.patchIds = patchIds_.view();
-  const RenderStatus status = rasterizer_.render(model_.mesh(), posed_, camera_, targets);
+  const RenderStatus status = rasterizer_.render(mesh, posed, camera_, targets);
   if (status != RenderStatus::kOk)
     return Status::error(std::string("rendering a database entry failed: ") + toString(status));
   std::memcpy(colourIds_.data(), patchIds_.data(),
@@ -49,7 +31,7 @@ Result<DatabaseEntry> EntryRenderer::render(const HandPose& q) {
 
   Crop crop;
   if (!meanShiftCrop(colourIds_.view(), cropParams_, crop))
-    return Status::error("a database entry's glove is too small to crop");
+    return Status::error("a database entry's garment is too small to crop");
   normaliseToTiny(colourIds_.view(), crop, entry.tiny);
 
   // Patch centroids, moved from render pixels into tiny pixels.
@@ -65,12 +47,13 @@ Result<DatabaseEntry> EntryRenderer::render(const HandPose& q) {
     if (!inside) entry.centroids.pixelCount[p] = 0;
   }
 
-  const Vec3f wrist = entry.pose.head<3>();
-  const Vec2f wristPixel = camera_.project(wrist.cast<double>()).cast<float>();
-  entry.geometry.wristTiny = imageToTiny(crop, wristPixel);
+  // The root (the hand's wrist, the body's pelvis) in the tiny image and its depth offset.
+  const Vec3f root = entry.pose.head<3>();
+  const Vec2f rootPixel = camera_.project(root.cast<double>()).cast<float>();
+  entry.geometry.wristTiny = imageToTiny(crop, rootPixel);
   entry.geometry.cropHalfSize = crop.halfSize;
-  entry.geometry.wristDepthOffsetMm = wrist.z() - referenceDepth_;
-  return entry;
+  entry.geometry.wristDepthOffsetMm = root.z() - referenceDepth_;
+  return Status::ok();
 }
 
 }  // namespace chromocap::dbbuild
