@@ -103,4 +103,9 @@ if(TARGET chromocap_body_eval)
   target_link_libraries(body_frame PRIVATE chromocap::body_eval chromocap::dbbuild chromocap::platform
     benchmark::benchmark chromocap::warnings)
   target_compile_definitions(body_frame PRIVATE CHROMOCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The same frame split by stage (BodyStage), median and p90: tracker_frame's peer.
+  add_executable(body_stages body_stages.cpp)
+  target_link_libraries(body_stages PRIVATE chromocap::body_eval chromocap::platform CLI11::CLI11
+    chromocap::warnings)
+  target_compile_definitions(body_stages PRIVATE CHROMOCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -32,10 +32,12 @@
 #include "chromocap/database.h"
 #include "chromocap/garment.h"
 #include "chromocap/image.h"
+#include "chromocap/io.h"
 #include "chromocap/mean_shift_crop.h"
 #include "chromocap/status.h"
 
 #include <array>
+#include <cstdint>
 #include <memory>
 
 namespace chromocap {
@@ -43,6 +45,7 @@ namespace body {
 struct BodyIkProblem;
 struct BodyIkResult;
 struct BodyConstraint;
+class StageTimer;
 }  // namespace body
 
 struct BodyTrackerConfig {
@@ -70,6 +73,14 @@ struct BodyViewResult {
   int constraints = 0;
 };
 
+// The stages of BodyTracker::track() whose wall time BodyTrackResult::stageNs holds (both views
+// together): classify (WhiteBalanceTracker or the fixed-W classifier), lookup (crop, tiny image,
+// Hamming search, blend, placement), constraints (the predicted renders and the matching, both
+// hypotheses), ik (the solves), finish (the final render, white balance update, next region).
+enum class BodyStage { kClassify, kLookup, kConstraints, kIk, kFinish };
+inline constexpr int kBodyStageCount = 5;
+const char* toString(BodyStage stage);
+
 struct BodyTrackResult {
   bool found = false;       // at least one view saw the shirt
   BodyPose pose = BodyPose::Zero();     // stage frame
@@ -77,6 +88,7 @@ struct BodyTrackResult {
   BodyJoints3 joints3 = zeroJoints<BodyJoints3>();  // stage frame, mm
   std::array<BodyViewResult, kBodyViews> views{};
   double ikRmsPx = 0.0;
+  std::array<std::uint64_t, kBodyStageCount> stageNs{};  // zero without a Clock (create())
 };
 
 class BodyTracker {
@@ -86,7 +98,8 @@ class BodyTracker {
   static Result<std::unique_ptr<BodyTracker>> create(const BodyModel& model, const Garment& garment,
                                                      const ColourModel& colours, const Mat3f& initialWhiteBalance,
                                                      const DatabaseView& database, const StereoRig& rig,
-                                                     const BodyTrackerConfig& config = {});
+                                                     const BodyTrackerConfig& config = {},
+                                                     const Clock* clock = nullptr);
   ~BodyTracker();
 
   // Both views' frames (each of its camera's size). No allocation.
@@ -100,7 +113,8 @@ class BodyTracker {
   struct Impl;
   explicit BodyTracker(std::unique_ptr<Impl> impl);
   body::BodyIkResult solveFrom(body::BodyIkProblem& problem, body::BodyConstraint* constraints,
-                               std::array<int, kBodyViews>& counts, const BodyTrackResult& result);
+                               std::array<int, kBodyViews>& counts, const BodyTrackResult& result,
+                               body::StageTimer& timer);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -22,6 +22,39 @@ Status BodyTrackerConfig::validate() const {
   return Status::ok();
 }
 
+const char* toString(BodyStage stage) {
+  switch (stage) {
+    case BodyStage::kClassify: return "classify";
+    case BodyStage::kLookup: return "lookup";
+    case BodyStage::kConstraints: return "constraints";
+    case BodyStage::kIk: return "ik";
+    case BodyStage::kFinish: return "finish";
+  }
+  return "unknown";
+}
+
+namespace body {
+
+// Adds the time since the last lap to a stage (nothing without a clock).
+class StageTimer {
+ public:
+  StageTimer(const Clock* clock, std::array<std::uint64_t, kBodyStageCount>& ns)
+      : clock_(clock), ns_(ns), last_(clock ? clock->nowNs() : 0) {}
+  void lap(BodyStage stage) {
+    if (!clock_) return;
+    const std::uint64_t now = clock_->nowNs();
+    ns_[static_cast<std::size_t>(stage)] += now - last_;
+    last_ = now;
+  }
+
+ private:
+  const Clock* clock_;
+  std::array<std::uint64_t, kBodyStageCount>& ns_;
+  std::uint64_t last_;
+};
+
+}  // namespace body
+
 struct BodyTracker::Impl {
   Impl(const BodyModel& m, const StereoRig& r, const body::BodyIkWeights& w, const BodyTrackerConfig& c)
       : model(m), rig(r), config(c), ik(m, r, w, c.ikIterations),
@@ -38,12 +71,13 @@ struct BodyTracker::Impl {
   std::vector<body::BodyView> views;
   std::array<body::BodyConstraint, body::kMaxBodyConstraints> constraints{}, retryConstraints{};
   std::optional<BodyPose> previous;
+  const Clock* clock = nullptr;
 };
 
 Result<std::unique_ptr<BodyTracker>> BodyTracker::create(const BodyModel& model, const Garment& garment,
                                                          const ColourModel& colours, const Mat3f& initialWhiteBalance,
                                                          const DatabaseView& database, const StereoRig& rig,
-                                                         const BodyTrackerConfig& config) {
+                                                         const BodyTrackerConfig& config, const Clock* clock) {
   if (Status s = config.validate(); !s) return s;
   if (garment.kind != GarmentKind::kBody)
     return Status::error("garment '" + garment.name + "' is not a body garment (its file needs 'kind body')");
@@ -52,6 +86,7 @@ Result<std::unique_ptr<BodyTracker>> BodyTracker::create(const BodyModel& model,
   weights.constraintSigmaPx = config.constraintSigmaPx;
   weights.priorAngleRad = config.priorAngleRad;
   auto impl = std::make_unique<Impl>(model, rig, weights, config);
+  impl->clock = clock;
   model.pose(BodyModel::neutralPose(), impl->posed);
   impl->views.reserve(kBodyViews);
   body::ViewSettings settings{config.whiteBalance, config.regionMargin, config.minPatchPixels};
@@ -80,7 +115,8 @@ const Mat3f& BodyTracker::whiteBalance(int view) const {
 }
 
 body::BodyIkResult BodyTracker::solveFrom(body::BodyIkProblem& problem, body::BodyConstraint* constraints,
-                                          std::array<int, kBodyViews>& counts, const BodyTrackResult& result) {
+                                          std::array<int, kBodyViews>& counts, const BodyTrackResult& result,
+                                          body::StageTimer& timer) {
   Impl& s = *impl_;
   int n = 0;
   for (int v = 0; v < kBodyViews; ++v) {
@@ -91,7 +127,10 @@ body::BodyIkResult BodyTracker::solveFrom(body::BodyIkProblem& problem, body::Bo
   }
   problem.constraints = constraints;
   problem.constraintCount = n;
-  return s.ik.solve(problem);
+  timer.lap(BodyStage::kConstraints);
+  const body::BodyIkResult solved = s.ik.solve(problem);
+  timer.lap(BodyStage::kIk);
+  return solved;
 }
 
 BodyTrackResult BodyTracker::track(const std::array<RgbImageView, kBodyViews>& frames) {
@@ -100,9 +139,13 @@ BodyTrackResult BodyTracker::track(const std::array<RgbImageView, kBodyViews>& f
   std::array<BodyPose, kBodyViews> estimates;
   std::array<float, kBodyViews> weights{};
   int seen = 0;
+  body::StageTimer timer(s.clock, result.stageNs);
   for (int v = 0; v < kBodyViews; ++v) {
     const auto k = static_cast<std::size_t>(v);
-    const std::optional<BodyPose> e = s.views[k].estimate(frames[k]);
+    s.views[k].classify(frames[k]);
+    timer.lap(BodyStage::kClassify);
+    const std::optional<BodyPose> e = s.views[k].estimate();
+    timer.lap(BodyStage::kLookup);
     result.views[k].region = s.views[k].region();
     if (!e) continue;
     estimates[static_cast<std::size_t>(seen)] = *e;
@@ -126,7 +169,7 @@ BodyTrackResult BodyTracker::track(const std::array<RgbImageView, kBodyViews>& f
   problem.viewLead = {0.0f, s.config.view1Lead};
   problem.start = s.previous ? *s.previous : prior;
   std::array<int, kBodyViews> counts{};
-  body::BodyIkResult solved = solveFrom(problem, s.constraints.data(), counts, result);
+  body::BodyIkResult solved = solveFrom(problem, s.constraints.data(), counts, result, timer);
   // Hypothesis B (§6.3, the prior's part in fast motion): when A fits the views poorly, start
   // again from the lookup's estimate (placed where the previous frame was) and keep the
   // lower energy. Without the prior the tracker has nothing to start again from.
@@ -135,7 +178,7 @@ BodyTrackResult BodyTracker::track(const std::array<RgbImageView, kBodyViews>& f
     retry.start = prior;
     retry.start.head<3>() = s.previous->head<3>();
     std::array<int, kBodyViews> retryCounts{};
-    const body::BodyIkResult b = solveFrom(retry, s.retryConstraints.data(), retryCounts, result);
+    const body::BodyIkResult b = solveFrom(retry, s.retryConstraints.data(), retryCounts, result, timer);
     if (b.finalCost < solved.finalCost) solved = b, counts = retryCounts;
   }
   for (int v = 0; v < kBodyViews; ++v) result.views[static_cast<std::size_t>(v)].constraints = counts[static_cast<std::size_t>(v)];
@@ -153,6 +196,7 @@ BodyTrackResult BodyTracker::track(const std::array<RgbImageView, kBodyViews>& f
     if (result.views[k].found) s.views[k].finish(frames[k], solved.pose);
   }
   s.previous = solved.pose;
+  timer.lap(BodyStage::kFinish);
   return result;
 }
 

@@ -36,7 +36,7 @@ BodyView::BodyView(int index, const BodyModel& model, const Garment& garment, co
   region_ = ImageRegion::whole(camera_.width, camera_.height);
 }
 
-std::optional<BodyPose> BodyView::estimate(const RgbImageView& frame) {
+void BodyView::classify(const RgbImageView& frame) {
   if (!tracking_) region_ = ImageRegion::whole(camera_.width, camera_.height);
   const IdImageView ids = subView(ids_.view(), region_);
   if (settings_.whiteBalance) {
@@ -44,6 +44,10 @@ std::optional<BodyPose> BodyView::estimate(const RgbImageView& frame) {
   } else {
     classifier_.classifyRegion(frame, region_, fixedW_, {}, ids);
   }
+}
+
+std::optional<BodyPose> BodyView::estimate() {
+  const IdImageView ids = subView(ids_.view(), region_);
   Crop local;
   if (!meanShiftCrop(ConstIdImageView(ids), {}, local)) {
     tracking_ = false;

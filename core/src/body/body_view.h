@@ -35,9 +35,10 @@ class BodyView {
            const DatabaseView& database, const StereoRig& rig, const ViewSettings& settings,
            Rasterizer& rasterizer, PosedMesh& posed);
 
-  // Region, classification, crop and lookup. Returns the view's estimate in the stage frame,
-  // or nothing when the shirt is not found.
-  std::optional<BodyPose> estimate(const RgbImageView& frame);
+  // The region and its classification (first), then the crop and lookup of those ids: the
+  // view's estimate in the stage frame, or nothing when the shirt is not found.
+  void classify(const RgbImageView& frame);
+  std::optional<BodyPose> estimate();
   // Renders `q` (stage frame) in the region and appends this view's constraints.
   int addConstraints(const BodyPose& q, BodyConstraint* out, int capacity);
   // Renders the final pose, updates the white balance and the next frame's region.
