@@ -10,6 +10,13 @@
 //      Apart, a tracker cannot see the other glove at all (its periodic whole-frame search and
 //      a lost hand's search find only what is left); touching or crossing, the overlap stays
 //      visible to both and each tracker's region (search_region.h) keeps it on its own glove.
+//      The overlap: inside it, this hand still does not see the other glove where the other
+//      hand's pose (this frame's if already tracked, else the last) renders in front of this
+//      hand's last pose or beside it (the pose renders of both, depth-tested); only the pixels
+//      of its own glove, and those neither pose covers, stay visible. A hand lost while its box
+//      touched the other's (hidden behind it, most often) keeps its last box and pose as the
+//      hidden hand for lostHoldFrames frames, so the tracker in front does not take in the
+//      other glove's visible rim.
 //      The challenge: a lost hand sees the frame unhidden every challengeInterval frames, so
 //      a glove the other tracker took while this hand's own was out of view comes to step 2.
 //   2. Identity by colouring: two hands whose boxes overlap by more than duplicateOverlap
@@ -40,6 +47,9 @@
 #include <span>
 
 namespace chromocap {
+namespace tracking {
+class PoseRender;
+}
 
 inline constexpr int kMaxHands = 2;
 
@@ -52,6 +62,9 @@ struct MultiHandConfig {
   // colouring decides (step 2). Without it a tracker that took the wrong glove while the right
   // one was out of view would keep it.
   int challengeInterval = 5;
+  // A hand lost beside the other stays hidden from it at its last pose this many frames
+  // (0: not at all; 0..300).
+  int lostHoldFrames = 15;
 
   Status validate() const;  // names the offending field
 };
@@ -73,6 +86,7 @@ class MultiHandTracker {
                                                           const ColourModel& colours,
                                                           const CameraIntrinsics& camera,
                                                           const Clock* clock = nullptr);
+  ~MultiHandTracker();
 
   // out[h] is hand h's pose (out.size() must be handCount(); hand id = its model's side).
   // A hand not in the frame is found = false, neutral.
@@ -95,6 +109,9 @@ class MultiHandTracker {
                     std::span<const bool> done);
   void resolveDuplicates(std::span<TrackedPose> out, const Frame& frame);
   Frame isolatedFrame(const Frame& frame, int hand, const GloveBox& keep);
+  void hideOtherInOverlap(RgbImage& out, int hand, int other, const HandPose& otherPose,
+                          const ImageRegion& overlap);
+  void holdLostHands(std::span<const TrackedPose> out);
   void checkIdentity(const Frame& frame, std::span<TrackedPose> out);
 
   MultiHandConfig config_;
@@ -102,6 +119,11 @@ class MultiHandTracker {
   std::array<std::unique_ptr<Tracker>, kMaxHands> trackers_;
   std::array<std::unique_ptr<Tracker>, kMaxHands> probes_;  // identity checks (two hands only)
   std::array<GloveBox, kMaxHands> last_{};       // last frame's box, empty when not found
+  std::array<HandPose, kMaxHands> lastPose_{};   // last frame's pose (camera frame), if found
+  std::array<GloveBox, kMaxHands> heldBox_{};    // a hand lost beside the other: its last box
+  std::array<HandPose, kMaxHands> heldPose_{};   // ... and pose
+  std::array<int, kMaxHands> held_{};            // frames it stays hidden at them
+  std::array<std::unique_ptr<tracking::PoseRender>, kMaxHands> renders_;  // two hands only
   std::array<bool, kMaxHands> yielded_{};
   bool ambiguous_ = true;
   std::uint64_t frames_ = 0;

@@ -1,5 +1,7 @@
 #include "chromocap/multi_hand_tracker.h"
 
+#include "tracker/pose_render.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -28,6 +30,10 @@ float intersectionOverUnion(const GloveBox& a, const GloveBox& b) {
   return inter / (a.width * a.height + b.width * b.height - inter);
 }
 
+ImageRegion intersection(const ImageRegion& a, const ImageRegion& b) {
+  return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+}
+
 bool boxesTouch(const GloveBox& a, const GloveBox& b, float margin) {
   return a.x - margin < b.x + b.width + margin && b.x - margin < a.x + a.width + margin &&
          a.y - margin < b.y + b.height + margin && b.y - margin < a.y + a.height + margin;
@@ -40,6 +46,8 @@ Status MultiHandConfig::validate() const {
     return Status::error("MultiHandConfig.hideMarginPx must be 0..64 (got " + std::to_string(hideMarginPx) + ")");
   if (!(duplicateOverlap > 0.0f && duplicateOverlap <= 1.0f))
     return Status::error("MultiHandConfig.duplicateOverlap must be in (0, 1] (got " + std::to_string(duplicateOverlap) + ")");
+  if (lostHoldFrames < 0 || lostHoldFrames > 300)
+    return Status::error("MultiHandConfig.lostHoldFrames must be 0..300 (got " + std::to_string(lostHoldFrames) + ")");
   if (challengeInterval < 0)
     return Status::error("MultiHandConfig.challengeInterval must be >= 0 (got " + std::to_string(challengeInterval) + ")");
   if (!(confidenceTie >= 0.0f && confidenceTie < 1.0f))
@@ -83,14 +91,18 @@ Result<std::unique_ptr<MultiHandTracker>> MultiHandTracker::create(const Tracker
       if (!probe) return Status::error(name + " (" + toString(side) + "), identity probe: " + probe.message());
       t->probes_[h] = std::move(probe.value());
       t->scratch_[h] = RgbImage(camera.width, camera.height);
+      t->renders_[h] = std::make_unique<tracking::PoseRender>(*s.model, camera);
     }
   }
   return t;
 }
 
+MultiHandTracker::~MultiHandTracker() = default;
+
 void MultiHandTracker::reset() {
   for (int h = 0; h < count_; ++h) trackers_[static_cast<std::size_t>(h)]->reset();
   last_.fill(GloveBox{});
+  held_.fill(0);
   yielded_.fill(false);
   ambiguous_ = true;
   frames_ = 0;
@@ -147,12 +159,20 @@ Frame MultiHandTracker::hiddenFrame(const Frame& frame, int hand, std::span<cons
       frames_ % static_cast<std::uint64_t>(config_.challengeInterval) == 0)
     return frame;  // the challenge: a lost hand sees every glove
   std::array<ImageRegion, kMaxHands> hide{};
+  std::array<int, kMaxHands> hideHand{};
+  std::array<HandPose, kMaxHands> hidePose{};
   int hidden = 0;
   for (int g = 0; g < count_; ++g) {
     if (g == hand) continue;
     const auto k = static_cast<std::size_t>(g);
-    const GloveBox box = done[k] ? current[k].box : last_[k];
-    if (present(box)) hide[static_cast<std::size_t>(hidden++)] = grownRegion(box, config_.hideMarginPx, w, hgt);
+    GloveBox box = done[k] ? current[k].box : last_[k];
+    HandPose pose = done[k] ? current[k].pose : lastPose_[k];
+    if (!present(box) && held_[k] > 0) box = heldBox_[k], pose = heldPose_[k];
+    if (!present(box)) continue;
+    const auto i = static_cast<std::size_t>(hidden++);
+    hide[i] = grownRegion(box, config_.hideMarginPx, w, hgt);
+    hideHand[i] = g;
+    hidePose[i] = pose;
   }
   if (hidden == 0) return frame;
   const ImageRegion keep = present(own) ? grownRegion(own, config_.hideMarginPx, w, hgt) : ImageRegion{};
@@ -163,8 +183,47 @@ Frame MultiHandTracker::hiddenFrame(const Frame& frame, int hand, std::span<cons
     for (int y = r.y0; y < r.y1; ++y)
       for (int x = r.x0; x < r.x1; ++x)
         if (!keep.contains(x, y)) std::memset(out.pixel(x, y), kHiddenGrey, 3);
+    const ImageRegion overlap = intersection(r, keep);
+    if (!overlap.empty())
+      hideOtherInOverlap(out, hand, hideHand[static_cast<std::size_t>(i)], hidePose[static_cast<std::size_t>(i)], overlap);
   }
   return Frame{out.view(), frame.sequence, frame.timestampNs};
+}
+
+// Inside the overlap of the two boxes: the other hand's pose-rendered pixels are hidden where it
+// is nearer the camera than this hand's last pose, or where this pose does not reach.
+void MultiHandTracker::hideOtherInOverlap(RgbImage& out, int hand, int other, const HandPose& otherPose,
+                                          const ImageRegion& overlap) {
+  tracking::PoseRender& mine = *renders_[static_cast<std::size_t>(hand)];
+  tracking::PoseRender& theirs = *renders_[static_cast<std::size_t>(other)];
+  if (theirs.render(otherPose, overlap) == 0) return;
+  mine.render(lastPose_[static_cast<std::size_t>(hand)], overlap);
+  const ImageView<const float> near = mine.predicted().depth;
+  const ImageView<const float> far = theirs.predicted().depth;
+  for (int y = overlap.y0; y < overlap.y1; ++y)
+    for (int x = overlap.x0; x < overlap.x1; ++x) {
+      const float d = far.at(x, y);
+      if (d <= 0.0f) continue;
+      const float own = near.at(x, y);
+      if (own <= 0.0f || d < own) std::memset(out.pixel(x, y), kHiddenGrey, 3);
+    }
+}
+
+// A hand lost while its box touched the other's is held as hidden at its last box and pose (not
+// one that yielded a duplicate: its last box was the other's glove).
+void MultiHandTracker::holdLostHands(std::span<const TrackedPose> out) {
+  for (int h = 0; h < count_; ++h) {
+    const auto k = static_cast<std::size_t>(h);
+    const auto o = static_cast<std::size_t>(1 - h);
+    if (out[k].found) {
+      held_[k] = 0;
+    } else if (present(last_[k]) && !yielded_[k] && out[o].found &&
+               boxesTouch(last_[k], out[o].box, static_cast<float>(config_.hideMarginPx))) {
+      held_[k] = config_.lostHoldFrames, heldBox_[k] = last_[k], heldPose_[k] = lastPose_[k];
+    } else if (held_[k] > 0) {
+      --held_[k];
+    }
+  }
 }
 
 void MultiHandTracker::resolveDuplicates(std::span<TrackedPose> out, const Frame& frame) {
@@ -208,6 +267,7 @@ void MultiHandTracker::track(const Frame& frame, std::span<TrackedPose> out) {
     }
     const bool both = out[0].found && out[1].found;
     const bool apart = both && !boxesTouch(out[0].box, out[1].box, static_cast<float>(config_.hideMarginPx));
+    holdLostHands(out);
     if (ambiguous_ && apart) {
       checkIdentity(frame, out);
       ambiguous_ = !(out[0].found && out[1].found);
@@ -215,7 +275,10 @@ void MultiHandTracker::track(const Frame& frame, std::span<TrackedPose> out) {
       ambiguous_ = true;
     }
   }
-  for (int h = 0; h < count_; ++h) last_[static_cast<std::size_t>(h)] = out[static_cast<std::size_t>(h)].box;
+  for (int h = 0; h < count_; ++h) {
+    last_[static_cast<std::size_t>(h)] = out[static_cast<std::size_t>(h)].box;
+    lastPose_[static_cast<std::size_t>(h)] = out[static_cast<std::size_t>(h)].pose;
+  }
   ++frames_;
 }
 
