@@ -67,7 +67,7 @@ struct BodyTracker::Impl {
   BodyTrackerConfig config;
   body::BodyIk ik;
   Rasterizer rasterizer;
-  PosedMesh posed;
+  std::array<PosedMesh, kBodyViews> posed;  // one per view: a view's maps and mesh stay its own
   std::vector<body::BodyView> views;
   std::array<body::BodyConstraint, body::kMaxBodyConstraints> constraints{}, retryConstraints{};
   std::optional<BodyPose> previous;
@@ -87,7 +87,7 @@ Result<std::unique_ptr<BodyTracker>> BodyTracker::create(const BodyModel& model,
   weights.priorAngleRad = config.priorAngleRad;
   auto impl = std::make_unique<Impl>(model, rig, weights, config);
   impl->clock = clock;
-  model.pose(BodyModel::neutralPose(), impl->posed);
+  for (PosedMesh& p : impl->posed) model.pose(BodyModel::neutralPose(), p);
   impl->views.reserve(kBodyViews);
   body::ViewSettings settings{config.whiteBalance, config.regionMargin, config.minPatchPixels};
   for (int v = 0; v < kBodyViews; ++v) {
@@ -97,7 +97,7 @@ Result<std::unique_ptr<BodyTracker>> BodyTracker::create(const BodyModel& model,
         HammingLookup::create(database, static_cast<std::size_t>(config.rerank));
     if (!lookup) return lookup.status();
     impl->views.emplace_back(v, model, garment, colours, std::move(*wb), std::move(*lookup), database, rig,
-                             settings, impl->rasterizer, impl->posed);
+                             settings, impl->rasterizer, impl->posed[static_cast<std::size_t>(v)]);
   }
   return std::unique_ptr<BodyTracker>(new BodyTracker(std::move(impl)));
 }

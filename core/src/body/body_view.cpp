@@ -63,19 +63,38 @@ std::optional<BodyPose> BodyView::estimate() {
   return transformBodyPose(inCamera, cameraToStage_);
 }
 
-int BodyView::render(const BodyPose& stagePose) {
+void BodyView::pose(const BodyPose& stagePose) {
   model_.pose(transformBodyPose(stagePose, stageToCamera_), posed_);
+}
+
+void BodyView::render(const ImageRegion& viewport) {
   RenderTargets t;
   t.patchIds = patches_.view();
   t.triangles = triangles_.view();
   RenderOptions o;
-  o.viewport = region_;
+  o.viewport = viewport;
   rasterizer_.render(model_.mesh(), posed_, camera_, t, o);
-  return rasterizer_.stats().pixelsCovered;
 }
 
+namespace {
+
+bool inside(const ImageRegion& inner, const ImageRegion& outer) {
+  return inner.x0 >= outer.x0 && inner.y0 >= outer.y0 && inner.x1 <= outer.x1 && inner.y1 <= outer.y1;
+}
+
+ImageRegion bounding(const ImageRegion& a, const ImageRegion& b) {
+  return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+}
+
+}  // namespace
+
 int BodyView::addConstraints(const BodyPose& q, BodyConstraint* out, int capacity) {
-  render(q);
+  if (!(rendered_ && *rendered_ == q && inside(region_, renderedRegion_))) {
+    pose(q);
+    render(region_);
+    rendered_ = q;
+    renderedRegion_ = region_;
+  }
   // Predicted centroids per patch.
   std::array<Vec2f, kPatchCount + 1> predicted;  // Eigen vectors are not zeroed by {}
   predicted.fill(Vec2f::Zero());
@@ -151,13 +170,31 @@ int BodyView::addConstraints(const BodyPose& q, BodyConstraint* out, int capacit
 }
 
 void BodyView::finish(const RgbImageView& frame, const BodyPose& q) {
-  const int covered = render(q);
+  pose(q);
   // The next region: the posed body's box in this view (all of it, not only the old region).
   float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
   for (const Vec3f& v : posed_.vertices) {
     if (v.z() < 100.0f) continue;
     const Vec2f p = camera_.project(v.cast<double>()).cast<float>();
     x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
+  }
+  ImageRegion next{};
+  if (x1 >= x0) {
+    const float mx = settings_.regionMargin * (x1 - x0), my = settings_.regionMargin * (y1 - y0);
+    next = ImageRegion{static_cast<int>(std::floor(x0 - mx)), static_cast<int>(std::floor(y0 - my)),
+                       static_cast<int>(std::ceil(x1 + mx)) + 1, static_cast<int>(std::ceil(y1 + my)) + 1}
+               .clippedTo(camera_.width, camera_.height);
+  }
+  // One render for this frame's white balance (the old region) and the next frame's first
+  // constraints (the next region, if the next start is q).
+  const ImageRegion viewport = next.empty() ? region_ : bounding(region_, next);
+  render(viewport);
+  rendered_ = q;
+  renderedRegion_ = viewport;
+  int covered = 0;  // the body's pixels in the old region (the rasterizer's count is the viewport's)
+  for (int y = region_.y0; y < region_.y1; ++y) {
+    const std::int32_t* tri = triangles_.view().row(y);
+    for (int x = region_.x0; x < region_.x1; ++x) covered += tri[x] != kNoTriangle;
   }
   if (settings_.whiteBalance && covered > 0)
     whiteBalance_.update(frame, region_, patches_.view(), subView(ConstIdImageView(ids_.view()), region_));
@@ -166,10 +203,7 @@ void BodyView::finish(const RgbImageView& frame, const BodyPose& q) {
     tracking_ = false;
     return;
   }
-  const float mx = settings_.regionMargin * (x1 - x0), my = settings_.regionMargin * (y1 - y0);
-  region_ = ImageRegion{static_cast<int>(std::floor(x0 - mx)), static_cast<int>(std::floor(y0 - my)),
-                        static_cast<int>(std::ceil(x1 + mx)) + 1, static_cast<int>(std::ceil(y1 + my)) + 1}
-                .clippedTo(camera_.width, camera_.height);
+  region_ = next;
   tracking_ = !region_.empty();
 }
 

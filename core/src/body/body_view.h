@@ -39,18 +39,25 @@ class BodyView {
   // view's estimate in the stage frame, or nothing when the shirt is not found.
   void classify(const RgbImageView& frame);
   std::optional<BodyPose> estimate();
-  // Renders `q` (stage frame) in the region and appends this view's constraints.
+  // Renders `q` (stage frame) in the region and appends this view's constraints. The render is
+  // skipped when finish() already rendered q over this region (the next frame's first
+  // hypothesis starts from the last final pose): the rasterizer's viewport renders are exact,
+  // so the maps inside the region are the same bits either way.
   int addConstraints(const BodyPose& q, BodyConstraint* out, int capacity);
-  // Renders the final pose, updates the white balance and the next frame's region.
+  // Renders the final pose over the old and the next region together, updates the white
+  // balance (old region) and sets the next frame's region.
   void finish(const RgbImageView& frame, const BodyPose& q);
-  void reset() { tracking_ = false; expectedPixels_ = 0; }
+  void reset() { tracking_ = false; expectedPixels_ = 0; rendered_.reset(); }
 
   const Crop& crop() const { return crop_; }
   const ImageRegion& region() const { return region_; }
   const Mat3f& whiteBalance() const { return whiteBalance_.whiteBalance(); }
 
  private:
-  int render(const BodyPose& stagePose);  // into patches_ / triangles_ over region_; pixel count
+  // Poses the model in this view's camera (posed_), then renders it into patches_ /
+  // triangles_ over `viewport`.
+  void pose(const BodyPose& stagePose);
+  void render(const ImageRegion& viewport);
 
   int index_;
   const BodyModel& model_;
@@ -64,7 +71,7 @@ class BodyView {
   std::unique_ptr<HammingLookup> lookup_;
   DatabaseView database_;
   Rasterizer& rasterizer_;
-  PosedMesh& posed_;
+  PosedMesh& posed_;  // this view's own
   std::array<std::array<std::uint8_t, 2>, kColourCount + 1> patchesOfColour_{};
   Image<std::uint8_t> ids_, patches_;
   Image<std::int32_t> triangles_;
@@ -74,6 +81,8 @@ class BodyView {
   Crop crop_{};
   bool tracking_ = false;
   int expectedPixels_ = 0;
+  std::optional<BodyPose> rendered_;  // the pose the maps hold over renderedRegion_
+  ImageRegion renderedRegion_{};
 };
 
 }  // namespace chromocap::body
