@@ -114,9 +114,18 @@ TEST_F(TwoHands, KeepsEachHandsIdentityThroughACrossing) {
 
 // Touching (thumb and index fingers in contact for a third of the sequence) is harder than
 // crossing: the two gloves are one blob of glove colours (docs/TWO_HANDS.md has the numbers).
+// Each tracker sees the other glove hidden in the boxes' overlap (multi_hand_tracker.h, step 1),
+// so both stay on their own glove while touching: the 2-D joints within a few pixels, as apart
+// (without the overlap hidden, 21-23 px on these databases).
 TEST_F(TwoHands, KeepsIdentityWhenTheHandsTouch) {
   const eval::TwoHandRun r = run("touching", 90);
-  for (int h = 0; h < 2; ++h) EXPECT_GE(r.metrics.identityRate(h), 0.85) << "hand " << h;
+  for (int h = 0; h < 2; ++h) {
+    SCOPED_TRACE("hand " + std::to_string(h));
+    const auto& m = r.metrics.hands[static_cast<std::size_t>(h)];
+    EXPECT_GE(r.metrics.identityRate(h), 0.85);
+    EXPECT_GE(m.found, 80) << "of " << m.frames;
+    EXPECT_LT(m.keypointErrorPx, 5.0);
+  }
 }
 
 // Apart, each hand is tracked about as well as alone: the left hand's error on its own motion,
