@@ -1,32 +1,18 @@
 #!/bin/bash
-# tests/vm/arm64/build-debs.sh: the arm64 packages the arm64 appliance VM test installs,
-# cross-built with the deb-arm64 preset into build/deb-arm64/: chromocap (the appliance),
-# chromocap-data and chromocap-host. Adds the foreign architecture arm64 and the arm64 -dev
-# packages when missing (apt-get; as root or with sudo). Incremental: a no-op when nothing
-# changed.
+# tests/vm/arm64/build-debs.sh [arm64|armhf]: the packages of the appliance cross-built for
+# ARCH (default arm64, the packages the arm64 appliance VM test installs) with the deb-ARCH
+# preset into build/deb-ARCH/: chromocap (the appliance), chromocap-data and chromocap-host.
+# Adds the foreign architecture and its -dev packages when missing (tools/install-deps.sh
+# --arch ARCH; as root or with sudo). Incremental: a no-op when nothing changed.
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
-sudo=""
-[ "$(id -u)" -eq 0 ] || sudo=sudo
-dev="libpng-dev zlib1g-dev libturbojpeg0-dev libusbgx-dev libconfig-dev libusb-1.0-0-dev libstdc++6"
-if ! dpkg --print-foreign-architectures | grep -qx arm64; then
-  echo "build-debs: dpkg --add-architecture arm64" >&2
-  $sudo dpkg --add-architecture arm64
-  $sudo apt-get update -qq
-fi
-missing=()
-for p in $dev; do
-  dpkg-query -W -f '${db:Status-Status}\n' "$p:arm64" 2> /dev/null | grep -qx installed || missing+=("$p:arm64")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "build-debs: apt-get install ${missing[*]}" >&2
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null ||
-    { $sudo apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null; } ||
-    { echo "build-debs: FAIL: apt-get install ${missing[*]}" >&2; exit 1; }
-fi
-cmake --preset deb-arm64 > /dev/null
-cmake --build --preset deb-arm64 -j "$(nproc)"
-out=build/deb-arm64
+arch=${1:-arm64}
+case $arch in arm64|armhf) ;; *) echo "build-debs: architecture '$arch': arm64 or armhf" >&2; exit 2 ;; esac
+tools/install-deps.sh --arch "$arch" ||
+  { echo "build-debs: FAIL: tools/install-deps.sh --arch $arch" >&2; exit 1; }
+cmake --preset "deb-$arch" > /dev/null
+cmake --build --preset "deb-$arch" -j "$(nproc)"
+out=build/deb-$arch
 newest=$(ls -t "$out"/firmware/chromocapd "$out"/firmware/chromocap-gadget "$out"/tools/hostclient/chromocap-host \
   deploy/*/* deploy/*.conf docs/DEPLOY.md cmake/ChromocapPackaging.cmake | head -n 1)
 for p in chromocap_ chromocap-data_ chromocap-host_; do
@@ -37,4 +23,4 @@ if [ "${stale:-0}" = 1 ]; then
   (cd "$out" && cpack -G DEB -D "CPACK_COMPONENTS_ALL=appliance;data;host" > cpack.log 2>&1) ||
     { tail -n 20 "$out/cpack.log" >&2; echo "build-debs: FAIL: cpack" >&2; exit 1; }
 fi
-ls "$out"/chromocap_*_arm64.deb "$out"/chromocap-data_*_all.deb "$out"/chromocap-host_*_arm64.deb
+ls "$out"/chromocap_*_"$arch".deb "$out"/chromocap-data_*_all.deb "$out"/chromocap-host_*_"$arch".deb
