@@ -19,6 +19,16 @@ if(TARGET chromocapd)
   add_dependencies(chromocapd_service_test chromocapd)
   set_tests_properties(chromocapd_service_test PROPERTIES FIXTURES_REQUIRED firmware_test_database
     ENVIRONMENT "CHROMOCAP_TEST_DB=${FIRMWARE_TEST_DB};CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
+  # The soak's short form (tools/soak/soak.sh, docs/RESULTS.md "Soak"): chromocapd on a looping
+  # recording for 3,000 frames; after the warm-up its RSS may not grow by more than 2 MiB and its
+  # fd count not at all.
+  add_test(NAME chromocapd_soak_short
+    COMMAND ${PROJECT_SOURCE_DIR}/tools/soak/soak.sh --check --no-plot --chromocapd $<TARGET_FILE:chromocapd>
+            --db ${FIRMWARE_TEST_DB} --frames 3000 --record-frames 60 --every 2 --rss-tolerance-kb 2048
+            --out ${CMAKE_CURRENT_BINARY_DIR}/soak-short)
+  set_tests_properties(chromocapd_soak_short PROPERTIES FIXTURES_REQUIRED firmware_test_database
+    LABELS firmware TIMEOUT 600)
 endif()
 
 # The root set-up / unprivileged service split on dummy_hcd (tests/firmware/vm).

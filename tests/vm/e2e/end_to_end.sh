@@ -12,6 +12,8 @@
 #     every report is the gamepad mapping of a tracked pose, in order;
 #   - chromocap-host (libusb) read vendor reports equal to the tracker's poses of the same
 #     frame numbers after the report's fixed-point quantisation.
+# It also prints chromocapd's --stats lines (fps, drops, capture-to-report latency) as
+# "vivid latency:" lines (docs/RESULTS.md "Latency": under TCG they measure the emulator).
 # Args: <e2e_vm_tool> <chromocapd> <chromocap-host> <assets dir from prepare_assets.sh>
 source "$CHROMOCAP_VM_LIB/guest.sh"
 tool=$1 daemon=$2 host=$3 assets=$4
@@ -69,7 +71,8 @@ for m in dummy_hcd libcomposite usb_f_hid usbhid hid_generic evdev; do vm_modpro
 mountpoint -q /sys/kernel/config || mount -t configfs configfs /sys/kernel/config || vm_fail "mount configfs"
 
 "$daemon" --db "$assets/e2e.chromodb" --colours "$assets/colours.txt" --source "v4l2:$cap?format=rgb24" \
-  --sink can:vcan0 --sink hid: --sink json:tracker.jsonl --frames "$frames" > daemon.log 2>&1 &
+  --sink can:vcan0 --sink hid: --sink json:tracker.jsonl --frames "$frames" \
+  --stats-every "${CHROMOCAP_E2E_STATS_EVERY:-2}" > daemon.log 2>&1 &
 daemon_pid=$!
 # hid-generic binds the gadget's gamepad, mouse and pose interfaces (a hidraw node each)
 # once chromocapd has created the gadget.
@@ -106,6 +109,9 @@ kill $play
 kill -TERM $dump; wait $dump 2> /dev/null || true  # candump flushes its log on SIGTERM
 cat daemon.log evdev.out host.err
 [ $drc -eq 0 ] || vm_fail "chromocapd exited with $drc"
+# The latency read-out (issue 10 point 4; measured, not asserted): chromocapd's --stats lines,
+# capture timestamp of vivid's buffer (59.94 Hz HDMI timings) to the last sink's return.
+grep '^chromocapd: stats:' daemon.log | sed 's/^chromocapd: stats:/vivid latency:/' || vm_log "no --stats line (chromocapd ran under 2 s)"
 [ $rrc -eq 0 ] || vm_fail "the evdev recorder failed ($rrc)"
 [ $hrc -eq 0 ] || vm_fail "chromocap-host exited with $hrc before reading $reads reports"
 # chromocapd sends every sink one neutral ('no glove') pose when it stops, after the tracked ones.
