@@ -15,6 +15,8 @@ cmake --build --preset host-relwithdebinfo -j "$jobs"
 # The arm64 .debs that the arm64 appliance VM test (vm_arm64_appliance) boots.
 echo "== arm64 packages (deb-arm64 preset): cross-build, cpack"
 tests/vm/arm64/build-debs.sh
+# The armhf packages (tests/vm/arm64/build-debs.sh armhf) are not built here: ~20 min cold on
+# the shared 2 cores and nothing boots them; docs/RESULTS.md "armhf packages".
 ctest --preset host-relwithdebinfo -j "$jobs"
 
 # ASan + UBSan (Debug) over a subset: the recording, appliance-config and pipeline tests. Not
