@@ -10,13 +10,13 @@
 # unless --recording names one. Poses go to a JSON-lines sink (--sink, default json:/dev/null).
 # With --check, the script fails unless RSS and the fd count stay flat: after the warm-up (the
 # first fifth of the samples) RSS may grow by at most --rss-tolerance-kb and the fd count not at
-# all — the short form a test can run (tests/tools/soak). --replot redoes the summary and the
+# all — the short form ctest runs (chromocapd_soak_short, tests/firmware). --replot redoes the summary and the
 # plot from the CSV already in --out (e.g. of a run stopped early).
 set -euo pipefail
 
 chromocapd="" db="" frames=1000000 out="" recording="" sink="json:/dev/null"
 every=5 record_frames=300 sequence=medley check=0 rss_tol_kb=2048 plot=1 replot=0
-usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 while [[ $# -gt 0 ]]; do
   case $1 in
     --chromocapd) chromocapd=$2; shift 2 ;;
