@@ -16,7 +16,7 @@ set -euo pipefail
 
 chromocapd="" db="" frames=1000000 out="" recording="" sink="json:/dev/null"
 every=5 record_frames=300 sequence=medley check=0 rss_tol_kb=2048 plot=1 replot=0
-usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 while [[ $# -gt 0 ]]; do
   case $1 in
     --chromocapd) chromocapd=$2; shift 2 ;;
