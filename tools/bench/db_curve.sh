@@ -79,10 +79,10 @@ for config in $CONFIGS; do
     nice -n "$NICE" "$CLI" evaluate --db "$db" --frames "$FRAMES" --seed "$SEED" --markdown "$eval.new" >/dev/null
     mv "$eval.new" "$eval"
   fi
-  # Rows: | sequence | frames | tracked | mean / median | baseline | ratio | 2-D | jitter | stages... | total |
+  # Rows: | sequence | frames | tracked | mean / median | baseline | ratio | 2-D | jitter | box on hand % | stages... | total |
   awk -F'|' -v pre="$n,$orient,$arts,$tilt,$roll,$cpu,$wall,$bytes" -v seed="$dbseed" 'NR > 2 {
       gsub(/ /, "", $0); split($5, e, "/");
-      printf "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", pre, $2, $3, $4, e[1], e[2], $6, $7, $8, $14, $(NF - 1), seed }' \
+      printf "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", pre, $2, $3, $4, e[1], e[2], $6, $7, $8, $15, $(NF - 1), seed }' \
     "$eval" >>"$CSV.new"
 done
 mv "$CSV.new" "$CSV"

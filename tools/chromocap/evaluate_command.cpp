@@ -42,17 +42,17 @@ double ms(std::uint64_t ns) { return static_cast<double>(ns) * 1e-6; }
 std::string table(const std::vector<eval::SequenceMetrics>& all) {
   std::ostringstream out;
   out << "| sequence | frames | tracked | joint error mm (mean / median) | mean-pose baseline mm | "
-         "ratio | 2-D error px | jitter mm (truth) |";
+         "ratio | 2-D error px | jitter mm (truth) | box on hand % |";
   for (const StageTimeField& f : kStageTimeFields) out << ' ' << f.name << " |";
-  out << "\n|---|---|---|---|---|---|---|---|";
+  out << "\n|---|---|---|---|---|---|---|---|---|";
   for (std::size_t i = 0; i < kStageTimeFields.size(); ++i) out << "---|";
   out << "\n";
   char line[512];
   for (const auto& m : all) {
-    std::snprintf(line, sizeof line, "| %s | %d | %d | %.1f / %.1f | %.1f | %.2f | %.1f | %.2f (%.2f) |",
+    std::snprintf(line, sizeof line, "| %s | %d | %d | %.1f / %.1f | %.1f | %.2f | %.1f | %.2f (%.2f) | %.1f |",
                   m.name.c_str(), m.frames, m.found, m.jointErrorMm, m.jointErrorMedianMm,
                   m.meanPoseErrorMm, m.meanPoseErrorMm > 0 ? m.jointErrorMm / m.meanPoseErrorMm : 0.0,
-                  m.keypointErrorPx, m.jitterMm, m.truthJitterMm);
+                  m.keypointErrorPx, m.jitterMm, m.truthJitterMm, 100.0 * m.boxOnHand);
     out << line;
     for (const StageTimeField& f : kStageTimeFields) {
       std::snprintf(line, sizeof line, " %.2f |", ms(m.medianTimes.*f.field));

@@ -18,6 +18,15 @@ float keypointError(const Joints2& estimate, const Joints2& truth) {
   return sum / kJointCount;
 }
 
+bool boxHoldsHand(const GloveBox& box, const Joints2& truth) {
+  const float m = 0.25f * box.width;
+  bool all = true;
+  for (const Vec2f& j : truth)
+    all = all && j.x() >= box.x - m && j.x() <= box.x + box.width + m && j.y() >= box.y - m &&
+          j.y() <= box.y + box.height + m;
+  return all;
+}
+
 namespace {
 
 double median(std::vector<double> v) {
@@ -71,7 +80,9 @@ SequenceMetrics summarise(const std::string& name, const std::vector<FrameRecord
     ++m.found;
     errors.push_back(rootRelativeJointError(f.estimate3, f.truth3));
     keypoints += keypointError(f.estimate2, f.truth2);
+    m.boxOnHand += boxHoldsHand(f.box, f.truth2) ? 1.0 : 0.0;
   }
+  if (m.found > 0) m.boxOnHand /= m.found;
   if (!errors.empty()) {
     double total = 0.0;
     for (double e : errors) total += e;

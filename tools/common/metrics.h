@@ -18,6 +18,7 @@ struct FrameRecord {
   HandPose truth = HandPose::Zero();
   Joints3 estimate3{}, truth3{};
   Joints2 estimate2{}, truth2{};
+  GloveBox box;  // the tracker's glove box (TrackedPose::box), pixels
   StageTimes times;
 };
 
@@ -25,6 +26,11 @@ struct FrameRecord {
 // global translation taken out, as hand-pose benchmarks report it.
 float rootRelativeJointError(const Joints3& estimate, const Joints3& truth);
 float keypointError(const Joints2& estimate, const Joints2& truth);  // mean px
+// The glove's box is on the hand: every true 2-D joint lies inside the box grown by a quarter
+// of its side on each side (the box is the square crop; a pointing fingertip may poke out).
+// A box that took in an object beside the hand still holds the hand; the joint error says
+// what the object cost.
+bool boxHoldsHand(const GloveBox& box, const Joints2& truth);
 
 struct SequenceMetrics {
   std::string name;
@@ -35,6 +41,7 @@ struct SequenceMetrics {
   double jitterMm = 0;       // §6.2: mean |J_t - mean(J_t-2..t+2)| of the estimate (mm)
   double truthJitterMm = 0;  // the same of the ground truth: the part that is real motion
   double meanPoseErrorMm = 0;  // baseline: always answer the sequence's mean pose
+  double boxOnHand = 0;        // share of found frames whose box holds the hand (boxHoldsHand)
   StageTimes medianTimes;      // per stage, over found frames
 };
 

@@ -61,6 +61,7 @@ SequenceRun SequenceRunner::run(Tracker& tracker, SimulatedFrameSource& source,
     r.truth3 = simulated.truth.joints3;
     r.estimate2 = pose.joints2;
     r.truth2 = simulated.truth.joints2;
+    r.box = pose.box;
     r.times = tracker.diagnostics().times;
     const float error = pose.found ? rootRelativeJointError(r.estimate3, r.truth3) : 0.0f;
     if (options.perFrame) {
@@ -71,11 +72,12 @@ SequenceRun SequenceRunner::run(Tracker& tracker, SimulatedFrameSource& source,
       if (pose.found)
         std::snprintf(line, sizeof line,
                       "%s frame %4d  joint error %6.1f mm  keypoints %6.1f px  conf %.2f  %6.2f ms  "
-                      "box %4.0f %4.0f %4.0f  %s\n",
+                      "box %4.0f %4.0f %4.0f%s  %s\n",
                       source.name().c_str(), i, error, keypointError(r.estimate2, r.truth2),
                       pose.confidence, static_cast<double>(r.times.total) * 1e-6,
                       static_cast<double>(d.crop.centreX), static_cast<double>(d.crop.centreY),
-                      static_cast<double>(2.0f * d.crop.halfSize), search);
+                      static_cast<double>(2.0f * d.crop.halfSize),
+                      boxHoldsHand(r.box, r.truth2) ? "" : " off the hand", search);
       else
         std::snprintf(line, sizeof line, "%s frame %4d  no glove\n", source.name().c_str(), i);
       *options.perFrame << line << std::flush;
