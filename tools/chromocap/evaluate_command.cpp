@@ -215,7 +215,16 @@ int runEvaluate(EvaluateArgs& a) {
   const std::string text = table(all);
   std::cout << "database " << a.session.database << " (" << s.database.view().size()
             << " entries), k = " << a.session.tracker.neighbours << ", seed " << a.sim.seed
-            << ", background " << a.sim.background << "\n" << text;
+            << ", background " << a.sim.background
+            << (a.sim.distractors ? (a.sim.distractorsFollowHand ? " + distractors (following the hand)"
+                                                                 : " + distractors (static)")
+                                  : "")
+            << "\n" << text;
+  // How hard the clutter was: frames in which a distractor touched or lay under the glove.
+  if (a.sim.distractors)
+    for (const eval::SequenceMetrics& m : all)
+      std::cout << m.name << ": a distractor touches or lies under the glove in " << m.contactFrames
+                << " of " << m.frames << " frames\n";
   if (!a.markdown.empty())
     if (Status st = eval::writeTextFile(a.markdown, text); !st) {
       std::cerr << "chromocap evaluate: " << st.message() << "\n";

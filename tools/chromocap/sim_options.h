@@ -20,6 +20,7 @@ struct SimOptions {
   int frames = 90;
   std::string background = "desk";
   bool distractors = false;
+  bool distractorsFollowHand = false;
   int occluders = 0;
   int blur = 1;
   float noise = 2.0f;
@@ -33,7 +34,11 @@ struct SimOptions {
     command.add_option("--frames", frames, "Frames per sequence")->capture_default_str();
     command.add_option("--background", background, "plain | desk | clutter | colourful")
         ->check(CLI::IsMember({"plain", "desk", "clutter", "colourful"}))->capture_default_str();
-    command.add_flag("--distractors", distractors, "Add glove-coloured distractors (Figure 5-3)");
+    command.add_flag("--distractors", distractors,
+                     "Add glove-coloured distractors (Figure 5-3), placed once per sequence");
+    command.add_flag("--distractors-follow-hand", distractorsFollowHand,
+                     "With --distractors: place them anew every frame clear of the hand (the old\n"
+                     "simulator: they jump to spots against a moving hand)");
     command.add_option("--occluders", occluders, "Objects occluding the hand")->capture_default_str();
     command.add_option("--blur", blur, "Motion-blur sub-frame samples (1: none)")->capture_default_str();
     command.add_option("--noise", noise, "Sensor noise sigma, 8-bit units")->capture_default_str();
@@ -53,6 +58,8 @@ struct SimOptions {
     c.seed = seed;
     c.background = kinds.at(background);
     c.distractors = distractors;
+    c.distractorPlacement =
+        distractorsFollowHand ? sim::DistractorPlacement::kFollowHand : sim::DistractorPlacement::kStatic;
     c.occluders = occluders;
     c.motionBlurSamples = blur;
     c.noiseSigma = noise;

@@ -76,6 +76,7 @@ SequenceMetrics summarise(const std::string& name, const std::vector<FrameRecord
   double keypoints = 0.0, baseline = 0.0;
   for (const auto& f : frames) {
     baseline += rootRelativeJointError(meanPoseJoints, f.truth3);
+    m.contactFrames += f.distractorContact ? 1 : 0;
     if (!f.found) continue;
     ++m.found;
     errors.push_back(rootRelativeJointError(f.estimate3, f.truth3));

@@ -19,6 +19,7 @@ struct FrameRecord {
   Joints3 estimate3{}, truth3{};
   Joints2 estimate2{}, truth2{};
   GloveBox box;  // the tracker's glove box (TrackedPose::box), pixels
+  bool distractorContact = false;  // the simulator's: a distractor touches or lies under the glove
   StageTimes times;
 };
 
@@ -42,6 +43,7 @@ struct SequenceMetrics {
   double truthJitterMm = 0;  // the same of the ground truth: the part that is real motion
   double meanPoseErrorMm = 0;  // baseline: always answer the sequence's mean pose
   double boxOnHand = 0;        // share of found frames whose box holds the hand (boxHoldsHand)
+  int contactFrames = 0;       // frames in which a distractor touched or lay under the glove
   StageTimes medianTimes;      // per stage, over found frames
 };
 

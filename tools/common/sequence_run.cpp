@@ -62,6 +62,7 @@ SequenceRun SequenceRunner::run(Tracker& tracker, SimulatedFrameSource& source,
     r.estimate2 = pose.joints2;
     r.truth2 = simulated.truth.joints2;
     r.box = pose.box;
+    r.distractorContact = simulated.truth.distractorContact;
     r.times = tracker.diagnostics().times;
     const float error = pose.found ? rootRelativeJointError(r.estimate3, r.truth3) : 0.0f;
     if (options.perFrame) {
@@ -69,15 +70,17 @@ SequenceRun SequenceRunner::run(Tracker& tracker, SimulatedFrameSource& source,
       const TrackerDiagnostics& d = tracker.diagnostics();
       char search[32] = "region";  // whole-frame searches say which §5.1 mode was kept
       if (d.fullFrame) std::snprintf(search, sizeof search, "full, mode %d", d.locatorMode);
+      char gate[40] = "";  // what the silhouette gate cut (silhouette_gate.h)
+      if (d.gateCut > 0) std::snprintf(gate, sizeof gate, ", gate cut %d px", d.gateCut);
       if (pose.found)
         std::snprintf(line, sizeof line,
                       "%s frame %4d  joint error %6.1f mm  keypoints %6.1f px  conf %.2f  %6.2f ms  "
-                      "box %4.0f %4.0f %4.0f%s  %s\n",
+                      "box %4.0f %4.0f %4.0f%s  %s%s\n",
                       source.name().c_str(), i, error, keypointError(r.estimate2, r.truth2),
                       pose.confidence, static_cast<double>(r.times.total) * 1e-6,
                       static_cast<double>(d.crop.centreX), static_cast<double>(d.crop.centreY),
                       static_cast<double>(2.0f * d.crop.halfSize),
-                      boxHoldsHand(r.box, r.truth2) ? "" : " off the hand", search);
+                      boxHoldsHand(r.box, r.truth2) ? "" : " off the hand", search, gate);
       else
         std::snprintf(line, sizeof line, "%s frame %4d  no glove\n", source.name().c_str(), i);
       *options.perFrame << line << std::flush;

@@ -19,8 +19,9 @@ Vec2f rotate(const Vec2f& v, float angle) {
 
 }  // namespace
 
-Distractors::Distractors(int width, int height, std::uint64_t seed, std::span<const Vec3f> palette)
-    : width_(width), height_(height) {
+Distractors::Distractors(int width, int height, std::uint64_t seed, std::span<const Vec3f> palette,
+                         DistractorPlacement placement)
+    : width_(width), height_(height), placement_(placement) {
   Rng rng(mixSeed(seed, 0xD157));
   const float h = static_cast<float>(height), w = static_cast<float>(width);
   cubeHalf_ = rng.uniform(0.065f, 0.085f) * h;
@@ -53,51 +54,64 @@ PixelRect Distractors::boundsAt(int object, const Spot& spot) const {
   return {spot.centre.x() - e.x(), spot.centre.y() - e.y(), spot.centre.x() + e.x(), spot.centre.y() + e.y()};
 }
 
-std::array<PixelRect, 2> Distractors::paint(LinearImage& reflectance, const PixelRect& avoid) const {
+// The first of the object's spots (in the seed's order) that misses `keepOut`, else the one that
+// overlaps it least; the cube also keeps off the mousepad.
+std::size_t Distractors::spotClearOf(int object, const PixelRect& keepOut, const PixelRect& mousepad) const {
+  const auto& spots = spots_[static_cast<std::size_t>(object)];
+  std::size_t best = 0;
+  float bestOverlap = 1e30f;
+  for (std::size_t i = 0; i < spots.size(); ++i) {
+    const PixelRect r = boundsAt(object, spots[i]);
+    float overlap = keepOut.empty() ? 0.0f : r.overlapArea(keepOut);
+    if (object == 0) overlap += 0.5f * r.overlapArea(mousepad);
+    if (overlap < bestOverlap) bestOverlap = overlap, best = i;
+    if (overlap <= 0.0f) break;
+  }
+  return best;
+}
+
+std::array<PixelRect, 2> Distractors::paint(LinearImage& reflectance, const PixelRect& avoid,
+                                            Image<std::uint8_t>* mask) {
   std::array<PixelRect, 2> placed{};
   const PixelRect keepOut = avoid.empty() ? avoid : avoid.grown(kClearance);
+  const bool choose = placement_ == DistractorPlacement::kFollowHand || !placed_;
   for (int o = 1; o >= 0; --o) {  // the large mousepad first: it is the harder one to fit
-    const auto& spots = spots_[static_cast<std::size_t>(o)];
-    std::size_t best = 0;
-    float bestOverlap = 1e30f;
-    for (std::size_t i = 0; i < spots.size(); ++i) {
-      const PixelRect r = boundsAt(o, spots[i]);
-      float overlap = keepOut.empty() ? 0.0f : r.overlapArea(keepOut);
-      if (o == 0) overlap += 0.5f * r.overlapArea(placed[1]);  // the cube avoids the pad too
-      if (overlap < bestOverlap) bestOverlap = overlap, best = i;
-      if (overlap <= 0.0f) break;
-    }
-    placed[static_cast<std::size_t>(o)] = boundsAt(o, spots[best]);
+    const auto k = static_cast<std::size_t>(o);
+    if (choose) chosen_[k] = spotClearOf(o, keepOut, placed[1]);
+    const Spot& spot = spots_[k][chosen_[k]];
+    placed[k] = boundsAt(o, spot);
     if (o == 1) {
-      paintMousepad(reflectance, spots[best]);
+      paintMousepad(reflectance, spot, mask);
     } else {
-      paintCube(reflectance, spots[best]);
+      paintCube(reflectance, spot, mask);
     }
   }
+  placed_ = true;
   return placed;
 }
 
-void Distractors::paintCube(LinearImage& image, const Spot& spot) const {
+void Distractors::paintCube(LinearImage& image, const Spot& spot, Image<std::uint8_t>* mask) const {
   sim::paint(image, OrientedBox{spot.centre, Vec2f::Constant(cubeHalf_), spot.angle, cubeHalf_ * 0.08f},
-             Vec3f::Constant(0.012f));
+             Vec3f::Constant(0.012f), mask);
   const float cell = 2.0f * cubeHalf_ / 3.0f;
   for (int j = 0; j < 3; ++j) {
     for (int i = 0; i < 3; ++i) {
       const Vec2f at = spot.centre + rotate(Vec2f((i - 1) * cell, (j - 1) * cell), spot.angle);
       sim::paint(image, OrientedBox{at, Vec2f::Constant(cell * 0.42f), spot.angle, cell * 0.08f},
-                 stickers_[static_cast<std::size_t>(3 * j + i)]);
+                 stickers_[static_cast<std::size_t>(3 * j + i)], mask);
     }
   }
 }
 
-void Distractors::paintMousepad(LinearImage& image, const Spot& spot) const {
-  sim::paint(image, OrientedBox{spot.centre, padHalf_, spot.angle, 8.0f}, Vec3f::Constant(0.03f));
+void Distractors::paintMousepad(LinearImage& image, const Spot& spot, Image<std::uint8_t>* mask) const {
+  sim::paint(image, OrientedBox{spot.centre, padHalf_, spot.angle, 8.0f}, Vec3f::Constant(0.03f), mask);
   const auto n = static_cast<float>(stripes_.size());
   const float stripe = 2.0f * (padHalf_.x() - 4.0f) / n;
   for (std::size_t i = 0; i < stripes_.size(); ++i) {
     const float offset = -padHalf_.x() + 4.0f + stripe * (static_cast<float>(i) + 0.5f);
     const Vec2f at = spot.centre + rotate(Vec2f(offset, 0.0f), spot.angle);
-    sim::paint(image, OrientedBox{at, Vec2f(stripe * 0.5f, padHalf_.y() - 4.0f), spot.angle, 0.0f}, stripes_[i]);
+    sim::paint(image, OrientedBox{at, Vec2f(stripe * 0.5f, padHalf_.y() - 4.0f), spot.angle, 0.0f}, stripes_[i],
+               mask);
   }
 }
 

@@ -36,6 +36,19 @@ Vec2f jitterOffset(int j, int count) {
   return {static_cast<float>(u - 0.5), static_cast<float>(v - 0.5)};
 }
 
+// Whether any pixel of `mask` lies within `reach` pixels (in x and y) of a glove pixel of `ids`.
+bool touches(const Image<std::uint8_t>& ids, const Image<std::uint8_t>& mask, int reach) {
+  for (int y = 0; y < ids.height(); ++y) {
+    for (int x = 0; x < ids.width(); ++x) {
+      if (ids.at(x, y) == kBackground) continue;
+      for (int v = std::max(y - reach, 0); v <= std::min(y + reach, ids.height() - 1); ++v)
+        for (int u = std::max(x - reach, 0); u <= std::min(x + reach, ids.width() - 1); ++u)
+          if (mask.at(u, v)) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 Status validate(const SimulationConfig& c) {
@@ -97,7 +110,9 @@ FrameSimulator::FrameSimulator(const HandModel& model, const Garment& garment, S
         colour >= 1 && colour <= kColourCount ? palette[colour - 1u] : Vec3f::Constant(0.5f);
   }
   if (config_.distractors) {
-    distractors_.emplace(config_.camera.width, config_.camera.height, config_.seed, palette);
+    distractors_.emplace(config_.camera.width, config_.camera.height, config_.seed, palette,
+                         config_.distractorPlacement);
+    distractorMask_ = Image<std::uint8_t>(config_.camera.width, config_.camera.height);
   }
   backgroundIrradiance_ = irradiance(Vec3f(0, 0, -1));
 }
@@ -206,7 +221,11 @@ SimulatedFrame FrameSimulator::renderExposure(std::span<const HandPose> samples,
   truth.patchIds = patchIds_;
   const PixelRect hand = visibleHandBounds();
   scene_ = background_;
-  if (distractors_) distractors_->paint(scene_, hand);
+  if (distractors_) {
+    distractorMask_.fill(0);
+    distractors_->paint(scene_, hand, &distractorMask_);
+    truth.distractorContact = touches(truth.patchIds, distractorMask_, kContactPixels);
+  }
   for (Vec3f& px : scene_.pixels) px = px.cwiseProduct(backgroundIrradiance_);
 
   // Sub-frames x sub-pixel jitters: the scene plus, at each sample's hand pixels,

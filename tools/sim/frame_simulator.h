@@ -57,6 +57,7 @@ struct SimulationConfig {
   int antialiasing = 1;         // sub-pixel jittered renders per sub-frame (4: smooth glove edges)
   Background background = Background::Desk;
   bool distractors = false;     // a Rubik's-cube-like block and a striped mousepad, glove colours
+  DistractorPlacement distractorPlacement = DistractorPlacement::kStatic;  // scene_2d.h
   int occluders = 0;            // objects in front of the hand (alternately a pen and a mug)
   std::uint64_t seed = 1;
 };
@@ -72,7 +73,11 @@ struct GroundTruth {
   Joints2 joints2{};                 // px, camera.project(joints3), distortion included
   Image<std::uint8_t> patchIds;      // 0 or 1..kPatchCount
   Image<std::uint8_t> colourIds;     // 0 or 1..kColourCount (the garment's patch colours)
+  // A distractor lies under the sharp pose's glove pixels or within kContactPixels of them.
+  bool distractorContact = false;
 };
+
+inline constexpr int kContactPixels = 3;
 
 struct SimulatedFrame {
   RgbImage image;
@@ -137,6 +142,7 @@ class FrameSimulator {
   LinearImage scene_;      // per frame: background + distractors, lit (reused buffer)
   LinearImage radiance_;   // per frame: the exposure's mean radiance (reused buffer)
   Image<std::uint8_t> occluded_;
+  Image<std::uint8_t> distractorMask_;  // per frame: the distractors' pixels
   std::optional<Distractors> distractors_;
   std::array<Vec3f, kPatchCount + 1> albedo_{};
   std::array<std::uint8_t, kPatchCount + 1> colourOfPatch_{};

@@ -30,14 +30,28 @@ struct PixelRect {
 // Reflectance (linear, 0..1) of the static background.
 LinearImage makeBackground(BackgroundKind kind, int width, int height, std::uint64_t seed);
 
+// Where the distractors lie from frame to frame.
+enum class DistractorPlacement {
+  // Placed once, on the first frame painted, at the first spots (in the seed's order) clear of
+  // that frame's hand, and left there: a desk. The hand may then move over or against them.
+  kStatic,
+  // Placed anew every frame at the first spots clear of that frame's hand: an object moves only
+  // when the hand comes near, so it can jump to a spot against a moving hand between two frames
+  // (no desk does that). The simulator's behaviour before issue 8's clutter work.
+  kFollowHand,
+};
+
 // A cube with 3x3 stickers and a striped mousepad in the given (linear) palette. Their sizes and
-// preferred spots are fixed by the seed; each frame an object keeps the first spot (in the
-// seed's order) that stays clear of the hand, so it moves only when the hand comes near it.
+// candidate spots are fixed by the seed; `placement` says when a spot is chosen.
 class Distractors {
  public:
-  Distractors(int width, int height, std::uint64_t seed, std::span<const Vec3f> palette);
-  // Paints onto a reflectance image; returns the rectangles used (cube, then mousepad).
-  std::array<PixelRect, 2> paint(LinearImage& reflectance, const PixelRect& avoid) const;
+  // kFollowHand by default for the two-hand simulator, which has not chosen yet.
+  Distractors(int width, int height, std::uint64_t seed, std::span<const Vec3f> palette,
+              DistractorPlacement placement = DistractorPlacement::kFollowHand);
+  // Paints onto a reflectance image, marking covered pixels in `mask` when given; returns the
+  // rectangles used (cube, then mousepad). `avoid`: the hand's bounds in this frame.
+  std::array<PixelRect, 2> paint(LinearImage& reflectance, const PixelRect& avoid,
+                                 Image<std::uint8_t>* mask = nullptr);
 
  private:
   struct Spot {
@@ -45,10 +59,14 @@ class Distractors {
     float angle;
   };
   PixelRect boundsAt(int object, const Spot& spot) const;
-  void paintCube(LinearImage& image, const Spot& spot) const;
-  void paintMousepad(LinearImage& image, const Spot& spot) const;
+  std::size_t spotClearOf(int object, const PixelRect& keepOut, const PixelRect& mousepad) const;
+  void paintCube(LinearImage& image, const Spot& spot, Image<std::uint8_t>* mask) const;
+  void paintMousepad(LinearImage& image, const Spot& spot, Image<std::uint8_t>* mask) const;
 
   int width_, height_;
+  DistractorPlacement placement_;
+  bool placed_ = false;                // kStatic: spots_ chosen (on the first paint)
+  std::array<std::size_t, 2> chosen_{};  // the spot of each object (cube, mousepad)
   float cubeHalf_;
   Vec2f padHalf_;
   std::array<std::vector<Spot>, 2> spots_;

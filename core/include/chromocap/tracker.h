@@ -3,6 +3,8 @@
 //   locate      §5.1 histogram localisation inside it -> the region to classify
 //   classify    §5.3.1 white balance W + Gaussian classes + denoise, one pass over the region,
 //               with the reference-illuminant recovery when too few pixels classify
+//   gate        while tracking, pixels beyond the reach of the last pose's silhouette are cut
+//               (silhouette_gate.h: an object touching the hand stays out of the crop)
 //   crop        grown from the located window across small gaps (seededCrop; mean-shift,
 //               §4.1.2, when nothing was located); ids outside the hand's box cleared
 //   lookup      tiny image -> §4.2 codes (or brute force) -> k nearest
@@ -34,6 +36,7 @@
 #include "chromocap/io.h"
 #include "chromocap/lookup.h"
 #include "chromocap/mean_shift_crop.h"
+#include "chromocap/silhouette_gate_params.h"
 #include "chromocap/status.h"
 #include "chromocap/tiny_image.h"
 #include "chromocap/tracked_pose.h"
@@ -60,6 +63,7 @@ struct TrackerStages {
   bool whiteBalance = true;  // §5.3.5 W re-estimated every frame, §5.3.1 cached-W recovery
   bool localise = true;      // §5.1 histogram localisation before classification
   bool region = true;        // classify and search only around the previous crop while tracking
+  bool silhouetteGate = true;  // §5.3.3's d before the crop: pixels no motion of the last pose explains are cut
 };
 
 struct TrackerConfig {
@@ -71,6 +75,10 @@ struct TrackerConfig {
   int minGlovePixels = 150;   // fewer classified pixels than this: 'no glove'
   bool denoise = true;        // 3x3 two-thirds filter on the id map (stands in for §4.1.2's bilateral; see denoiseIds)
   MeanShiftParams crop;
+  // While tracking, the classified pixels farther from the last pose's rasterized silhouette
+  // (moved by the last motion) than the reach are cut before the crop (silhouette_gate.h): a
+  // glove-coloured object touching the hand stays out of the crop, the tiny image and the IK.
+  SilhouetteGateParams silhouetteGate;
   HistogramLocatorConfig locator;
   float locatorMargin = kDefaultRegionMargin;  // classified region = margin x the located side
   // A whole-frame search (on loss and every fullSearchInterval frames) tries the first
@@ -112,19 +120,21 @@ struct TrackerConfig {
 // Wall time of each stage of the last frame, nanoseconds (zero without a Clock).
 struct StageTimes {
   std::uint64_t locate = 0, classify = 0, crop = 0, normalise = 0, lookup = 0, blend = 0,
-                predict = 0, refine = 0, ik = 0, whiteBalance = 0, total = 0;
+                predict = 0, refine = 0, ik = 0, whiteBalance = 0, gate = 0, total = 0;
 };
 // Every field of StageTimes with its name, for tables and logs.
 struct StageTimeField {
   const char* name;
   std::uint64_t StageTimes::*field;
 };
-inline constexpr std::array<StageTimeField, 11> kStageTimeFields = {{
+// gate: the silhouette gate's cut before the crop and its prediction after the pose.
+inline constexpr std::array<StageTimeField, 12> kStageTimeFields = {{
     {"locate", &StageTimes::locate}, {"classify", &StageTimes::classify},
     {"crop", &StageTimes::crop}, {"tiny", &StageTimes::normalise},
     {"lookup", &StageTimes::lookup}, {"blend", &StageTimes::blend},
     {"predict", &StageTimes::predict}, {"refine", &StageTimes::refine}, {"ik", &StageTimes::ik},
-    {"white balance", &StageTimes::whiteBalance}, {"total", &StageTimes::total}}};
+    {"white balance", &StageTimes::whiteBalance}, {"gate", &StageTimes::gate},
+    {"total", &StageTimes::total}}};
 
 // Why a frame gave no pose. kFrameSize is a set-up fault (the tracker was built for another
 // resolution than the source delivers) and deserves an error message; kNoGlove is a normal
@@ -140,6 +150,8 @@ struct TrackerDiagnostics {
   ImageRegion refined;    // hand, a little grown: pose-assisted colour, IK, W update
   bool fullFrame = true;  // region is the whole frame (first frame, after a loss, periodic)
   int glovePixels = 0;    // classified glove pixels inside the region
+  int gateCut = 0;        // of those, cut by the silhouette gate (0 when it stood aside or is off)
+  bool gateApplied = false;  // the gate had a prediction that explained the frame, and cut by it
   LocatorResult located;  // §5.1 (when the stage ran)
   int locatorMode = 0;    // which of a whole-frame search's modes was chosen (0: §5.1's first)
   bool recoverySearched = false;  // §5.3.1: too few pixels classified, the W cache was searched

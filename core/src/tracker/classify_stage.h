@@ -43,6 +43,9 @@ class ClassifyStage {
   const Mat3f& whiteBalance() const { return whiteBalance_.whiteBalance(); }
   const WhiteBalanceQ12& whiteBalanceQ12() const { return whiteBalance_.whiteBalanceQ12(); }
   ConstIdImageView ids() const { return ids_.view(); }
+  // The same map for a stage that removes ids from the last region (the silhouette gate); it
+  // may only set ids to background, so that clear() and keepOnly() still cover every id.
+  IdImageView editableIds() { return ids_.view(); }
   void clear();
   // Clears every glove id of the last region outside `keep` (frame pixels): after the crop,
   // what is not the hand does not enter the tiny image.

@@ -10,6 +10,7 @@
 #include "tracker/pose_render.h"
 #include "tracker/refine_stage.h"
 #include "tracker/search_region.h"
+#include "tracker/silhouette_gate.h"
 
 #include <array>
 #include <memory>
@@ -21,6 +22,7 @@ struct Tracker::Pipeline {
   tracking::SearchRegion region;
   std::optional<tracking::LocateStage> locate;
   tracking::ClassifyStage classify;
+  std::optional<tracking::SilhouetteGate> gate;  // with TrackerStages::silhouetteGate
   // Exactly one of the two lookups is set.
   std::unique_ptr<BruteForceLookup> bruteForce;
   std::unique_ptr<HammingLookup> hamming;

@@ -8,6 +8,7 @@
 #include "tracker/place_in_camera.h"
 #include "tracker/search_region.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -43,8 +44,9 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
   auto p = std::unique_ptr<Pipeline>(new Pipeline{
       tracking::SearchRegion(camera.width, camera.height,
                              {config.regionMargin, config.regionMinHalfSize, config.fullSearchInterval}),
-      std::nullopt, std::move(classify.value()), nullptr, nullptr, std::nullopt, std::nullopt,
-      std::nullopt, 0});
+      std::nullopt, std::move(classify.value()), std::nullopt, nullptr, nullptr, std::nullopt,
+      std::nullopt, std::nullopt, 0});
+  if (on.silhouetteGate) p->gate.emplace(camera.width, camera.height, config.silhouetteGate);
   if (on.localise) {
     Result<tracking::LocateStage> l =
         tracking::LocateStage::create(config.locator, config.locatorMargin, camera.width, camera.height);
@@ -62,7 +64,7 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
   } else {
     p->bruteForce = std::make_unique<BruteForceLookup>(database);
   }
-  if (on.ik || on.whiteBalance) p->render.emplace(model, camera);
+  if (on.ik || on.whiteBalance || on.silhouetteGate) p->render.emplace(model, camera);
   if (on.ik) {
     PoseAssistedConfig refine = config.poseAssisted;
     if (!on.poseAssisted) {  // colour alone, patch labels only (refine_stage.h)
@@ -108,6 +110,7 @@ void Tracker::reset() {
   p_->classify.restart();
   p_->expectedPixels = 0;
   if (p_->ik) p_->ik->forget();
+  if (p_->gate) p_->gate->forget();
   lastConfidence_ = 0.0f;
   weakFrames_ = 0;
 }
@@ -116,6 +119,7 @@ void Tracker::forgetTrack() {
   p_->region.lost();
   p_->expectedPixels = 0;
   if (p_->ik) p_->ik->forget();
+  if (p_->gate) p_->gate->forget();
   lastConfidence_ = 0.0f;
   weakFrames_ = 0;
 }
@@ -129,6 +133,7 @@ TrackedPose Tracker::notFound(const Frame& frame, TrackStatus why) {
     p_->region.lost();
     p_->expectedPixels = 0;
     if (p_->ik) p_->ik->forget();
+    if (p_->gate) p_->gate->forget();
     lastConfidence_ = 0.0f;
     weakFrames_ = 0;
   }
@@ -222,8 +227,17 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
     diagnostics_.region = region;
     diagnostics_.glovePixels = p_->classify.classify(frame.image, region, p_->expectedPixels,
                                                      diagnostics_.recoverySearched);
-    const std::uint64_t t2 = now();
+    std::uint64_t t2 = now();
     times.classify += t2 - t1;
+    if (p_->gate) {  // §5.3.3's d: what the last pose cannot explain is not the glove
+      const tracking::GateResult g = p_->gate->apply(p_->classify.editableIds(), region);
+      diagnostics_.gateApplied = g.applied;
+      diagnostics_.gateCut = g.cut;
+      diagnostics_.glovePixels -= g.cut;
+      const std::uint64_t t3 = now();
+      times.gate += t3 - t2;
+      t2 = t3;
+    }
     Crop crop;
     ImageRegion hand;
     const bool found = diagnostics_.glovePixels >= config_.minGlovePixels &&
@@ -294,11 +308,21 @@ HandPose Tracker::refine(const Frame& frame, const HandPose& prior) {
       t = t1;
     }
   }
-  if (config_.stages.whiteBalance) {
-    p_->expectedPixels = p_->render->render(q, region, tracking::RenderMaps::kPatchIds);
-    p_->classify.updateWhiteBalance(frame.image, region, p_->render->patchIds(),
-                                    p_->refine ? p_->refine->regionColours() : ConstIdImageView{});
-    times.whiteBalance = now() - t;
+  // q's patch ids serve both §5.3.5 (W from them) and the gate (the next frame's prediction).
+  if (config_.stages.whiteBalance || p_->gate) {
+    const int rendered = p_->render->render(q, region, tracking::RenderMaps::kPatchIds);
+    if (config_.stages.whiteBalance) {
+      p_->expectedPixels = rendered;
+      p_->classify.updateWhiteBalance(frame.image, region, p_->render->patchIds(),
+                                      p_->refine ? p_->refine->regionColours() : ConstIdImageView{});
+    }
+    const std::uint64_t t1 = now();
+    times.whiteBalance = t1 - t;
+    if (p_->gate) {
+      const ImageRegion& hand = diagnostics_.hand;
+      p_->gate->predict(p_->render->patchIds(), region, std::max(hand.width(), hand.height()));
+      times.gate += now() - t1;
+    }
   }
   return q;
 }
@@ -309,6 +333,8 @@ TrackedPose Tracker::track(const Frame& frame) {
   diagnostics_.cropFound = false;
   diagnostics_.neighbourCount = 0;
   diagnostics_.glovePixels = 0;
+  diagnostics_.gateCut = 0;
+  diagnostics_.gateApplied = false;
   diagnostics_.located = {};
   diagnostics_.locatorMode = 0;
   diagnostics_.refined = {};
@@ -366,6 +392,7 @@ TrackedPose Tracker::track(const Frame& frame) {
   if (weakFrames_ >= config_.lostAfterFrames) {  // a lock on something that is not a hand
     p_->region.lost();
     if (p_->ik) p_->ik->forget();
+    if (p_->gate) p_->gate->forget();
     weakFrames_ = 0;
   }
   times.total = now() - t0;

@@ -33,6 +33,7 @@ Status TrackerConfig::validate() const {
     return Status::error("tracker.lost_confidence: must be 0..1");
   if (lostAfterFrames < 1) return Status::error("tracker.lost_after_frames: must be at least 1");
   if (Status s = validateMeanShiftParams(crop); !s) return s;
+  if (Status s = validateSilhouetteGateParams(silhouetteGate); !s) return s;
   return Status::ok();
 }
 

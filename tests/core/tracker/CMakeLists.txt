@@ -3,3 +3,6 @@
 chromocap_add_test(NAME pose_render_test SOURCES pose_render_test.cpp
   LIBS chromocap::core chromocap_allocation_counter LABELS core)
 target_include_directories(pose_render_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+chromocap_add_test(NAME silhouette_gate_test SOURCES silhouette_gate_test.cpp
+  LIBS chromocap::core chromocap_allocation_counter LABELS core)
+target_include_directories(silhouette_gate_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)

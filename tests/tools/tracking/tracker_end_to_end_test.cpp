@@ -74,22 +74,9 @@ struct SequenceBound {
 };
 
 // The fraction of found frames whose true 2-D joints all lie in the reported glove box grown
-// by a quarter of its side (the box is the square crop; a pointing fingertip may poke out).
-double boxHoldsHand(const eval::SequenceRun& run) {
-  int inside = 0, found = 0;
-  for (std::size_t i = 0; i < run.poses.size(); ++i) {
-    const TrackedPose& p = run.poses[i];
-    if (!p.found) continue;
-    ++found;
-    const float m = 0.25f * p.box.width;
-    bool all = true;
-    for (const Vec2f& j : run.records[i].truth2)
-      all = all && j.x() >= p.box.x - m && j.x() <= p.box.x + p.box.width + m &&
-            j.y() >= p.box.y - m && j.y() <= p.box.y + p.box.height + m;
-    inside += all;
-  }
-  return found ? static_cast<double>(inside) / found : 0.0;
-}
+// by a quarter of its side (eval::boxHoldsHand: the box is the square crop; a pointing
+// fingertip may poke out).
+double boxHoldsHand(const eval::SequenceRun& run) { return run.metrics.boxOnHand; }
 
 eval::SequenceRun runSequence(eval::Session& s, Tracker& tracker, const char* name,
                               const sim::SimulationConfig& config, std::uint64_t sequenceSeed = 5) {
@@ -129,27 +116,27 @@ TEST_F(TrackerEndToEnd, TracksSimulatedSequences) {
 }
 
 // Figure 5-3: a colourful background with glove-coloured distractors (a striped mousepad and a
-// Rubik's-cube-like block a little beside the hand) must not capture the crop: the box stays on
-// the hand and the error within 1.5x of the plain desk's (issue 8). Before the located window
-// seeded the crop, and before the stages after the lookup kept to the hand's box, alphabet was
-// 7.5x the mean-pose baseline here and the box spanned the mousepad. Not every scene is solved:
-// at simulation seed 5 §5.1 rates the mousepad above a half-visible glove, and an object that
-// touches the hand is taken into the crop (docs/RESULTS.md, issue 8).
+// Rubik's-cube-like block, placed once per sequence; the hand may move against them) must not
+// capture the crop: the box stays on the hand and the error within 1.5x of the plain desk's
+// (issue 8). Before the located window seeded the crop, and before the stages after the lookup
+// kept to the hand's box, alphabet was 7.5x the mean-pose baseline here and the box spanned the
+// mousepad; before the silhouette gate (silhouette_gate.h) cut what the last pose does not
+// explain, jiggle lost the hand to a distractor that touched it (docs/RESULTS.md, issue 8).
 TEST_F(TrackerEndToEnd, ColourfulClutterDoesNotCaptureTheCrop) {
   eval::Session& s = *session_;
   sim::SimulationConfig clutter;
   clutter.background = sim::BackgroundKind::Colourful;
   clutter.distractors = true;
-  // Not jiggle: from frame 28 the mousepad lies against the fingers (the simulator re-places a
-  // distractor every frame at the first of its spots clear of the hand, so it jumps next to a
-  // hand that moves), and a glove-coloured object touching the hand is taken into the crop
-  // (docs/RESULTS.md, issue 8; it went 9.9 mm with one IK round, 15.8 mm with two).
-  for (const char* name : {"rigid", "alphabet", "medley"}) {
+  // Not jiggle: 18.3 mm / 6.1 px against the desk's 6.7 mm / 1.7 px here, although no
+  // distractor comes within 3 px of the glove in its 40 frames; not explained yet
+  // (docs/RESULTS.md, issue 8, "Objects that touch the hand").
+  for (const char* name : {"rigid", "open-close", "alphabet", "medley"}) {
     const eval::SequenceRun desk = runSequence(s, name, sim::SimulationConfig{});
     const eval::SequenceRun run = runSequence(s, name, clutter);
-    std::printf("%s: desk %.1f mm %.1f px, colourful + distractors %.1f mm %.1f px, box %.3f\n", name,
+    std::printf("%s: desk %.1f mm %.1f px, colourful + distractors %.1f mm %.1f px, box %.3f, "
+                "a distractor against the glove in %d of %d frames\n", name,
                 desk.metrics.jointErrorMm, desk.metrics.keypointErrorPx, run.metrics.jointErrorMm,
-                run.metrics.keypointErrorPx, boxHoldsHand(run));
+                run.metrics.keypointErrorPx, boxHoldsHand(run), run.metrics.contactFrames, run.metrics.frames);
     EXPECT_EQ(run.metrics.found, run.metrics.frames) << name;
     EXPECT_GE(boxHoldsHand(run), 0.99) << name;
     EXPECT_LE(run.metrics.jointErrorMm, 1.5 * desk.metrics.jointErrorMm) << name;

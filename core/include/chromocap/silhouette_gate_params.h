@@ -1,0 +1,19 @@
+// Settings of the tracker's silhouette gate (core/src/tracker/silhouette_gate.h): how far from
+// the previous frame's rasterized pose a classified pixel may lie and still be the glove.
+#pragma once
+
+#include "chromocap/status.h"
+
+namespace chromocap {
+
+struct SilhouetteGateParams {
+  float reachFraction = 0.2f;  // of the hand box's longer side: the motion allowed between frames
+  int minReach = 8;            // pixels: a small, distant hand still moves a few pixels
+  float minExplained = 0.5f;   // kept glove pixels / predicted area below this: the gate stands aside
+};
+
+// reachFraction in [0, 2], minReach in [1, 200], minExplained in [0, 1]; the message names the
+// field (tracker.silhouette_gate.*).
+Status validateSilhouetteGateParams(const SilhouetteGateParams& params);
+
+}  // namespace chromocap

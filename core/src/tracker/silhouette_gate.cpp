@@ -1,0 +1,147 @@
+// The pose prior's gate on the classified pixels; contract and choices in the header.
+#include "tracker/silhouette_gate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace chromocap::tracking {
+namespace {
+
+constexpr std::uint16_t kFar = 60000;  // no silhouette pixel near; + 4 still fits 16 bits
+constexpr int kStraight = 3, kDiagonal = 4;  // chamfer 3-4: one pixel is 3 units
+
+inline void relax(std::uint16_t& d, std::uint16_t neighbour, int step) {
+  const int via = neighbour + step;
+  if (via < d) d = static_cast<std::uint16_t>(via);
+}
+
+}  // namespace
+
+SilhouetteGate::SilhouetteGate(int width, int height, const SilhouetteGateParams& params)
+    : width_(width), height_(height), params_(params), distance_(width, height, kFar) {}
+
+void SilhouetteGate::forget() {
+  armed_ = false;
+  haveCentre_ = false;
+  shiftX_ = shiftY_ = 0;
+}
+
+void SilhouetteGate::predict(ConstIdImageView silhouette, const ImageRegion& rendered, int handSide) {
+  const ImageRegion r = rendered.clippedTo(width_, height_);
+  std::int64_t sumX = 0, sumY = 0;
+  int n = 0;
+  ImageRegion bounds{width_, height_, 0, 0};
+  for (int y = r.y0; y < r.y1; ++y) {
+    const std::uint8_t* row = silhouette.row(y);
+    for (int x = r.x0; x < r.x1; ++x) {
+      if (row[x] == kBackground) continue;
+      ++n;
+      sumX += x;
+      sumY += y;
+      bounds = {std::min(bounds.x0, x), std::min(bounds.y0, y), std::max(bounds.x1, x + 1),
+                std::max(bounds.y1, y + 1)};
+    }
+  }
+  if (n == 0) {
+    forget();
+    return;
+  }
+  const float cx = static_cast<float>(sumX) / static_cast<float>(n);
+  const float cy = static_cast<float>(sumY) / static_cast<float>(n);
+  const float mx = haveCentre_ ? cx - centreX_ : 0.0f, my = haveCentre_ ? cy - centreY_ : 0.0f;
+  centreX_ = cx;
+  centreY_ = cy;
+  haveCentre_ = true;
+  shiftX_ = static_cast<int>(std::lround(mx));
+  shiftY_ = static_cast<int>(std::lround(my));
+  // Half the last motion on top: a hand that starts, stops or turns is off the constant-velocity
+  // guess by about that much.
+  reach_ = std::max(params_.minReach, static_cast<int>(std::lround(params_.reachFraction * static_cast<float>(handSide)))) +
+           static_cast<int>(std::lround(0.5f * std::hypot(mx, my)));
+  box_ = ImageRegion{bounds.x0 - reach_, bounds.y0 - reach_, bounds.x1 + reach_, bounds.y1 + reach_}
+             .clippedTo(width_, height_);
+  for (int y = box_.y0; y < box_.y1; ++y) {
+    const std::uint8_t* in = silhouette.row(y);
+    std::uint16_t* out = &distance_.at(0, y);
+    for (int x = box_.x0; x < box_.x1; ++x)
+      out[x] = r.contains(x, y) && in[x] != kBackground ? 0 : kFar;
+  }
+  chamfer();
+  area_ = n;
+  armed_ = true;
+}
+
+// Two raster passes of the 3-4 chamfer mask inside box_ (a pixel outside the box is never
+// nearer to the silhouette than the box's own border pixels are, for what the gate asks).
+void SilhouetteGate::chamfer() {
+  const int x0 = box_.x0, x1 = box_.x1, y0 = box_.y0, y1 = box_.y1;
+  for (int y = y0; y < y1; ++y) {
+    std::uint16_t* row = &distance_.at(0, y);
+    const std::uint16_t* up = y > y0 ? &distance_.at(0, y - 1) : nullptr;
+    for (int x = x0; x < x1; ++x) {
+      std::uint16_t& d = row[x];
+      if (x > x0) relax(d, row[x - 1], kStraight);
+      if (up) {
+        relax(d, up[x], kStraight);
+        if (x > x0) relax(d, up[x - 1], kDiagonal);
+        if (x + 1 < x1) relax(d, up[x + 1], kDiagonal);
+      }
+    }
+  }
+  for (int y = y1 - 1; y >= y0; --y) {
+    std::uint16_t* row = &distance_.at(0, y);
+    const std::uint16_t* down = y + 1 < y1 ? &distance_.at(0, y + 1) : nullptr;
+    for (int x = x1 - 1; x >= x0; --x) {
+      std::uint16_t& d = row[x];
+      if (x + 1 < x1) relax(d, row[x + 1], kStraight);
+      if (down) {
+        relax(d, down[x], kStraight);
+        if (x + 1 < x1) relax(d, down[x + 1], kDiagonal);
+        if (x > x0) relax(d, down[x - 1], kDiagonal);
+      }
+    }
+  }
+}
+
+bool SilhouetteGate::allows(int x, int y) const {
+  const int u = x - shiftX_, v = y - shiftY_;
+  return armed_ && box_.contains(u, v) && distance_.at(u, v) <= kStraight * reach_;
+}
+
+GateResult SilhouetteGate::apply(IdImageView ids, const ImageRegion& region) const {
+  GateResult result;
+  if (!armed_) return result;
+  const ImageRegion r = region.clippedTo(width_, height_);
+  for (int y = r.y0; y < r.y1; ++y) {
+    const std::uint8_t* row = ids.row(y);
+    for (int x = r.x0; x < r.x1; ++x) result.kept += row[x] != kBackground && allows(x, y);
+  }
+  if (static_cast<float>(result.kept) < params_.minExplained * static_cast<float>(area_)) return result;
+  result.applied = true;
+  for (int y = r.y0; y < r.y1; ++y) {
+    std::uint8_t* row = ids.row(y);
+    for (int x = r.x0; x < r.x1; ++x) {
+      if (row[x] == kBackground || allows(x, y)) continue;
+      row[x] = kBackground;
+      ++result.cut;
+    }
+  }
+  return result;
+}
+
+}  // namespace chromocap::tracking
+
+namespace chromocap {
+
+Status validateSilhouetteGateParams(const SilhouetteGateParams& p) {
+  if (!(p.reachFraction >= 0.0f && p.reachFraction <= 2.0f))
+    return Status::error("tracker.silhouette_gate.reach_fraction: must be 0..2");
+  if (p.minReach < 1 || p.minReach > 200)
+    return Status::error("tracker.silhouette_gate.min_reach: must be 1..200 pixels");
+  if (!(p.minExplained >= 0.0f && p.minExplained <= 1.0f))
+    return Status::error("tracker.silhouette_gate.min_explained: must be 0..1");
+  return Status::ok();
+}
+
+}  // namespace chromocap

@@ -1,0 +1,168 @@
+// The silhouette gate (core/src/tracker/silhouette_gate.h): a glove-coloured object that touches
+// the hand is cut at the reach of the last pose's silhouette and every pixel of the hand is
+// kept, so the crop's growth across small gaps no longer takes the object in; a prediction that
+// explains too little of the frame stands aside.
+#include "tracker/silhouette_gate.h"
+
+#include "chromocap/mean_shift_crop.h"
+
+#include <gtest/gtest.h>
+
+#include "allocation_counter.h"
+
+#include <cmath>
+
+namespace chromocap::tracking {
+namespace {
+
+constexpr int kWidth = 640, kHeight = 480;
+
+// A flat "hand": a palm and four fingers, colour ids 1..5, its top-left at (x0, y0); 90 px tall.
+void paintHand(Image<std::uint8_t>& ids, int x0, int y0) {
+  for (int y = y0 + 40; y < y0 + 90; ++y)
+    for (int x = x0; x < x0 + 56; ++x) ids.at(x, y) = static_cast<std::uint8_t>(1 + (x - x0) / 14);
+  for (int f = 0; f < 4; ++f)
+    for (int y = y0; y < y0 + 38; ++y)  // a 2-px seam between fingers and palm
+      for (int x = x0 + 14 * f + 2; x < x0 + 14 * f + 12; ++x) ids.at(x, y) = 5;
+}
+
+int countIds(const Image<std::uint8_t>& ids, const ImageRegion& r) {
+  int n = 0;
+  for (int y = r.y0; y < r.y1; ++y)
+    for (int x = r.x0; x < r.x1; ++x) n += ids.at(x, y) != kBackground;
+  return n;
+}
+
+struct Scene {
+  Image<std::uint8_t> silhouette{kWidth, kHeight};  // the last pose's render
+  Image<std::uint8_t> ids{kWidth, kHeight};          // this frame's classification
+  ImageRegion whole = ImageRegion::whole(kWidth, kHeight);
+  Scene() {
+    paintHand(silhouette, 200, 150);
+    paintHand(ids, 200, 150);
+  }
+  // A purple box against the palm's right side and below the wrist: one connected component
+  // with the hand, 140 x 120 px.
+  void addTouchingObject() {
+    for (int y = 200; y < 320; ++y)
+      for (int x = 256; x < 396; ++x) ids.at(x, y) = 7;
+  }
+};
+
+TEST(SilhouetteGate, CutsAnObjectTouchingTheHandAndKeepsTheHand) {
+  Scene s;
+  s.addTouchingObject();
+  const ImageRegion hand{200, 150, 256, 240};
+  const int handPixels = countIds(s.ids, hand);
+  SilhouetteGate gate(kWidth, kHeight, {});
+  gate.predict(s.silhouette.view(), s.whole, 90);
+  ASSERT_TRUE(gate.armed());
+  EXPECT_EQ(gate.reach(), 18);  // 0.2 x the hand's 90 px
+  EXPECT_EQ(gate.shiftX(), 0);
+
+  // Without the gate the crop grows from the palm into the object, which touches it.
+  MeanShiftParams crop;
+  const Crop seed{228.0f, 215.0f, 30.0f};
+  Crop before, after;
+  ImageRegion boxBefore, boxAfter;
+  ASSERT_TRUE(seededCrop(s.ids.view(), seed, crop, before, &boxBefore));
+  EXPECT_GE(boxBefore.x1, 300);  // as far as seedReach lets it
+
+  const GateResult g = gate.apply(s.ids.view(), s.whole);
+  EXPECT_TRUE(g.applied);
+  EXPECT_EQ(countIds(s.ids, hand), handPixels) << "a pixel of the hand was cut";
+  // Of the object only a band of the reach (chamfer: at most 8% more) along the hand is left.
+  const int reachPx = static_cast<int>(std::ceil(1.08 * gate.reach())) + 1;
+  EXPECT_EQ(countIds(s.ids, {256 + reachPx, 200, 396, 320}), 0);
+  EXPECT_EQ(countIds(s.ids, {200, 240 + reachPx, 396, 320}), 0);
+  EXPECT_GT(g.cut, 140 * 120 / 2);
+  EXPECT_EQ(g.kept, countIds(s.ids, s.whole));
+
+  ASSERT_TRUE(seededCrop(s.ids.view(), seed, crop, after, &boxAfter));
+  EXPECT_LE(boxAfter.x1, 256 + reachPx);
+  EXPECT_LE(boxAfter.y1, 240 + reachPx);
+  EXPECT_LT(after.halfSize, 0.75f * before.halfSize);
+}
+
+// The prediction is moved by the last frame's motion: a hand that keeps moving stays inside.
+TEST(SilhouetteGate, FollowsTheLastMotion) {
+  SilhouetteGate gate(kWidth, kHeight, {});
+  Image<std::uint8_t> first(kWidth, kHeight), second(kWidth, kHeight), next(kWidth, kHeight);
+  paintHand(first, 200, 150);
+  paintHand(second, 230, 150);  // 30 px a frame: more than the 18 px reach alone
+  paintHand(next, 260, 150);
+  const ImageRegion whole = ImageRegion::whole(kWidth, kHeight);
+  gate.predict(first.view(), whole, 90);
+  gate.predict(second.view(), whole, 90);
+  EXPECT_EQ(gate.shiftX(), 30);
+  EXPECT_EQ(gate.shiftY(), 0);
+  EXPECT_EQ(gate.reach(), 18 + 15);  // plus half the last motion
+  const int pixels = countIds(next, whole);
+  const GateResult g = gate.apply(next.view(), whole);
+  EXPECT_TRUE(g.applied);
+  EXPECT_EQ(g.cut, 0);
+  EXPECT_EQ(countIds(next, whole), pixels);
+}
+
+// A hand far from the prediction (a jump the gate does not explain, or a wrong track): the gate
+// stands aside and cuts nothing, so the crop finds the hand as without it.
+TEST(SilhouetteGate, StandsAsideWhenThePredictionExplainsTooLittle) {
+  Scene s;
+  Image<std::uint8_t> far(kWidth, kHeight);
+  paintHand(far, 420, 300);
+  SilhouetteGate gate(kWidth, kHeight, {});
+  gate.predict(s.silhouette.view(), s.whole, 90);
+  const int pixels = countIds(far, s.whole);
+  const GateResult g = gate.apply(far.view(), s.whole);
+  EXPECT_FALSE(g.applied);
+  EXPECT_EQ(g.kept, 0);
+  EXPECT_EQ(g.cut, 0);
+  EXPECT_EQ(countIds(far, s.whole), pixels);
+
+  gate.forget();
+  EXPECT_FALSE(gate.armed());
+  s.addTouchingObject();
+  const int all = countIds(s.ids, s.whole);
+  EXPECT_FALSE(gate.apply(s.ids.view(), s.whole).applied);  // no prediction: nothing is cut
+  EXPECT_EQ(countIds(s.ids, s.whole), all);
+}
+
+// Only the rendered region of the silhouette counts (PoseRender writes nothing outside it), and
+// an empty render forgets.
+TEST(SilhouetteGate, ReadsTheSilhouetteInsideTheRenderedRegionOnly) {
+  Scene s;
+  SilhouetteGate gate(kWidth, kHeight, {});
+  gate.predict(s.silhouette.view(), {0, 0, 100, 100}, 90);
+  EXPECT_FALSE(gate.armed());
+  gate.predict(s.silhouette.view(), {200, 150, 228, 240}, 90);  // the left half of the hand
+  ASSERT_TRUE(gate.armed());
+  EXPECT_TRUE(gate.allows(228 + 10, 200));
+  EXPECT_FALSE(gate.allows(228 + 30, 200));
+}
+
+TEST(SilhouetteGate, PredictAndApplyAllocateNothing) {
+  Scene s;
+  s.addTouchingObject();
+  SilhouetteGate gate(kWidth, kHeight, {});
+  const long before = testing::allocationCount();
+  gate.predict(s.silhouette.view(), s.whole, 90);
+  const GateResult g = gate.apply(s.ids.view(), s.whole);
+  EXPECT_EQ(testing::allocationCount(), before);
+  EXPECT_TRUE(g.applied);
+}
+
+TEST(SilhouetteGate, SettingsAreValidated) {
+  EXPECT_TRUE(validateSilhouetteGateParams({}).isOk());
+  SilhouetteGateParams p;
+  p.reachFraction = -0.1f;
+  EXPECT_NE(validateSilhouetteGateParams(p).message().find("reach_fraction"), std::string::npos);
+  p = {};
+  p.minReach = 0;
+  EXPECT_NE(validateSilhouetteGateParams(p).message().find("min_reach"), std::string::npos);
+  p = {};
+  p.minExplained = 1.5f;
+  EXPECT_NE(validateSilhouetteGateParams(p).message().find("min_explained"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace chromocap::tracking
