@@ -109,23 +109,41 @@ bool SilhouetteGate::allows(int x, int y) const {
   return armed_ && box_.contains(u, v) && distance_.at(u, v) <= kStraight * reach_;
 }
 
+// Row by row: in row y the prediction's row is v = y - shiftY_, and only the columns whose
+// u = x - shiftX_ fall in the box can be allowed; the rest of the row is cut whole.
 GateResult SilhouetteGate::apply(IdImageView ids, const ImageRegion& region) const {
   GateResult result;
   if (!armed_) return result;
   const ImageRegion r = region.clippedTo(width_, height_);
+  const int limit = kStraight * reach_;
+  const int xa = std::clamp(box_.x0 + shiftX_, r.x0, r.x1), xb = std::clamp(box_.x1 + shiftX_, r.x0, r.x1);
+  const auto predicted = [&](int y) -> const std::uint16_t* {
+    const int v = y - shiftY_;
+    return v >= box_.y0 && v < box_.y1 ? &distance_.at(0, v) : nullptr;
+  };
   for (int y = r.y0; y < r.y1; ++y) {
+    const std::uint16_t* d = predicted(y);
+    if (!d) continue;
     const std::uint8_t* row = ids.row(y);
-    for (int x = r.x0; x < r.x1; ++x) result.kept += row[x] != kBackground && allows(x, y);
+    for (int x = xa; x < xb; ++x) result.kept += row[x] != kBackground && d[x - shiftX_] <= limit;
   }
   if (static_cast<float>(result.kept) < params_.minExplained * static_cast<float>(area_)) return result;
   result.applied = true;
+  const auto cut = [&](std::uint8_t& id) {
+    result.cut += id != kBackground;
+    id = kBackground;
+  };
   for (int y = r.y0; y < r.y1; ++y) {
     std::uint8_t* row = ids.row(y);
-    for (int x = r.x0; x < r.x1; ++x) {
-      if (row[x] == kBackground || allows(x, y)) continue;
-      row[x] = kBackground;
-      ++result.cut;
+    const std::uint16_t* d = predicted(y);
+    if (!d) {
+      for (int x = r.x0; x < r.x1; ++x) cut(row[x]);
+      continue;
     }
+    for (int x = r.x0; x < xa; ++x) cut(row[x]);
+    for (int x = xa; x < xb; ++x)
+      if (d[x - shiftX_] > limit) cut(row[x]);
+    for (int x = xb; x < r.x1; ++x) cut(row[x]);
   }
   return result;
 }
