@@ -44,17 +44,17 @@ double ms(std::uint64_t ns) { return static_cast<double>(ns) * 1e-6; }
 std::string table(const std::vector<eval::SequenceMetrics>& all) {
   std::ostringstream out;
   out << "| sequence | frames | tracked | joint error mm (mean / median) | mean-pose baseline mm | "
-         "ratio | 2-D error px | jitter mm (truth) |";
+         "ratio | 2-D error px | jitter mm (truth) | box on hand % |";
   for (const StageTimeField& f : kStageTimeFields) out << ' ' << f.name << " |";
-  out << "\n|---|---|---|---|---|---|---|---|";
+  out << "\n|---|---|---|---|---|---|---|---|---|";
   for (std::size_t i = 0; i < kStageTimeFields.size(); ++i) out << "---|";
   out << "\n";
   char line[512];
   for (const auto& m : all) {
-    std::snprintf(line, sizeof line, "| %s | %d | %d | %.1f / %.1f | %.1f | %.2f | %.1f | %.2f (%.2f) |",
+    std::snprintf(line, sizeof line, "| %s | %d | %d | %.1f / %.1f | %.1f | %.2f | %.1f | %.2f (%.2f) | %.1f |",
                   m.name.c_str(), m.frames, m.found, m.jointErrorMm, m.jointErrorMedianMm,
                   m.meanPoseErrorMm, m.meanPoseErrorMm > 0 ? m.jointErrorMm / m.meanPoseErrorMm : 0.0,
-                  m.keypointErrorPx, m.jitterMm, m.truthJitterMm);
+                  m.keypointErrorPx, m.jitterMm, m.truthJitterMm, 100.0 * m.boxOnHand);
     out << line;
     for (const StageTimeField& f : kStageTimeFields) {
       std::snprintf(line, sizeof line, " %.2f |", ms(m.medianTimes.*f.field));
@@ -242,7 +242,16 @@ int runEvaluate(EvaluateArgs& a) {
   const std::string text = table(all);
   std::cout << "database " << a.session.database << " (" << s.database.view().size()
             << " entries), k = " << a.session.tracker.neighbours << ", seed " << a.sim.seed
-            << ", background " << a.sim.background << "\n" << text;
+            << ", background " << a.sim.background
+            << (a.sim.distractors ? (a.sim.distractorsFollowHand ? " + distractors (following the hand)"
+                                                                 : " + distractors (static)")
+                                  : "")
+            << "\n" << text;
+  // How hard the clutter was: frames in which a distractor touched or lay under the glove.
+  if (a.sim.distractors)
+    for (const eval::SequenceMetrics& m : all)
+      std::cout << m.name << ": a distractor touches or lies under the glove in " << m.contactFrames
+                << " of " << m.frames << " frames\n";
   if (a.breakdown) std::cout << "\n" << breakdownTable(breakdowns);
   if (!a.markdown.empty())
     if (Status st = eval::writeTextFile(a.markdown, text); !st) {

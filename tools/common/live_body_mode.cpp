@@ -98,12 +98,15 @@ Result<std::unique_ptr<LiveSession>> openBody(const LiveOptions& o) {
   const std::string garmentPath = o.session.garment.empty() ? defaultShirt() : o.session.garment;
   Result<Garment> garment = loadGarment(garmentPath);
   if (!garment) return Status::error(k.garment + ": " + garment.message());
-  Result<BodyModel> model = BodyModel::create();
-  if (!model) return model.status();
   Result<platform::DatabaseFile> db = platform::openDatabase(o.session.database, Verify::Full);
   if (!db) return Status::error(k.database + ": " + db.message());
   if (Status s = dbbuild::checkBodyDatabase(db->view(), *garment); !s)
     return Status::error(k.database + ": " + o.session.database + ": " + s.message());
+  // The model the database was rendered with: its lookups assume that arm length and width.
+  Result<BodyShape> shape = dbbuild::bodyShapeOf(db->view());
+  if (!shape) return Status::error(k.database + ": " + shape.message());
+  Result<BodyModel> model = BodyModel::create(*shape);
+  if (!model) return model.status();
 
   std::optional<CalibrationProfile> profile;
   if (!o.session.profile.empty()) {

@@ -15,6 +15,7 @@
 #include <mutex>
 #include <numbers>
 #include <optional>
+#include <sstream>
 #include <thread>
 
 namespace chromocap::dbbuild {
@@ -154,6 +155,19 @@ Status checkBodyDatabase(const DatabaseView& db, const Garment& garment) {
     return Status::error(db.sourceName() + ": built for garment '" + m.garmentName +
                          "', whose colouring differs from '" + garment.name + "'");
   return Status::ok();
+}
+
+Result<BodyShape> bodyShapeOf(const DatabaseView& db) {
+  const std::string& d = db.metadata().description;
+  std::istringstream in(d.rfind(kBodyDescriptionPrefix, 0) == 0 ? d.substr(std::string(kBodyDescriptionPrefix).size()) : "");
+  std::string armKey, shoulderKey;
+  BodyShape shape;
+  if (!(in >> armKey >> shape.armLengthMm >> shoulderKey >> shape.shoulderWidthMm) || armKey != "arm_mm" ||
+      shoulderKey != "shoulders_mm")
+    return Status::error(db.sourceName() + ": the description '" + d +
+                         "' does not give the body's shape ('body arm_mm A shoulders_mm S')");
+  if (Status s = shape.validate(); !s) return Status::error(db.sourceName() + ": " + s.message());
+  return shape;
 }
 
 }  // namespace chromocap::dbbuild

@@ -62,5 +62,8 @@ Result<DatabaseWriter> buildBodyDatabase(const BodyModel& model, const Garment& 
 
 // A database made by buildBodyDatabase for this garment, or an error naming what differs.
 Status checkBodyDatabase(const DatabaseView& db, const Garment& garment);
+// The arm length and shoulder width the database was rendered with (its description, written
+// by the builder); the error names the file when the description does not carry a valid shape.
+Result<BodyShape> bodyShapeOf(const DatabaseView& db);
 
 }  // namespace chromocap::dbbuild

@@ -64,6 +64,7 @@ SimulatedFrame FrameSimulator::renderExposure(std::span<const HandPose> samples,
   truth.patchIds = patchIds_;
   const PixelRect hand = idBounds(patchIds_);
   formation_.beginExposure(hand);
+  truth.distractorContact = formation_.distractorWithin(truth.patchIds, kContactPixels);
 
   // Sub-frames x sub-pixel jitters: the scene plus, at each sample's hand pixels,
   // (hand - scene) / samples. Jittering the image by sub-pixel offsets anti-aliases the edges.

@@ -43,7 +43,11 @@ struct GroundTruth {
   Joints2 joints2{};                 // px, camera.project(joints3), distortion included
   Image<std::uint8_t> patchIds;      // 0 or 1..kPatchCount
   Image<std::uint8_t> colourIds;     // 0 or 1..kColourCount (the garment's patch colours)
+  // A distractor lies under the sharp pose's glove pixels or within kContactPixels of them.
+  bool distractorContact = false;
 };
+
+inline constexpr int kContactPixels = 3;
 
 struct SimulatedFrame {
   RgbImage image;

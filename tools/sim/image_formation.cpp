@@ -61,7 +61,9 @@ ImageFormation::ImageFormation(const SimulationConfig& config, std::span<const V
                                  config_.seed)),
       occluded_(config_.camera.width, config_.camera.height) {
   if (config_.distractors) {
-    distractors_.emplace(config_.camera.width, config_.camera.height, config_.seed, palette);
+    distractors_.emplace(config_.camera.width, config_.camera.height, config_.seed, palette,
+                         config_.distractorPlacement);
+    distractorMask_ = Image<std::uint8_t>(config_.camera.width, config_.camera.height);
   }
   backgroundIrradiance_ = irradiance(Vec3f(0, 0, -1));
 }
@@ -76,9 +78,25 @@ Vec3f ImageFormation::irradiance(const Vec3f& normal) const {
 
 void ImageFormation::beginExposure(const PixelRect& hands) {
   scene_ = background_;
-  if (distractors_) distractors_->paint(scene_, hands);
+  if (distractors_) {
+    distractorMask_.fill(0);
+    distractors_->paint(scene_, hands, &distractorMask_);
+  }
   for (Vec3f& px : scene_.pixels) px = px.cwiseProduct(backgroundIrradiance_);
   radiance_ = scene_;
+}
+
+bool ImageFormation::distractorWithin(const Image<std::uint8_t>& ids, int reach) const {
+  if (!distractors_) return false;
+  for (int y = 0; y < ids.height(); ++y) {
+    for (int x = 0; x < ids.width(); ++x) {
+      if (ids.at(x, y) == kBackground) continue;
+      for (int v = std::max(y - reach, 0); v <= std::min(y + reach, ids.height() - 1); ++v)
+        for (int u = std::max(x - reach, 0); u <= std::min(x + reach, ids.width() - 1); ++u)
+          if (distractorMask_.at(u, v)) return true;
+    }
+  }
+  return false;
 }
 
 void ImageFormation::addShadedMesh(const Mesh& mesh, const PosedMesh& posed,

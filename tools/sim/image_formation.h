@@ -51,6 +51,9 @@ class ImageFormation {
 
   // Starts an exposure: the lit scene, distractors kept clear of `hands`, is the radiance.
   void beginExposure(const PixelRect& hands);
+  // Whether a distractor of the current exposure covers a pixel within `reach` pixels (in x and
+  // y) of a non-background pixel of `ids` (the ground truth's "touching" frames).
+  bool distractorWithin(const Image<std::uint8_t>& ids, int reach) const;
   // Adds weight * (shaded mesh - scene) at every pixel `triangles` covers, the normal
   // interpolated over the triangle; starting from beginExposure(), N calls with weight 1/N
   // leave the mean of N sub-frames. `albedo` is indexed by the mesh's patch ids (out of range: 0).
@@ -73,6 +76,7 @@ class ImageFormation {
   LinearImage radiance_;   // per frame: the exposure's mean radiance (reused buffer)
   Image<std::uint8_t> occluded_;
   std::optional<Distractors> distractors_;
+  Image<std::uint8_t> distractorMask_;  // per exposure: the distractors' pixels
   Vec3f backgroundIrradiance_ = Vec3f::Ones();
   SrgbEncoder encoder_;
 };

@@ -34,6 +34,7 @@ struct SimulationConfig {
   int antialiasing = 1;         // sub-pixel jittered renders per sub-frame (4: smooth glove edges)
   Background background = Background::Desk;
   bool distractors = false;     // a Rubik's-cube-like block and a striped mousepad, glove colours
+  DistractorPlacement distractorPlacement = DistractorPlacement::kStatic;  // scene_2d.h
   int occluders = 0;            // objects in front of the hand (alternately a pen and a mug)
   std::uint64_t seed = 1;
 };

@@ -88,6 +88,25 @@ TEST(BodyDatabase, BuildWriteOpenRoundTripsEntriesAndLooksThemUp) {
   for (int k = body_dof::kUsed; k < kDofCount; ++k) EXPECT_EQ(stored[k], 0.0f);
 }
 
+TEST(BodyDatabase, TheShapeItWasBuiltWithComesBackFromTheFile) {
+  Result<BodyModel> m = BodyModel::create(BodyShape{640.0f, 420.0f});
+  ASSERT_TRUE(m.isOk());
+  BodyBuildOptions o;
+  o.entries = 24;
+  o.threads = 2;
+  o.codeBits = 64;
+  Result<DatabaseWriter> w = buildBodyDatabase(*m, loadGarmentFile("shirt20.garment"), o);
+  ASSERT_TRUE(w.isOk()) << w.message();
+  Result<std::vector<std::byte>> bytes = w->serialise();
+  ASSERT_TRUE(bytes.isOk());
+  Result<DatabaseView> db = DatabaseView::open(*bytes, "tall.chromodb");
+  ASSERT_TRUE(db.isOk()) << db.message();
+  Result<BodyShape> shape = bodyShapeOf(*db);
+  ASSERT_TRUE(shape.isOk()) << shape.message();
+  EXPECT_FLOAT_EQ(shape->armLengthMm, 640.0f);
+  EXPECT_FLOAT_EQ(shape->shoulderWidthMm, 420.0f);
+}
+
 TEST(BodyDatabase, AHandGarmentIsRefusedNamingIt) {
   Result<BodyModel> m = BodyModel::create();
   ASSERT_TRUE(m.isOk());
