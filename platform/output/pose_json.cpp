@@ -1,38 +1,14 @@
 #include "chromocap/platform/output/pose_json.h"
 
-#include <charconv>
+#include "json_append.h"
+
 #include <cmath>
 
 namespace chromocap::platform {
-namespace {
 
-void appendFloat(std::string& out, float v) {
-  if (!std::isfinite(v)) {
-    out += "null";
-    return;
-  }
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
-}
-
-void appendUint(std::string& out, std::uint64_t v) {
-  char buf[24];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
-}
-
-template <typename Vec>
-void appendArray(std::string& out, const Vec& v, int n) {
-  out += '[';
-  for (int i = 0; i < n; ++i) {
-    if (i) out += ',';
-    appendFloat(out, v[i]);
-  }
-  out += ']';
-}
-
-}  // namespace
+using json::appendArray;
+using json::appendFloat;
+using json::appendUint;
 
 void appendPoseJson(const TrackedPose& p, std::string& out) {
   out += "{\"frame\":";
