@@ -81,7 +81,13 @@ Result<std::unique_ptr<MultiHandTracker>> MultiHandTracker::create(const Tracker
       if (hands[g].model->side() == side)
         return Status::error(name + ": hands " + std::to_string(g) + " and " + std::to_string(h) + " are both " +
                              toString(side) + " hands");
-    Result<std::unique_ptr<Tracker>> one = Tracker::create(tracker, *s.database, *s.model, colours, *s.garment, camera, clock);
+    // With two hands the silhouette gate is off: when the hands cross, a hand's predicted
+    // silhouette lies on the other glove, and the gate then holds the track there (measured:
+    // the right hand of the 4k crossing went 27.5 -> 131 mm with it, never recovering). The
+    // overlap between the two is handled by hiding the other glove's rendered pixels instead.
+    TrackerConfig handConfig = tracker;
+    if (hands.size() > 1) handConfig.stages.silhouetteGate = false;
+    Result<std::unique_ptr<Tracker>> one = Tracker::create(handConfig, *s.database, *s.model, colours, *s.garment, camera, clock);
     if (!one) return Status::error(name + " (" + toString(side) + "): " + one.message());
     t->trackers_[h] = std::move(one.value());
     if (hands.size() > 1) {
