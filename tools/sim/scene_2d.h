@@ -45,7 +45,8 @@ enum class DistractorPlacement {
 // candidate spots are fixed by the seed; `placement` says when a spot is chosen.
 class Distractors {
  public:
-  // kFollowHand by default for the two-hand simulator, which has not chosen yet.
+  // The simulators pass SimulationConfig::distractorPlacement (kStatic unless asked), through
+  // ImageFormation, for one hand and for two.
   Distractors(int width, int height, std::uint64_t seed, std::span<const Vec3f> palette,
               DistractorPlacement placement = DistractorPlacement::kFollowHand);
   // Paints onto a reflectance image, marking covered pixels in `mask` when given; returns the
