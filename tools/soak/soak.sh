@@ -139,8 +139,10 @@ sample() {
     seen=$((seen + 1))
     line=$(grep '^chromocapd: stats:' "$log" | sed -n "${seen}p")
     rss=$(awk '/^VmRSS:/ {print $2}' "/proc/$pid/status" 2>/dev/null || echo "")
-    fds=$(ls "/proc/$pid/fd" 2>/dev/null | wc -l)
     [[ -n $rss ]] || return 0
+    # The daemon may exit between the two reads; under pipefail a failed ls would end the script.
+    fds=$( { ls "/proc/$pid/fd" 2>/dev/null || true; } | wc -l)
+    kill -0 "$pid" 2>/dev/null || return 0
     now=$(( $(date +%s%N) - start ))
     echo "$line" | awk -v t="$now" -v rss="$rss" -v fds="$fds" '{
       for (i = 1; i <= NF; ++i) {
