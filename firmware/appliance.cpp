@@ -78,6 +78,7 @@ std::unique_ptr<RotatingRecorder> makeRecorder(const ApplianceConfig& config, co
   o.path = config.record;
   o.maxBytes = static_cast<std::uint64_t>(config.recordMaxMb) << 20;
   o.keep = config.recordKeep;
+  o.codec = config.recordRaw ? platform::RecordingCodec::Raw : platform::RecordingCodec::Deflate;
   std::string escaped;
   for (char c : uri) {
     if (c == '"' || c == '\\') escaped += '\\';
@@ -88,7 +89,8 @@ std::unique_ptr<RotatingRecorder> makeRecorder(const ApplianceConfig& config, co
 }
 
 bool sameRecording(const ApplianceConfig& a, const ApplianceConfig& b) {
-  return a.record == b.record && a.recordMaxMb == b.recordMaxMb && a.recordKeep == b.recordKeep;
+  return a.record == b.record && a.recordMaxMb == b.recordMaxMb && a.recordKeep == b.recordKeep &&
+         a.recordRaw == b.recordRaw;
 }
 
 void sendNeutral(eval::LiveSink& sink) {

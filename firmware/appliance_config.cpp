@@ -116,6 +116,10 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
     } else if (key == "record_keep") {
       if (!parseInt(value, 0, 1 << 20, config.recordKeep))
         return Status::error(where + "record_keep: '" + value + "' is not a count >= 0");
+    } else if (key == "record_codec") {
+      if (value == "deflate") config.recordRaw = false;
+      else if (value == "raw") config.recordRaw = true;
+      else return Status::error(where + "record_codec: '" + value + "' is not deflate or raw");
     } else if (key == "pace") {
       if (!parseDouble(value, 0.0, 1000.0, config.pace))
         return Status::error(where + "pace: '" + value + "' is not a frame rate within 0..1000");
@@ -125,7 +129,7 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
     } else {
       return Status::error(where + "unknown key '" + std::string(key) +
                            "' (known: database, garment, database2, garment2, colours, profile, scale_hand, source, source2, sink, sequence, frames, "
-                           "neighbours, lookup, rerank, strip, overlay, record, record_max_mb, record_keep, "
+                           "neighbours, lookup, rerank, strip, overlay, record, record_max_mb, record_keep, record_codec, "
                            "pace, stats)");
     }
   }

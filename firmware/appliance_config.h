@@ -45,6 +45,9 @@ struct ApplianceConfig {
   std::string record;
   int recordMaxMb = 0;
   int recordKeep = 0;
+  // record_codec: deflate (zlib, lossless, ~5x smaller; the default) or raw frames, which cost
+  // no CPU to write or to replay.
+  bool recordRaw = false;
   // Releases the frames of a recording or of the sim:NAME sequence in real time at this rate
   // (paced_source.h); 0: as fast as they come (sim:NAME then runs at its own 30 fps).
   double pace = 0;

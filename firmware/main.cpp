@@ -147,6 +147,9 @@ int run(int argc, char** argv) {
       ->check(CLI::Range(0, 1 << 20));
   app.add_option("--record-keep", cli.recordKeep, "Keep only the newest N finished segments (0: all)")
       ->check(CLI::Range(0, 1 << 20));
+  std::string recordCodec;
+  app.add_option("--record-codec", recordCodec, "deflate (lossless, smaller) | raw (no CPU to write or replay)")
+      ->check(CLI::IsMember({"deflate", "raw"}));
   app.add_option("--pace", cli.pace, "Deliver a recording or sim:NAME in real time at this fps (0: as fast as possible)")
       ->check(CLI::Range(0.0, 1000.0));
   bool statsFlag = false;
@@ -183,6 +186,8 @@ int run(int argc, char** argv) {
     if (app.count("--record")) config.record = cli.record;
     if (app.count("--record-max-mb")) config.recordMaxMb = cli.recordMaxMb;
     if (app.count("--record-keep")) config.recordKeep = cli.recordKeep;
+    if (app.count("--record-codec"))  // checked by IsMember
+      config.recordRaw = recordCodec == "raw";
     if (app.count("--pace")) config.pace = cli.pace;
     if (app.count("--stats-every")) config.statsSeconds = cli.statsSeconds;
     else if (statsFlag && config.statsSeconds == 0) config.statsSeconds = 5;

@@ -20,7 +20,7 @@ TEST(ApplianceConfig, ParsesEveryKeyAndKeepsWhatTheTextDoesNotSet) {
       "sink = hid:\n"
       "sink = can:can0?base=0x300   # a second output\n"
       "frames = 0\nneighbours = 12\nsequence = alphabet\nlookup = brute-force\nrerank = 100\n"
-      "profile = /etc/chromocap/desk.profile\nscale_hand = yes\n",
+      "profile = /etc/chromocap/desk.profile\nscale_hand = yes\nrecord_codec = raw\n",
       "test.conf", c);
   ASSERT_TRUE(s) << s.message();
   EXPECT_EQ(c.database, "/var/lib/chromocap/hand.chromodb");
@@ -34,6 +34,7 @@ TEST(ApplianceConfig, ParsesEveryKeyAndKeepsWhatTheTextDoesNotSet) {
   EXPECT_EQ(c.rerank, 100);
   EXPECT_EQ(c.profile, "/etc/chromocap/desk.profile");
   EXPECT_TRUE(c.scaleHand);
+  EXPECT_TRUE(c.recordRaw);
 }
 
 // A profile or hand-scaling change on SIGHUP needs a new session (a new hand model, camera and
@@ -94,6 +95,7 @@ TEST(ApplianceConfig, ErrorsNameTheFileTheLineAndTheKey) {
                         Case{"rerank = 2000\n", "test.conf:1: rerank: '2000' is not within 1..1024"},
                         Case{"\n\nsource\n", "test.conf:3: expected 'key = value'"},
                         Case{"sink =   \n", "test.conf:1: sink: empty value"},
+                        Case{"record_codec = lz4\n", "test.conf:1: record_codec: 'lz4' is not deflate or raw"},
                         Case{"scale_hand = maybe\n", "test.conf:1: scale_hand: 'maybe' is not true or false"}}) {
     ApplianceConfig config;
     const Status s = parseApplianceConfig(c.text, "test.conf", config);

@@ -179,13 +179,25 @@ TEST(ChromocapdService, SigtermMidRecordingLeavesARecordingThatReplaysBitForBit)
     EXPECT_EQ(first.timestamps[i], 77'000'000 + 33'000'000 * k);
     ASSERT_EQ(0, std::memcmp(first.pixels[i].data(), clip[k].data(), first.pixels[i].size())) << "frame " << i;
   }
-  // 2. Replaying that recording through the appliance, recording again: the same frames.
+  // 2. Replaying that recording through the appliance, recording again (uncompressed this
+  // time, --record-codec raw): the same frames.
+  {
+    auto source = platform::RecordingSource::open(recorded);
+    ASSERT_TRUE(source);
+    EXPECT_EQ((*source)->info().codec, platform::RecordingCodec::Deflate) << "the default";
+  }
   const std::string again = dir.file("again.ccrec");
   {
     NotifySocket notify2(dir.file("notify2"));
-    Daemon daemon({"--db", env("CHROMOCAP_TEST_DB"), "--source", "recording:" + recorded, "--record", again},
+    Daemon daemon({"--db", env("CHROMOCAP_TEST_DB"), "--source", "recording:" + recorded, "--record", again,
+                   "--record-codec", "raw"},
                   notify2.path(), dir.file("log2"), 0);
     EXPECT_EQ(daemon.wait(kStartMs), 0) << readAll(dir.file("log2"));
+  }
+  {
+    auto source = platform::RecordingSource::open(again);
+    ASSERT_TRUE(source);
+    EXPECT_EQ((*source)->info().codec, platform::RecordingCodec::Raw);
   }
   const Replayed second = replay(again);
   EXPECT_EQ(second.sequences, first.sequences);

@@ -7,7 +7,10 @@
 #       --db /work/dbs/db20k.chromodb --frames 1000000 --out /tmp/soak
 #
 # The recording is made first by the same chromocapd (--source sim:medley --record), 640x480,
-# unless --recording names one. Poses go to a JSON-lines sink (--sink, default json:/dev/null).
+# unless --recording names one; --record-codec raw makes it uncompressed (replaying it then costs
+# no inflate, so the run measures the tracker and the daemon rather than zlib). Poses go to a
+# JSON-lines sink (--sink, default json:/dev/null). --pace FPS releases the frames at that rate
+# (chromocapd --pace; without it a fast source is read as fast as it goes, the surplus dropped).
 # With --check, the script fails unless RSS and the fd count stay flat: after the warm-up (the
 # first fifth of the samples) RSS may grow by at most --rss-tolerance-kb and the fd count not at
 # all — the short form ctest runs (chromocapd_soak_short, tests/firmware). --replot redoes the summary and the
@@ -15,8 +18,8 @@
 set -euo pipefail
 
 chromocapd="" db="" frames=1000000 out="" recording="" sink="json:/dev/null"
-every=5 record_frames=300 sequence=medley check=0 rss_tol_kb=2048 plot=1 replot=0
-usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+every=5 record_frames=300 record_codec=deflate pace=0 sequence=medley check=0 rss_tol_kb=2048 plot=1 replot=0
+usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 while [[ $# -gt 0 ]]; do
   case $1 in
     --chromocapd) chromocapd=$2; shift 2 ;;
@@ -25,8 +28,10 @@ while [[ $# -gt 0 ]]; do
     --out) out=$2; shift 2 ;;
     --recording) recording=$2; shift 2 ;;
     --record-frames) record_frames=$2; shift 2 ;;
+    --record-codec) record_codec=$2; shift 2 ;;
     --sequence) sequence=$2; shift 2 ;;
     --sink) sink=$2; shift 2 ;;
+    --pace) pace=$2; shift 2 ;;
     --every) every=$2; shift 2 ;;
     --check) check=1; shift ;;
     --rss-tolerance-kb) rss_tol_kb=$2; shift 2 ;;
@@ -112,11 +117,11 @@ fi
 mkdir -p "$out"
 
 if [[ -z $recording ]]; then
-  recording=$out/$sequence-$record_frames.ccrec
+  recording=$out/$sequence-$record_frames-$record_codec.ccrec
   if [[ ! -s $recording ]]; then
     echo "soak: recording $record_frames frames of sim:$sequence to $recording"
     "$chromocapd" --db "$db" --source "sim:$sequence" --frames "$record_frames" \
-      --record "$recording" --sink json:/dev/null >"$out/record.log" 2>&1 ||
+      --record "$recording" --record-codec "$record_codec" --sink json:/dev/null >"$out/record.log" 2>&1 ||
       { echo "soak: recording failed:" >&2; tail -5 "$out/record.log" >&2; exit 1; }
   fi
 fi
@@ -124,7 +129,7 @@ fi
 echo "soak: chromocapd on recording:$recording?loop=1 for $frames frames; samples every ${every}s in $csv"
 start=$(date +%s%N)
 "$chromocapd" --db "$db" --source "recording:$recording?loop=1" --frames "$frames" \
-  --sink "$sink" --stats-every "$every" >"$log" 2>&1 &
+  --sink "$sink" --pace "$pace" --stats-every "$every" >"$log" 2>&1 &
 pid=$!
 trap 'kill "$pid" 2>/dev/null || true' EXIT INT TERM
 
