@@ -3,17 +3,21 @@
 //
 // Per frame, in the tracker's order:
 //  1. classify(): §5.3.1 step 1 on the region under the current W. When fewer than
-//     recoveryFraction (40%) of the expected glove pixels classify, the region is re-classified
-//     (count only) under each cached reference W and the one classifying the most pixels is
-//     kept, if it beats the current one; the output is then the classification under it.
+//     recoveryFraction (40%) of the expected glove pixels classify, or fewer than the caller's
+//     minimum for a glove at all, the region is re-classified (count only) under each cached
+//     reference W and the one classifying the most pixels is kept, if it beats the current
+//     one; the output is then the classification under it. The minimum is what recovers a
+//     glove lost *because of* W: after a loss nothing is expected (no pose), and a W that had
+//     drifted while the track went wrong would otherwise keep the glove unclassified for good
+//     (a 10^6-frame soak lost it that way after 28,000 frames and never found it again).
 //  2. (pose estimation, §5.3.3 refinement, IK: elsewhere)
 //  3. update(): §5.3.5 from the final pose's rasterized patch map: the mean observed RGB of the
 //     pixels under each patch, matched to the model mean of the patch's colour, weighted by
 //     pixel count, gives W* = solveWhiteBalance(...) for the next frame. With fewer than
 //     minColours colours among the patches with at least minPatchPixels pixels, or an
 //     ill-conditioned system, W is kept. W* joins the cache when its Frobenius distance to
-//     every cached W exceeds cacheDistance (0.5); a full cache drops its oldest entry (the
-//     initial W is an entry like the others).
+//     every cached W exceeds cacheDistance (0.5); a full cache drops its oldest entry but
+//     the initial W (the set-up's, §5.2), which stays as the one reference no drift produced.
 //
 // Which pixels estimate W* (preferAgreeingPixels): pixels under the pose whose refined colour
 // (the §5.3.3 classifier's output) is the patch's colour are free of the pose's misalignment
@@ -81,10 +85,11 @@ class WhiteBalanceTracker {
 
   // Step 1 with recovery (above); arguments as ColourClassifier::classifyRegion, plus the
   // number of pixels the glove is expected to cover (e.g. the foreground mask's count inside
-  // the region, or the previous pose's rendered area). No allocation.
+  // the region, or the previous pose's rendered area) and the fewest that make a glove at all
+  // (0: only the expected count decides). No allocation.
   WhiteBalanceClassification classify(ColourClassifier& classifier, const RgbImageView& frame,
                                       const ImageRegion& region, const RegionClassifyOptions& options,
-                                      int expectedGlovePixels, IdImageView out);
+                                      int expectedGlovePixels, IdImageView out, int minGlovePixels = 0);
 
   // Step 5 (above). `posePatches`: the final pose rasterized, patch ids, the frame's size.
   // `refinedColours`: the region's refined colour map (region-sized) or empty. No allocation.
@@ -106,7 +111,7 @@ class WhiteBalanceTracker {
   WhiteBalanceQ12 wQ12_{};
   std::vector<Mat3f> cache_;  // capacity fixed at creation
   int cacheCount_ = 0;
-  int cacheNext_ = 0;         // the slot the next reference takes once full
+  int cacheNext_ = 1;         // the slot the next reference takes once full (0: the initial W)
   // Per patch: RGB sums and counts of all pixels under the pose, and of the agreeing ones.
   std::array<std::array<std::uint64_t, 3>, kPatchCount + 1> sumAll_{}, sumAgree_{};
   std::array<std::uint32_t, kPatchCount + 1> countAll_{}, countAgree_{};

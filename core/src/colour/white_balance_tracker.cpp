@@ -46,7 +46,7 @@ WhiteBalanceTracker::WhiteBalanceTracker(const ColourModel& model, const Garment
 
 void WhiteBalanceTracker::restart(const Mat3f& initial) {
   cacheCount_ = 0;
-  cacheNext_ = 0;
+  cacheNext_ = 1;
   setCurrent(initial);
   addReference(initial);
 }
@@ -62,20 +62,24 @@ bool WhiteBalanceTracker::addReference(const Mat3f& w) {
   if (cacheCount_ > 0 && !(nearest > config_.cacheDistance)) return false;
   if (cacheCount_ < config_.cacheCapacity) {
     cache_[static_cast<std::size_t>(cacheCount_++)] = w;
-  } else {
-    cache_[static_cast<std::size_t>(cacheNext_)] = w;
-    cacheNext_ = (cacheNext_ + 1) % config_.cacheCapacity;
+    return true;
   }
+  // Full: the oldest learnt reference goes; slot 0, the initial W, stays (header).
+  if (config_.cacheCapacity < 2) return false;
+  cache_[static_cast<std::size_t>(cacheNext_)] = w;
+  cacheNext_ = cacheNext_ + 1 < config_.cacheCapacity ? cacheNext_ + 1 : 1;
   return true;
 }
 
 WhiteBalanceClassification WhiteBalanceTracker::classify(ColourClassifier& classifier, const RgbImageView& frame,
                                                          const ImageRegion& region,
                                                          const RegionClassifyOptions& options,
-                                                         int expectedGlovePixels, IdImageView out) {
+                                                         int expectedGlovePixels, IdImageView out,
+                                                         int minGlovePixels) {
   WhiteBalanceClassification result;
   result.classification = classifier.classifyRegion(frame, region, wQ12_, options, out);
-  const double needed = static_cast<double>(config_.recoveryFraction) * std::max(expectedGlovePixels, 0);
+  const double needed = std::max(static_cast<double>(config_.recoveryFraction) * std::max(expectedGlovePixels, 0),
+                                 static_cast<double>(minGlovePixels));
   if (static_cast<double>(result.classification.glovePixels) >= needed) return result;
   result.searched = true;
   int best = result.classification.glovePixels, bestIndex = -1;

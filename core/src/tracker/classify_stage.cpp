@@ -58,7 +58,7 @@ void ClassifyStage::setWhiteBalance(const Mat3f& w) {
 }
 
 int ClassifyStage::classify(const RgbImageView& image, const ImageRegion& region,
-                            int expectedPixels, bool& recoverySearched) {
+                            int expectedPixels, int minPixels, bool& recoverySearched) {
   clear();
   const IdImageView out = subView(ids_.view(), region);
   written_ = region;
@@ -70,7 +70,7 @@ int ClassifyStage::classify(const RgbImageView& image, const ImageRegion& region
         .glovePixels;
   }
   const WhiteBalanceClassification c =
-      whiteBalance_.classify(classifier_, image, region, options, expectedPixels, out);
+      whiteBalance_.classify(classifier_, image, region, options, expectedPixels, out, minPixels);
   recoverySearched = c.searched;
   return c.classification.glovePixels;
 }

@@ -31,9 +31,10 @@ class ClassifyStage {
 
   // Classifies `region` of the frame-sized `image`; returns the glove pixels in it.
   // `expectedPixels`: what the glove is expected to cover (the last pose's rendered area; 0 on
-  // the first frame after a loss, which skips the recovery test).
+  // the first frame after a loss). The cached illuminations are searched when fewer than 40%
+  // of that, or fewer than `minPixels` (a glove at all; 0: never for that reason), classify.
   int classify(const RgbImageView& image, const ImageRegion& region, int expectedPixels,
-               bool& recoverySearched);
+               int minPixels, bool& recoverySearched);
   // §5.3.5: W for the next frame from the final pose's rasterized patch map (frame-sized) and
   // the region's refined colour map (region-sized, may be empty). No-op without adaptation.
   void updateWhiteBalance(const RgbImageView& image, const ImageRegion& region,

@@ -167,7 +167,7 @@ bool Tracker::cropAround(const ImageRegion& region, const LocatorResult& located
 float Tracker::candidateDistance(const Frame& frame, const LocatorResult& located,
                                  const ImageRegion& region) {
   bool searched = false;
-  if (p_->classify.classify(frame.image, region, 0, searched) < config_.minGlovePixels)
+  if (p_->classify.classify(frame.image, region, 0, 0, searched) < config_.minGlovePixels)
     return INFINITY;
   Crop crop;
   ImageRegion hand;
@@ -226,7 +226,8 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
     const std::uint64_t t1 = now();
     times.locate += t1 - t;
     diagnostics_.region = region;
-    diagnostics_.glovePixels = p_->classify.classify(frame.image, region, p_->expectedPixels,
+    // minGlovePixels: a W that lost the glove is searched away even with nothing expected.
+    diagnostics_.glovePixels = p_->classify.classify(frame.image, region, p_->expectedPixels, config_.minGlovePixels,
                                                      diagnostics_.recoverySearched);
     std::uint64_t t2 = now();
     times.classify += t2 - t1;

@@ -208,6 +208,44 @@ TEST(WhiteBalanceTracker, CacheRecoversFromAnAbruptSwitchBetweenIlluminantsInOne
               100 * recovered);
 }
 
+// The glove lost while W had drifted to another light: the next frame expects nothing (no
+// pose), so the 40% test alone never searched the cache and the glove stayed unclassified for
+// good. With the tracker's minimum for a glove at all, the same frame searches and finds the
+// set-up W again.
+TEST(WhiteBalanceTracker, AfterALossTheMinimumGlovePixelsBringTheSetUpWBack) {
+  const ColourModel model = testing::paletteModel(5.0f);
+  const Scene scene;
+  Mat3f castB;
+  castB << 0.6f, 0.05f, 0.0f, 0.05f, 0.85f, 0.05f, 0.0f, 0.1f, 1.25f;
+  RgbImage frameA(kW, kH), frameB(kW, kH);
+  testing::renderFrame(scene.patches, defaultGlove(), model, warmCast(), 2.5f, {100, 100, 100}, 5, frameA);
+  testing::renderFrame(scene.patches, defaultGlove(), model, castB, 2.5f, {100, 100, 100}, 6, frameB);
+  ColourClassifier classifier(model);
+  const Mat3f setUp = warmCast().inverse();
+  Result<WhiteBalanceTracker> tracker = WhiteBalanceTracker::create(model, defaultGlove(), setUp);
+  ASSERT_TRUE(tracker.isOk());
+  const double correctSetUp = correctShare(classifier, scene, frameA, tracker->whiteBalanceQ12());
+  ASSERT_GE(correctSetUp, 0.9);
+  // W drifts to light B (as a wrong track's updates would move it).
+  const ConstIdImageView pose = std::as_const(scene.patches).view();
+  ASSERT_TRUE(tracker->update(frameB.view(), scene.region, pose, {}).updated);
+  tracker->update(frameB.view(), scene.region, pose, {});
+  ASSERT_GT((tracker->whiteBalance() - setUp).norm(), 0.5f);
+  Image<std::uint8_t> ids(scene.region.width(), scene.region.height());
+  const int minGlove = scene.glove / 2;
+  // Nothing expected and no minimum: no search, the glove stays mostly unclassified.
+  const WhiteBalanceClassification stuck = tracker->classify(classifier, frameA.view(), scene.region, {}, 0, ids.view());
+  ASSERT_LT(stuck.classification.glovePixels, minGlove);
+  EXPECT_FALSE(stuck.searched);
+  // With the minimum: searched, back to the set-up W in the same frame.
+  const WhiteBalanceClassification c = tracker->classify(classifier, frameA.view(), scene.region, {}, 0, ids.view(), minGlove);
+  EXPECT_TRUE(c.searched);
+  EXPECT_TRUE(c.switched);
+  EXPECT_LT((tracker->whiteBalance() - setUp).norm(), 1e-6f);
+  EXPECT_GE(c.classification.glovePixels, minGlove);
+  EXPECT_NEAR(correctShare(classifier, scene, frameA, tracker->whiteBalanceQ12()), correctSetUp, 1e-9);
+}
+
 TEST(WhiteBalanceTracker, CacheHasAFixedCapacityAndValidatesItsConfig) {
   const ColourModel model = testing::paletteModel(5.0f);
   WhiteBalanceTrackerConfig config;
@@ -221,21 +259,34 @@ TEST(WhiteBalanceTracker, CacheHasAFixedCapacityAndValidatesItsConfig) {
   config = {};
   config.recoveryFraction = 1.5f;
   EXPECT_NE(validateWhiteBalanceTrackerConfig(config).message().find("recoveryFraction"), std::string::npos);
-  // Capacity 2: a third distinct illuminant replaces the oldest reference.
+  // Capacity 3: a fourth distinct illuminant replaces the oldest learnt reference; the initial W
+  // (the set-up's) is never the one dropped.
   config = {};
-  config.cacheCapacity = 2;
+  config.cacheCapacity = 3;
   const Scene scene;
   Result<WhiteBalanceTracker> tracker = WhiteBalanceTracker::create(model, defaultGlove(), Mat3f::Identity(), config);
   ASSERT_TRUE(tracker.isOk());
-  const std::array<Vec3f, 2> gains{Vec3f(1.0f, 0.7f, 0.5f), Vec3f(0.5f, 0.8f, 1.2f)};
+  const std::array<Vec3f, 3> gains{Vec3f(1.0f, 0.7f, 0.5f), Vec3f(0.5f, 0.8f, 1.2f), Vec3f(0.9f, 0.6f, 0.9f)};
   for (const Vec3f& gain : gains) {
     RgbImage frame(kW, kH);
     testing::renderFrame(scene.patches, defaultGlove(), model, Mat3f(gain.asDiagonal()), 1.0f, {100, 100, 100}, 7, frame);
     ASSERT_TRUE(tracker->update(frame.view(), scene.region, std::as_const(scene.patches).view(), {}).cached);
   }
-  ASSERT_EQ(tracker->references().size(), 2u);
-  EXPECT_LT((tracker->references()[0] - Mat3f(gains[1].cwiseInverse().asDiagonal())).norm(), 0.05f);
-  EXPECT_LT((tracker->references()[1] - Mat3f(gains[0].cwiseInverse().asDiagonal())).norm(), 0.05f);
+  ASSERT_EQ(tracker->references().size(), 3u);
+  EXPECT_EQ(tracker->references()[0], Mat3f::Identity());
+  EXPECT_LT((tracker->references()[1] - Mat3f(gains[2].cwiseInverse().asDiagonal())).norm(), 0.05f);
+  EXPECT_LT((tracker->references()[2] - Mat3f(gains[1].cwiseInverse().asDiagonal())).norm(), 0.05f);
+  // Capacity 1: the initial W only; nothing learnt is cached.
+  config.cacheCapacity = 1;
+  Result<WhiteBalanceTracker> single = WhiteBalanceTracker::create(model, defaultGlove(), Mat3f::Identity(), config);
+  ASSERT_TRUE(single.isOk());
+  RgbImage frame(kW, kH);
+  testing::renderFrame(scene.patches, defaultGlove(), model, Mat3f(gains[0].asDiagonal()), 1.0f, {100, 100, 100}, 7, frame);
+  const WhiteBalanceUpdate u = single->update(frame.view(), scene.region, std::as_const(scene.patches).view(), {});
+  EXPECT_TRUE(u.updated);
+  EXPECT_FALSE(u.cached);
+  ASSERT_EQ(single->references().size(), 1u);
+  EXPECT_EQ(single->references()[0], Mat3f::Identity());
 }
 
 }  // namespace
