@@ -274,6 +274,14 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--prior-spread-gain", args->session.tracker.priorSpreadGain,
                   "§4.3 Q per frame = Q + this x the blended neighbours' spread (1: the Eq. 4.1\n"
                   "mixture's covariance; 0: Q alone; ik_prior_spread.h)")->capture_default_str();
+  cmd->add_option("--rotation-search-deg", args->session.tracker.rotationSearch.stepDeg,
+                  "§4.3 the prior's rotation chosen before the IK among turns of this many degrees\n"
+                  "about each camera axis, by matching their renderings with the classified colours\n"
+                  "(rotation_search.h; 0: off)")->capture_default_str();
+  cmd->add_option("--rotation-search-levels", args->session.tracker.rotationSearch.levels,
+                  "Rounds of the rotation search, each at half the last one's step")->capture_default_str();
+  cmd->add_option("--rotation-search-downscale", args->session.tracker.rotationSearch.downscale,
+                  "The rotation search renders at 1/this of the frame's resolution")->capture_default_str();
   cmd->add_flag("--breakdown", args->breakdown,
                 "Split each sequence's joint error into global rotation and finger angles, per finger\n"
                 "and per finger DOF, for the tracked pose and for the prior q_p (before IK)");

@@ -66,6 +66,14 @@ struct TrackerStages {
   bool silhouetteGate = true;  // §5.3.3's d before the crop: pixels no motion of the last pose explains are cut
 };
 
+// §4.3 / §5.3.4: the prior's rotation chosen among a few by comparing their renderings with the
+// classified colours before the IK (core/src/tracker/rotation_search.h). stepDeg 0: off.
+struct RotationSearchConfig {
+  float stepDeg = 0.0f;  // the first round's turn about each camera axis, degrees
+  int levels = 2;        // rounds of ±step about x, y, z, each at half the last one's step
+  int downscale = 2;     // candidates are rendered at 1/downscale of the frame's resolution
+};
+
 struct TrackerConfig {
   TrackerStages stages;
   LookupMethod lookup = LookupMethod::Auto;
@@ -99,6 +107,7 @@ struct TrackerConfig {
   // §4.3 Q per frame: Q + priorSpreadGain x the k neighbours' spread about their blend (the
   // moment-matched covariance of the Eq. 4.1 mixture at 1; ik_prior_spread.h). 0: Q alone.
   float priorSpreadGain = 0.0f;
+  RotationSearchConfig rotationSearch;
   WhiteBalanceTrackerConfig whiteBalance;
   // While tracking, the search region's half side is (1 + regionMargin) times the previous
   // crop's, at least regionMinHalfSize pixels; the whole frame is searched again on loss and

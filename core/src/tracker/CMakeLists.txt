@@ -9,5 +9,6 @@ target_sources(chromocap_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/place_in_camera.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/pose_render.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/refine_stage.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/rotation_search.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ik_stage.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/multi_hand_tracker.cpp)

@@ -36,6 +36,8 @@ class IkStage {
   // The final pose of this frame becomes q_h of the next one.
   void remember(const HandPose& q) { previous_ = q; }
   void forget() { previous_.reset(); }
+  // q_h: the last frame's final pose, none after a loss or without the temporal stage.
+  std::optional<HandPose> previous() const { return temporal_ ? previous_ : std::nullopt; }
   const IkConstraintSet& constraints() const { return constraints_; }
 
  private:

@@ -45,7 +45,7 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
       tracking::SearchRegion(camera.width, camera.height,
                              {config.regionMargin, config.regionMinHalfSize, config.fullSearchInterval}),
       std::nullopt, std::move(classify.value()), std::nullopt, nullptr, nullptr, std::nullopt,
-      std::nullopt, std::nullopt, 0});
+      std::nullopt, std::nullopt, std::nullopt, 0});
   if (on.silhouetteGate) p->gate.emplace(camera.width, camera.height, config.silhouetteGate);
   if (on.localise) {
     Result<tracking::LocateStage> l =
@@ -80,6 +80,8 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
         config.priorSpreadGain);
     if (!ik) return ik.status();
     p->ik.emplace(std::move(ik.value()));
+    if (config.rotationSearch.stepDeg > 0.0f)
+      p->rotation.emplace(model, camera, garment, config.rotationSearch);
   }
   return std::unique_ptr<Tracker>(new Tracker(config, database, model, camera, clock, std::move(p)));
 }
@@ -270,14 +272,18 @@ bool Tracker::keepTrack() const {
 
 // §5.3.3-§5.3.5 after the lookup: rasterize the prior, re-classify with it, IK, and W for the
 // next frame from the final pose. Returns the final pose.
-HandPose Tracker::refine(const Frame& frame, const HandPose& prior) {
+HandPose Tracker::refine(const Frame& frame, const HandPose& lookedUp) {
   StageTimes& times = diagnostics_.times;
   // Only the hand's box: a glove-coloured object elsewhere in the classified region would
   // otherwise be labelled with the nearest patch of its colour and pull the IK's centroids.
   diagnostics_.refined = tracking::handRegion(diagnostics_.hand, diagnostics_.region);
   const ImageRegion& region = diagnostics_.refined;
-  HandPose q = prior;
   std::uint64_t t = now();
+  // The rotation that explains the classified colours best becomes the IK's prior.
+  const HandPose& prior = p_->rotation ? p_->rotation->search(lookedUp, p_->ik->previous(),
+                                                              p_->classify.ids(), region)
+                                       : lookedUp;
+  HandPose q = prior;
   if (p_->ik) {
     const int rendered = p_->render->render(prior, region);
     const std::uint64_t t1 = now();

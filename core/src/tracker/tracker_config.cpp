@@ -23,6 +23,14 @@ Status TrackerConfig::validate() const {
     return Status::error("tracker.ik_rounds: " + std::to_string(ikRounds) + " is outside 1..4");
   if (!(priorSpreadGain >= 0.0f && priorSpreadGain <= 100.0f))
     return Status::error("tracker.prior_spread_gain: must be 0..100");
+  if (!(rotationSearch.stepDeg >= 0.0f && rotationSearch.stepDeg <= 90.0f))
+    return Status::error("tracker.rotation_search.step_deg: must be 0..90");
+  if (rotationSearch.levels < 1 || rotationSearch.levels > 4)
+    return Status::error("tracker.rotation_search.levels: " + std::to_string(rotationSearch.levels) +
+                         " is outside 1..4");
+  if (rotationSearch.downscale < 1 || rotationSearch.downscale > 8)
+    return Status::error("tracker.rotation_search.downscale: " +
+                         std::to_string(rotationSearch.downscale) + " is outside 1..8");
   if (!(confidenceScalePx > 0.0f))
     return Status::error("tracker.confidence_scale_px: must be positive");
   if (!(regionMargin >= 0.0f && regionMargin <= 10.0f))

@@ -6,3 +6,6 @@ target_include_directories(pose_render_test PRIVATE ${PROJECT_SOURCE_DIR}/core/s
 chromocap_add_test(NAME silhouette_gate_test SOURCES silhouette_gate_test.cpp
   LIBS chromocap::core chromocap_allocation_counter LABELS core)
 target_include_directories(silhouette_gate_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+chromocap_add_test(NAME rotation_search_test SOURCES rotation_search_test.cpp
+  LIBS chromocap::core chromocap_allocation_counter LABELS core)
+target_include_directories(rotation_search_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
