@@ -277,7 +277,21 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
     s.tracker->track(f);
   }
   EXPECT_EQ(testing::allocationCount() - spreadBefore, 0);
+  // The same with the rotation search before the IK (rotation_search.h), three rounds.
   spread.priorSpreadGain = TrackerConfig{}.priorSpreadGain;
+  spread.rotationSearch = {12.0f, 3, 2};
+  ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
+  for (int i = 0; i < 3; ++i) {
+    f.image = frames[static_cast<std::size_t>(i)].view();
+    s.tracker->track(f);
+  }
+  const long searchBefore = testing::allocationCount();
+  for (std::size_t i = 3; i < frames.size(); ++i) {
+    f.image = frames[i].view();
+    s.tracker->track(f);
+  }
+  EXPECT_EQ(testing::allocationCount() - searchBefore, 0);
+  spread.rotationSearch = TrackerConfig{}.rotationSearch;
   ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
 }
 
