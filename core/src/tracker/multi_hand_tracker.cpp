@@ -34,6 +34,13 @@ ImageRegion intersection(const ImageRegion& a, const ImageRegion& b) {
   return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
 }
 
+GloveBox unite(const GloveBox& a, const GloveBox& b) {
+  if (!present(a)) return b;
+  if (!present(b)) return a;
+  const float x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+  return {x0, y0, std::max(a.x + a.width, b.x + b.width) - x0, std::max(a.y + a.height, b.y + b.height) - y0};
+}
+
 bool boxesTouch(const GloveBox& a, const GloveBox& b, float margin) {
   return a.x - margin < b.x + b.width + margin && b.x - margin < a.x + a.width + margin &&
          a.y - margin < b.y + b.height + margin && b.y - margin < a.y + a.height + margin;
@@ -46,8 +53,12 @@ Status MultiHandConfig::validate() const {
     return Status::error("MultiHandConfig.hideMarginPx must be 0..64 (got " + std::to_string(hideMarginPx) + ")");
   if (!(duplicateOverlap > 0.0f && duplicateOverlap <= 1.0f))
     return Status::error("MultiHandConfig.duplicateOverlap must be in (0, 1] (got " + std::to_string(duplicateOverlap) + ")");
+  if (overlapSlackPx < 0 || overlapSlackPx > 32)
+    return Status::error("MultiHandConfig.overlapSlackPx must be 0..32 (got " + std::to_string(overlapSlackPx) + ")");
   if (lostHoldFrames < 0 || lostHoldFrames > 300)
     return Status::error("MultiHandConfig.lostHoldFrames must be 0..300 (got " + std::to_string(lostHoldFrames) + ")");
+  if (!(occludedConfidence >= 0.0f && occludedConfidence <= 1.0f))
+    return Status::error("MultiHandConfig.occludedConfidence must be in [0, 1] (got " + std::to_string(occludedConfidence) + ")");
   if (challengeInterval < 0)
     return Status::error("MultiHandConfig.challengeInterval must be >= 0 (got " + std::to_string(challengeInterval) + ")");
   if (!(confidenceTie >= 0.0f && confidenceTie < 1.0f))
@@ -98,6 +109,9 @@ Result<std::unique_ptr<MultiHandTracker>> MultiHandTracker::create(const Tracker
       t->probes_[h] = std::move(probe.value());
       t->scratch_[h] = RgbImage(camera.width, camera.height);
       t->renders_[h] = std::make_unique<tracking::PoseRender>(*s.model, camera);
+      t->ownNear_ = Image<std::uint8_t>(camera.width, camera.height);
+      t->otherNear_ = Image<std::uint8_t>(camera.width, camera.height);
+      t->dilateRows_ = Image<std::uint8_t>(camera.width, camera.height);
     }
   }
   return t;
@@ -105,9 +119,28 @@ Result<std::unique_ptr<MultiHandTracker>> MultiHandTracker::create(const Tracker
 
 MultiHandTracker::~MultiHandTracker() = default;
 
+GloveBox MultiHandTracker::predictedBox(int hand) const {
+  const auto k = static_cast<std::size_t>(hand);
+  GloveBox b = last_[k];
+  if (present(b) && present(prev_[k])) {
+    b.x += b.x - prev_[k].x;
+    b.y += b.y - prev_[k].y;
+  }
+  return b;
+}
+
+HandPose MultiHandTracker::predictedPose(int hand) const {
+  const auto k = static_cast<std::size_t>(hand);
+  HandPose q = lastPose_[k];
+  if (present(last_[k]) && present(prev_[k]))
+    q.head<3>() += lastPose_[k].head<3>() - prevPose_[k].head<3>();
+  return q;
+}
+
 void MultiHandTracker::reset() {
   for (int h = 0; h < count_; ++h) trackers_[static_cast<std::size_t>(h)]->reset();
   last_.fill(GloveBox{});
+  prev_.fill(GloveBox{});
   held_.fill(0);
   yielded_.fill(false);
   ambiguous_ = true;
@@ -171,8 +204,8 @@ Frame MultiHandTracker::hiddenFrame(const Frame& frame, int hand, std::span<cons
   for (int g = 0; g < count_; ++g) {
     if (g == hand) continue;
     const auto k = static_cast<std::size_t>(g);
-    GloveBox box = done[k] ? current[k].box : last_[k];
-    HandPose pose = done[k] ? current[k].pose : lastPose_[k];
+    GloveBox box = done[k] ? current[k].box : unite(last_[k], predictedBox(g));
+    HandPose pose = done[k] ? current[k].pose : predictedPose(g);
     if (!present(box) && held_[k] > 0) box = heldBox_[k], pose = heldPose_[k];
     if (!present(box)) continue;
     const auto i = static_cast<std::size_t>(hidden++);
@@ -181,7 +214,8 @@ Frame MultiHandTracker::hiddenFrame(const Frame& frame, int hand, std::span<cons
     hidePose[i] = pose;
   }
   if (hidden == 0) return frame;
-  const ImageRegion keep = present(own) ? grownRegion(own, config_.hideMarginPx, w, hgt) : ImageRegion{};
+  const ImageRegion keep =
+      present(own) ? grownRegion(unite(own, predictedBox(hand)), config_.hideMarginPx, w, hgt) : ImageRegion{};
   RgbImage& out = scratch_[static_cast<std::size_t>(hand)];
   for (int y = 0; y < hgt; ++y) std::memcpy(out.pixel(0, y), frame.image.row(y), static_cast<std::size_t>(3 * w));
   for (int i = 0; i < hidden; ++i) {
@@ -196,22 +230,60 @@ Frame MultiHandTracker::hiddenFrame(const Frame& frame, int hand, std::span<cons
   return Frame{out.view(), frame.sequence, frame.timestampNs};
 }
 
-// Inside the overlap of the two boxes: the other hand's pose-rendered pixels are hidden where it
-// is nearer the camera than this hand's last pose, or where this pose does not reach.
+namespace {
+
+// Marks in `out` (inside `r`) the pixels within `radius` (Chebyshev) of a rendered glove pixel
+// (depth > 0 in `depth`, read inside `r` only): two separable running-window passes.
+void dilateSilhouette(ImageView<const float> depth, const ImageRegion& r, int radius, Image<std::uint8_t>& rows,
+                      Image<std::uint8_t>& out) {
+  for (int y = r.y0; y < r.y1; ++y) {
+    int count = 0;  // rendered pixels in [x - radius, x + radius] of this row
+    for (int x = r.x0; x < std::min(r.x1, r.x0 + radius); ++x) count += depth.at(x, y) > 0.0f;
+    for (int x = r.x0; x < r.x1; ++x) {
+      if (x + radius < r.x1) count += depth.at(x + radius, y) > 0.0f;
+      if (x - radius - 1 >= r.x0) count -= depth.at(x - radius - 1, y) > 0.0f;
+      rows.at(x, y) = count > 0;
+    }
+  }
+  for (int x = r.x0; x < r.x1; ++x) {
+    int count = 0;
+    for (int y = r.y0; y < std::min(r.y1, r.y0 + radius); ++y) count += rows.at(x, y);
+    for (int y = r.y0; y < r.y1; ++y) {
+      if (y + radius < r.y1) count += rows.at(x, y + radius);
+      if (y - radius - 1 >= r.y0) count -= rows.at(x, y - radius - 1);
+      out.at(x, y) = count > 0;
+    }
+  }
+}
+
+}  // namespace
+
+// Inside the overlap of the two boxes only this hand's glove stays visible, as far as the two
+// pose renders say where each glove is: a pixel is kept where this hand's predicted pose renders
+// within overlapSlackPx of it, unless the other hand renders within that slack too and this
+// hand's render is not the nearer one there. Pose errors of up to the slack are thereby given
+// to the other hand: its glove's rim is hidden even where its pose falls a little short.
 void MultiHandTracker::hideOtherInOverlap(RgbImage& out, int hand, int other, const HandPose& otherPose,
                                           const ImageRegion& overlap) {
+  const int slack = config_.overlapSlackPx;
+  const CameraIntrinsics& cam = trackers_[static_cast<std::size_t>(hand)]->camera();
+  const ImageRegion wide =
+      ImageRegion{overlap.x0 - slack, overlap.y0 - slack, overlap.x1 + slack, overlap.y1 + slack}.clippedTo(cam.width,
+                                                                                                          cam.height);
   tracking::PoseRender& mine = *renders_[static_cast<std::size_t>(hand)];
   tracking::PoseRender& theirs = *renders_[static_cast<std::size_t>(other)];
-  if (theirs.render(otherPose, overlap) == 0) return;
-  mine.render(lastPose_[static_cast<std::size_t>(hand)], overlap);
+  if (theirs.render(otherPose, wide) == 0) return;
+  mine.render(predictedPose(hand), wide);
   const ImageView<const float> near = mine.predicted().depth;
   const ImageView<const float> far = theirs.predicted().depth;
+  dilateSilhouette(near, wide, slack, dilateRows_, ownNear_);
+  dilateSilhouette(far, wide, slack, dilateRows_, otherNear_);
   for (int y = overlap.y0; y < overlap.y1; ++y)
     for (int x = overlap.x0; x < overlap.x1; ++x) {
-      const float d = far.at(x, y);
-      if (d <= 0.0f) continue;
-      const float own = near.at(x, y);
-      if (own <= 0.0f || d < own) std::memset(out.pixel(x, y), kHiddenGrey, 3);
+      const float own = near.at(x, y), d = far.at(x, y);
+      const bool mineInFront = own > 0.0f && (d <= 0.0f || own <= d);
+      const bool keep = otherNear_.at(x, y) ? mineInFront : ownNear_.at(x, y) != 0;
+      if (!keep) std::memset(out.pixel(x, y), kHiddenGrey, 3);
     }
 }
 
@@ -225,11 +297,30 @@ void MultiHandTracker::holdLostHands(std::span<const TrackedPose> out) {
       held_[k] = 0;
     } else if (present(last_[k]) && !yielded_[k] && out[o].found &&
                boxesTouch(last_[k], out[o].box, static_cast<float>(config_.hideMarginPx))) {
-      held_[k] = config_.lostHoldFrames, heldBox_[k] = last_[k], heldPose_[k] = lastPose_[k];
+      // Held from the next frame on, two frames after its last box: moved on by its last
+      // image and wrist velocity (constant velocity, the temporal state it had).
+      held_[k] = config_.lostHoldFrames;
+      heldStep_[k] = Vec3f::Zero();
+      heldBoxStep_[k] = Vec2f::Zero();
+      if (present(prev_[k])) {
+        heldStep_[k] = lastPose_[k].head<3>() - prevPose_[k].head<3>();
+        heldBoxStep_[k] = Vec2f(last_[k].x - prev_[k].x, last_[k].y - prev_[k].y);
+      }
+      heldBox_[k] = last_[k], heldPose_[k] = lastPose_[k];
+      advanceHeld(h, 2);
     } else if (held_[k] > 0) {
       --held_[k];
+      advanceHeld(h, 1);
     }
   }
+}
+
+void MultiHandTracker::advanceHeld(int hand, int frames) {
+  const auto k = static_cast<std::size_t>(hand);
+  const float n = static_cast<float>(frames);
+  heldBox_[k].x += n * heldBoxStep_[k].x();
+  heldBox_[k].y += n * heldBoxStep_[k].y();
+  heldPose_[k].head<3>() += n * heldStep_[k];
 }
 
 void MultiHandTracker::resolveDuplicates(std::span<TrackedPose> out, const Frame& frame) {
@@ -252,11 +343,45 @@ void MultiHandTracker::resolveDuplicates(std::span<TrackedPose> out, const Frame
   out[k] = none;
 }
 
+// Two ways a tracker locks onto what is not its glove while the hands overlap, both answered by
+// reporting the hand not found (holdLostHands then keeps it hidden at its moving last pose):
+//   - the hand behind the other (the farther wrist), their boxes touching, with a confidence
+//     below occludedConfidence: its glove is mostly hidden, and what its tracker holds is a
+//     sliver of it or the front glove's rim;
+//   - a hand found again after a loss with a confidence below occludedConfidence: the front
+//     glove's rim or a sliver of its own; it is reset as well (a white balance adapted on such
+//     a lock keeps every later frame of its own glove unmatched).
+void MultiHandTracker::dropUnsure(std::span<TrackedPose> out, const Frame& frame) {
+  if (count_ < 2) return;
+  for (int h = 0; h < 2; ++h) {
+    const auto k = static_cast<std::size_t>(h);
+    const auto o = static_cast<std::size_t>(1 - h);
+    if (!out[k].found || !(out[k].confidence < config_.occludedConfidence)) continue;
+    const bool regained = !present(last_[k]);
+    const bool behind = out[o].found && out[k].pose[dof::kTz] > out[o].pose[dof::kTz] &&
+                        boxesTouch(out[k].box, out[o].box, static_cast<float>(config_.hideMarginPx));
+    if (!regained && !behind) continue;
+    if (regained) trackers_[k]->reset();
+    TrackedPose none;
+    none.frame = frame.sequence;
+    none.timestampNs = frame.timestampNs;
+    none.hand = out[k].hand;
+    out[k] = none;
+  }
+}
+
 void MultiHandTracker::track(const Frame& frame, std::span<TrackedPose> out) {
   assert(out.size() == static_cast<std::size_t>(count_));
   std::array<bool, kMaxHands> done{};
+  const int swapsBefore = swaps_;
+  // The nearer hand first (its last wrist depth): it is the one in front where they overlap, so
+  // the hand behind is then hidden from it at this frame's pose of the front hand.
+  std::array<int, kMaxHands> order{0, 1};
+  if (count_ == 2 && present(last_[0]) && present(last_[1]) && lastPose_[1][dof::kTz] < lastPose_[0][dof::kTz])
+    order = {1, 0};
   for (int pass = 0; pass < 2; ++pass) {
-    for (int h = 0; h < count_; ++h) {
+    for (int i = 0; i < count_; ++i) {
+      const int h = order[static_cast<std::size_t>(i)];
       const auto k = static_cast<std::size_t>(h);
       if (present(last_[k]) != (pass == 0)) continue;
       const Frame seen = hiddenFrame(frame, h, out, done);
@@ -265,6 +390,7 @@ void MultiHandTracker::track(const Frame& frame, std::span<TrackedPose> out) {
     }
   }
   resolveDuplicates(out, frame);
+  dropUnsure(out, frame);
   if (count_ == 2) {
     // A hand lost beside the other may have adapted its W on the other glove: back to set-up.
     for (int h = 0; h < 2; ++h) {
@@ -282,6 +408,9 @@ void MultiHandTracker::track(const Frame& frame, std::span<TrackedPose> out) {
     }
   }
   for (int h = 0; h < count_; ++h) {
+    // After a swap the last box is the other glove's: no velocity from it.
+    prev_[static_cast<std::size_t>(h)] = swaps_ != swapsBefore ? GloveBox{} : last_[static_cast<std::size_t>(h)];
+    prevPose_[static_cast<std::size_t>(h)] = lastPose_[static_cast<std::size_t>(h)];
     last_[static_cast<std::size_t>(h)] = out[static_cast<std::size_t>(h)].box;
     lastPose_[static_cast<std::size_t>(h)] = out[static_cast<std::size_t>(h)].pose;
   }

@@ -122,7 +122,7 @@ TEST_F(TwoHands, KeepsIdentityWhenTheHandsTouch) {
   for (int h = 0; h < 2; ++h) {
     SCOPED_TRACE("hand " + std::to_string(h));
     const auto& m = r.metrics.hands[static_cast<std::size_t>(h)];
-    EXPECT_GE(r.metrics.identityRate(h), 0.85);
+    EXPECT_GE(r.metrics.identityRate(h), 0.95);
     EXPECT_GE(m.found, 80) << "of " << m.frames;
     EXPECT_LT(m.keypointErrorPx, 5.0);
   }
@@ -158,6 +158,22 @@ TEST_F(TwoHands, JointErrorApartIsWithinReasonOfOneHand) {
     EXPECT_GE(m.found, 80) << "hand " << h;
     EXPECT_LT(m.jointErrorMm, 1.5 * alone + 3.0) << "hand " << h << "; the left hand alone: " << alone << " mm";
     EXPECT_LT(m.jointErrorMm, m.meanPoseErrorMm) << "hand " << h;
+  }
+}
+
+// Through the crossing each hand is tracked about as well as apart: the hand in front is tracked
+// first and sees the other glove hidden at its pose render, the hand behind is reported lost
+// while hidden rather than tracked onto the front glove (multi_hand_tracker.h, steps 1-2).
+// Before that, the front hand was 45-190 mm off at the crossings (26 mm mean over 90 frames).
+TEST_F(TwoHands, CrossingHandsAreTrackedAboutAsWellAsApart) {
+  const eval::TwoHandRun apart = run("apart", 90);
+  const eval::TwoHandRun crossing = run("crossing", 90);
+  for (int h = 0; h < 2; ++h) {
+    SCOPED_TRACE("hand " + std::to_string(h));
+    const auto& a = apart.metrics.hands[static_cast<std::size_t>(h)];
+    const auto& c = crossing.metrics.hands[static_cast<std::size_t>(h)];
+    EXPECT_LT(c.jointErrorMm, 1.5 * a.jointErrorMm + 5.0) << "apart: " << a.jointErrorMm << " mm";
+    EXPECT_LT(c.jointErrorMm, 20.0);
   }
 }
 
@@ -248,6 +264,12 @@ TEST_F(TwoHands, CreateNamesWhatIsWrong) {
   MultiHandConfig bad;
   bad.duplicateOverlap = 0.0f;
   EXPECT_NE(bad.validate().message().find("MultiHandConfig.duplicateOverlap"), std::string::npos);
+  bad = {};
+  bad.occludedConfidence = 1.5f;
+  EXPECT_NE(bad.validate().message().find("MultiHandConfig.occludedConfidence"), std::string::npos);
+  bad = {};
+  bad.overlapSlackPx = 40;
+  EXPECT_NE(bad.validate().message().find("MultiHandConfig.overlapSlackPx"), std::string::npos);
   bad = {};
   bad.challengeInterval = -1;
   EXPECT_NE(bad.validate().message().find("MultiHandConfig.challengeInterval"), std::string::npos);
