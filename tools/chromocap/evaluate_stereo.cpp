@@ -3,6 +3,7 @@
 
 #include "assets.h"
 #include "profile_file.h"
+#include "stereo_config.h"
 #include "stereo_run.h"
 
 #include "chromocap/platform/png_file.h"
@@ -87,12 +88,7 @@ int runStereoEvaluate(eval::Session& s, const StereoEvaluateOptions& o, const st
       std::cerr << "chromocap evaluate --stereo: " << st.message() << "\n";
       return 2;
     }
-  StereoTrackerConfig config;
-  config.view = s.tracker->config();
-  config.covariances = config.view.ikCovariances;
-  config.ik = config.view.ik;
-  config.compensateOffset = o.compensateOffset;
-  config.rounds = o.rounds;
+  const StereoTrackerConfig config = eval::stereoConfigFrom(s.tracker->config(), o.rounds, o.compensateOffset);
   Result<std::unique_ptr<StereoTracker>> tracker =
       StereoTracker::create(config, s.database.view(), s.model, s.colours, s.garment, camera, *rig);
   if (!tracker) {

@@ -3,6 +3,7 @@
 #include "live_session.h"
 
 #include "profile_file.h"
+#include "stereo_config.h"
 #include "two_hand_session.h"
 
 #include "chromocap/stereo_rig.h"
@@ -163,12 +164,8 @@ Result<std::unique_ptr<LiveSession>> openStereoHand(const LiveOptions& options) 
   const CameraIntrinsics camera = session.tracker->camera();
   Result<StereoCamera> rig = handRig(options, camera);
   if (!rig) return rig.status();
-  StereoTrackerConfig config;
-  config.view = session.tracker->config();
-  config.covariances = config.view.ikCovariances;
-  config.ik = config.view.ik;
-  config.rounds = options.stereoRounds;
-  config.compensateOffset = options.compensateOffset;
+  const StereoTrackerConfig config =
+      stereoConfigFrom(session.tracker->config(), options.stereoRounds, options.compensateOffset);
   Result<std::unique_ptr<StereoTracker>> t =
       StereoTracker::create(config, session.database.view(), session.model, session.colours, session.garment, camera,
                             *rig, &session.clock);

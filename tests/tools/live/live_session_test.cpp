@@ -2,6 +2,7 @@
 // nothing, on frames of the mode's own simulated sources (live_sim_sources.h).
 #include "live_session.h"
 #include "live_sim_sources.h"
+#include "stereo_config.h"
 
 #include "../../support/allocation_counter.h"
 
@@ -114,6 +115,32 @@ TEST(LiveSession, TheBodyTracksWithoutAllocatingAfterTheFirstPair) {
   int found = 0;
   EXPECT_EQ(allocationsAfterTheFirst(o, "reach", 5, eval::LiveMode::kBody, found), 0);
   EXPECT_GE(found, 4);
+}
+
+// `chromocap evaluate --stereo` and the live stereo mode build their StereoTracker from the same
+// function: each view gets the session's TrackerConfig, the two-view solve its IK settings.
+TEST(LiveSession, TheStereoConfigComesFromTheSessionsTrackerConfig) {
+  TrackerConfig view;
+  view.neighbours = 7;
+  view.ik.iterations = 9;
+  view.ik.maxStepHalvings = 4;
+  view.ikCovariances.constraint(0, 0) = 6.25;
+  view.ikCovariances.prior(2, 2) = 1234.0;
+  view.ikCovariances.temporal(5, 5) = 0.5;
+  const StereoTrackerConfig c = eval::stereoConfigFrom(view, 3, false);
+  EXPECT_EQ(c.view.neighbours, 7);
+  EXPECT_EQ(c.view.ik.iterations, 9);
+  EXPECT_EQ(c.ik.iterations, 9);
+  EXPECT_EQ(c.ik.maxStepHalvings, 4);
+  EXPECT_EQ(c.covariances.constraint, view.ikCovariances.constraint);
+  EXPECT_EQ(c.covariances.prior, view.ikCovariances.prior);
+  EXPECT_EQ(c.covariances.temporal, view.ikCovariances.temporal);
+  EXPECT_EQ(c.rounds, 3);
+  EXPECT_FALSE(c.compensateOffset);
+  const StereoTrackerConfig defaults;
+  EXPECT_EQ(c.temporal, defaults.temporal);
+  EXPECT_EQ(c.maxOffsetNs, defaults.maxOffsetNs);
+  EXPECT_TRUE(c.validate()) << c.validate().message();
 }
 
 TEST(LiveSession, ARealSecondCameraWithoutAProfileIsRefusedNamingTheKeys) {
