@@ -3,7 +3,7 @@ chromocap_add_test(NAME appliance_config_test SOURCES appliance_config_test.cpp
 
 if(TARGET chromocapd)
   chromocap_add_test(NAME firmware_pipeline_parts_test SOURCES pipeline_parts_test.cpp
-    LIBS chromocap_daemon chromocap_allocation_counter LABELS firmware)
+    LIBS chromocap_daemon chromocap_allocation_counter chromocap_test_files LABELS firmware)
 endif()
 
 # chromocapd itself, as systemd runs it, on a small database built once per run.
@@ -14,7 +14,7 @@ if(TARGET chromocapd)
   set_tests_properties(build_firmware_test_database PROPERTIES FIXTURES_SETUP firmware_test_database
     LABELS firmware TIMEOUT 900)
   chromocap_add_test(NAME chromocapd_service_test SOURCES chromocapd_service_test.cpp
-    LIBS chromocap::platform LABELS firmware)
+    LIBS chromocap::platform chromocap_test_files LABELS firmware)
   target_compile_definitions(chromocapd_service_test PRIVATE CHROMOCAPD_PATH="$<TARGET_FILE:chromocapd>")
   add_dependencies(chromocapd_service_test chromocapd)
   set_tests_properties(chromocapd_service_test PROPERTIES FIXTURES_REQUIRED firmware_test_database
@@ -44,7 +44,7 @@ if(TARGET chromocapd)
   set_tests_properties(build_firmware_test_database_right build_firmware_test_body_database PROPERTIES
     FIXTURES_SETUP firmware_live_databases LABELS firmware TIMEOUT 900)
   chromocap_add_test(NAME chromocapd_live_test SOURCES chromocapd_live_test.cpp
-    LIBS chromocap::platform nlohmann_json::nlohmann_json LABELS firmware)
+    LIBS chromocap::platform chromocap_test_files LABELS firmware)
   target_compile_definitions(chromocapd_live_test PRIVATE CHROMOCAPD_PATH="$<TARGET_FILE:chromocapd>")
   add_dependencies(chromocapd_live_test chromocapd)
   set_tests_properties(chromocapd_live_test PROPERTIES

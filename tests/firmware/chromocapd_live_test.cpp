@@ -3,13 +3,13 @@
 // VM tests; its encoding is tests/platform/output/can_dbc_test); --stats per camera; SIGHUP
 // from one glove to two; bad configurations refused with the key named.
 #include "daemon_harness.h"
+#include "json_lines.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <signal.h>
 
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -21,15 +21,7 @@ using namespace daemon_test;
 constexpr int kStartMs = 120'000;  // opening a session fits the colour model on simulated frames
 constexpr int kRunMs = 240'000;
 
-std::vector<nlohmann::json> readLines(const std::string& path) {
-  std::vector<nlohmann::json> out;
-  std::ifstream in(path);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
-  return out;
-}
-
-std::string garment(const std::string& name) { return env("CHROMOCAP_SOURCE_DIR") + "/deploy/garments/" + name; }
+using chromocap::testing::readJsonLines;
 
 // Runs chromocapd on `config` until its frame limit; its log.
 std::string runToEnd(const TempDir& dir, const std::string& config, int& status) {
@@ -51,7 +43,7 @@ TEST(ChromocapdLive, TwoGlovesReachTheSinkWithTheirHandIds) {
                                    status);
   ASSERT_EQ(status, 0) << log;
   EXPECT_NE(log.find("tracking two hands from sim:crossing"), std::string::npos) << log;
-  const std::vector<nlohmann::json> lines = readLines(out);
+  const std::vector<nlohmann::json> lines = readJsonLines(out);
   ASSERT_EQ(lines.size(), 62u) << log;  // 30 frames x 2 hands, then each hand's neutral pose
   int found[2] = {0, 0};
   for (std::size_t i = 0; i < 60; ++i) {
@@ -79,7 +71,7 @@ TEST(ChromocapdLive, OneGloveInTwoCamerasIsPairedAndCountedPerCamera) {
   ASSERT_EQ(status, 0) << log;
   EXPECT_NE(log.find("tracking one hand, two cameras from sim:medley + sim:medley (camera 2)"), std::string::npos) << log;
   EXPECT_NE(log.find("; camera 2: "), std::string::npos) << log;  // --stats per camera
-  const std::vector<nlohmann::json> lines = readLines(out);
+  const std::vector<nlohmann::json> lines = readJsonLines(out);
   ASSERT_EQ(lines.size(), 46u) << log;
   int found = 0;
   for (std::size_t i = 0; i < 45; ++i) found += lines[i].at("found").get<bool>();
@@ -92,12 +84,12 @@ TEST(ChromocapdLive, TheBodyGoesOutAsJointsAndANeutralLastLine) {
   const std::string out = dir.file("body.jsonl");
   int status = -1;
   const std::string log = runToEnd(dir,
-                                   "database = " + env("CHROMOCAP_TEST_BODY_DB") + "\ngarment = " + garment("shirt20.garment") +
+                                   "database = " + env("CHROMOCAP_TEST_BODY_DB") + "\ngarment = " + garmentPath("shirt20.garment") +
                                        "\nsource = sim:reach\nsource2 = sim:reach\nframes = 30\nsink = json:" + out + "\n",
                                    status);
   ASSERT_EQ(status, 0) << log;
   EXPECT_NE(log.find("tracking body, two cameras"), std::string::npos) << log;
-  const std::vector<nlohmann::json> lines = readLines(out);
+  const std::vector<nlohmann::json> lines = readJsonLines(out);
   ASSERT_EQ(lines.size(), 31u) << log;
   int found = 0;
   for (std::size_t i = 0; i < 30; ++i) {
@@ -131,7 +123,7 @@ TEST(ChromocapdLive, SighupSwitchesFromOneGloveToTwoOnTheSameSink) {
   std::this_thread::sleep_for(std::chrono::seconds(2));
   daemon.signal(SIGTERM);
   ASSERT_EQ(daemon.wait(30'000), 0) << readAll(log);
-  const std::vector<nlohmann::json> lines = readLines(out);  // parses: the file was never reopened
+  const std::vector<nlohmann::json> lines = readJsonLines(out);  // parses: the file was never reopened
   ASSERT_GE(lines.size(), 6u) << readAll(log);
   EXPECT_EQ(lines.front().at("hand").get<int>(), 0);
   std::size_t firstRight = lines.size();
@@ -188,16 +180,16 @@ TEST(ChromocapdLive, BadConfigurationsAreRefusedNamingTheKey) {
     std::string config, says;
   };
   const std::vector<Case> cases = {
-      {"database = " + env("CHROMOCAP_TEST_BODY_DB") + "\ngarment = " + garment("shirt20.garment") + "\nsource = sim:reach\n",
+      {"database = " + env("CHROMOCAP_TEST_BODY_DB") + "\ngarment = " + garmentPath("shirt20.garment") + "\nsource = sim:reach\n",
        "give the second one with source2"},
-      {db + "database2 = " + env("CHROMOCAP_TEST_DB") + "\ngarment2 = " + garment("glove20.garment") + "\nsource = sim:crossing\n",
+      {db + "database2 = " + env("CHROMOCAP_TEST_DB") + "\ngarment2 = " + garmentPath("glove20.garment") + "\nsource = sim:crossing\n",
        "database2: "},
       {db + "source = folder:/nonexistent\nsource2 = folder:/nonexistent\n",
        "source2: two cameras need their stereo extrinsics: give profile"},
       {db + "profile = " + profile + "\nscale_hand = true\nsource = sim:medley\nsource2 = sim:medley\n",
        "profile: " + profile + ": field 'stereo'"},
       {db + "source = sim:medley\nsource2 = sim:alphabet\n", "source2 sim:alphabet: with source sim:medley"},
-      {db + "garment2 = " + garment("glove20-right.garment") + "\nsource = sim:medley\n", "garment2: "},
+      {db + "garment2 = " + garmentPath("glove20-right.garment") + "\nsource = sim:medley\n", "garment2: "},
   };
   for (const Case& c : cases) {
     TempDir dir;

@@ -1,17 +1,15 @@
 // The harness of the chromocapd tests: chromocapd as systemd runs it (posix_spawn with a
-// NOTIFY_SOCKET the test listens on, stdout and stderr to a log), a temporary folder per test.
+// NOTIFY_SOCKET the test listens on, stdout and stderr to a log); a temporary folder per test
+// and the file helpers come from tests/support/test_files.h.
 #pragma once
 
-#include "chromocap/platform/capture/recording.h"
-#include "chromocap/platform/png_file.h"
+#include "test_files.h"
 
 #include <gtest/gtest.h>
 
 #include <signal.h>
 #include <spawn.h>
-#include <sys/resource.h>
 #include <sys/socket.h>
-#include <sys/stat.h>
 #include <sys/un.h>
 #include <sys/wait.h>
 #include <fcntl.h>
@@ -19,14 +17,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <random>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -39,31 +33,12 @@ namespace chromocap::firmware::daemon_test {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-inline std::string env(const char* name) {
-  const char* v = std::getenv(name);
-  return v ? v : "";
-}
-
-struct TempDir {
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("chromocapd_service_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  fs::path path;
-};
-
-inline std::string readAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-inline void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+// The shared helpers (tests/support/test_files.h) under the names these tests use.
+using chromocap::testing::env;
+using chromocap::testing::garmentPath;
+using chromocap::testing::readAll;
+using chromocap::testing::TempDir;
+using chromocap::testing::writeText;
 
 // The service manager's end of the notification socket.
 class NotifySocket {

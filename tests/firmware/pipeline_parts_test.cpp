@@ -7,6 +7,7 @@
 #include "rotating_recorder.h"
 
 #include "allocation_counter.h"
+#include "test_files.h"
 #include "chromocap/platform/capture/recording.h"
 #include "chromocap/platform/steady_clock.h"
 
@@ -122,17 +123,7 @@ std::string writeRecording(const std::string& path, const std::vector<RgbImage>&
   return path;
 }
 
-struct TempDir {
-  TempDir() {
-    path = std::filesystem::temp_directory_path() /
-           ("chromocap_firmware_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() { std::filesystem::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::filesystem::path path;
-};
+using chromocap::testing::TempDir;
 
 TEST(PacedSource, ReleasesFramesAtTheRateAndStampsTheReleaseTime) {
   TempDir dir;

@@ -8,6 +8,8 @@
 
 #include "chromocap/stereo_rig.h"
 
+#include <initializer_list>
+
 namespace chromocap::eval {
 
 namespace {
@@ -19,6 +21,44 @@ Status checkSize(const Frame& frame, const CameraIntrinsics& camera, const std::
                        "x" + std::to_string(frame.image.height) + ", but the camera model is " +
                        std::to_string(camera.width) + "x" + std::to_string(camera.height) +
                        " (a calibration profile of this camera gives its size)");
+}
+
+// The modes built for fixed camera sizes check the first frame of each view against its camera
+// model, once: a source does not change its size within a session.
+class FirstFrameCheck {
+ public:
+  Status operator()(std::span<const Frame> frames, std::span<const std::string> names,
+                    std::initializer_list<const CameraIntrinsics*> cameras) {
+    if (done_) return Status::ok();
+    std::size_t v = 0;
+    for (const CameraIntrinsics* camera : cameras) {
+      if (Status st = checkSize(frames[v], *camera, names[v]); !st) return st;
+      ++v;
+    }
+    done_ = true;
+    return Status::ok();
+  }
+
+ private:
+  bool done_ = false;
+};
+
+struct Glove {
+  const HandModel* model;
+  const Garment* garment;
+};
+
+// What the simulated sources render for a hand mode (LiveScene): its gloves in camera 1.
+LiveScene handScene(LiveMode mode, const CameraIntrinsics& camera, std::initializer_list<Glove> gloves) {
+  LiveScene sc;
+  sc.mode = mode;
+  std::size_t h = 0;
+  for (const Glove& g : gloves) {
+    sc.hands[h] = g.model;
+    sc.handGarments[h++] = g.garment;
+  }
+  sc.camera = camera;
+  return sc;
 }
 
 std::array<const platform::MappedFile*, 2> filesOf(const Session& s, const platform::DatabaseFile* second = nullptr) {
@@ -39,14 +79,7 @@ class OneHandLive final : public LiveSession {
   void reset() override { s_->tracker->reset(); }
   StageTimes stageTimes() const override { return s_->tracker->diagnostics().times; }
   std::array<const platform::MappedFile*, 2> databases() const override { return filesOf(*s_); }
-  LiveScene scene() const override {
-    LiveScene sc;
-    sc.mode = mode();
-    sc.hands[0] = &s_->model;
-    sc.handGarments[0] = &s_->garment;
-    sc.camera = s_->tracker->camera();
-    return sc;
-  }
+  LiveScene scene() const override { return handScene(mode(), s_->tracker->camera(), {{&s_->model, &s_->garment}}); }
 
  private:
   std::unique_ptr<Session> s_;
@@ -58,10 +91,7 @@ class TwoHandLive final : public LiveSession {
   LiveMode mode() const override { return LiveMode::kTwoHands; }
   Status track(std::span<const Frame> frames, std::int64_t, std::span<const std::string> names,
                LivePoses& out) override {
-    if (!checked_) {
-      if (Status st = checkSize(frames[0], s_->tracker->tracker(0).camera(), names[0]); !st) return st;
-      checked_ = true;
-    }
+    if (Status st = check_(frames, names, {&s_->tracker->tracker(0).camera()}); !st) return st;
     out.hands = s_->tracker->handCount();
     s_->tracker->track(frames[0], std::span<TrackedPose>(out.hand.data(), static_cast<std::size_t>(out.hands)));
     return Status::ok();
@@ -72,19 +102,13 @@ class TwoHandLive final : public LiveSession {
     return filesOf(*s_->first, &s_->secondDatabase);
   }
   LiveScene scene() const override {
-    LiveScene sc;
-    sc.mode = mode();
-    for (int h = 0; h < 2; ++h) {
-      sc.hands[static_cast<std::size_t>(h)] = &s_->model(h);
-      sc.handGarments[static_cast<std::size_t>(h)] = &s_->garment(h);
-    }
-    sc.camera = s_->tracker->tracker(0).camera();
-    return sc;
+    return handScene(mode(), s_->tracker->tracker(0).camera(),
+                     {{&s_->model(0), &s_->garment(0)}, {&s_->model(1), &s_->garment(1)}});
   }
 
  private:
   std::unique_ptr<TwoHandSession> s_;
-  bool checked_ = false;
+  FirstFrameCheck check_;
 };
 
 class StereoHandLive final : public LiveSession {
@@ -94,11 +118,7 @@ class StereoHandLive final : public LiveSession {
   // docs/STEREO.md: the pairing's offset goes into the two-view IK as camera 2's lag.
   Status track(std::span<const Frame> frames, std::int64_t offsetNs, std::span<const std::string> names,
                LivePoses& out) override {
-    if (!checked_) {
-      if (Status st = checkSize(frames[0], t_->camera(), names[0]); !st) return st;
-      if (Status st = checkSize(frames[1], t_->rig().camera, names[1]); !st) return st;
-      checked_ = true;
-    }
+    if (Status st = check_(frames, names, {&t_->camera(), &t_->rig().camera}); !st) return st;
     out.hands = 1;
     out.hand[0] = t_->track(frames[0], frames[1], offsetNs);
     return Status::ok();
@@ -107,11 +127,7 @@ class StereoHandLive final : public LiveSession {
   StageTimes stageTimes() const override { return t_->view(0).diagnostics().times; }
   std::array<const platform::MappedFile*, 2> databases() const override { return filesOf(*s_); }
   LiveScene scene() const override {
-    LiveScene sc;
-    sc.mode = mode();
-    sc.hands[0] = &s_->model;
-    sc.handGarments[0] = &s_->garment;
-    sc.camera = t_->camera();
+    LiveScene sc = handScene(mode(), t_->camera(), {{&s_->model, &s_->garment}});
     sc.handRig = t_->rig();
     return sc;
   }
@@ -119,7 +135,7 @@ class StereoHandLive final : public LiveSession {
  private:
   std::unique_ptr<Session> s_;
   std::unique_ptr<StereoTracker> t_;
-  bool checked_ = false;
+  FirstFrameCheck check_;
 };
 
 // The second camera's pose: the profile's stereo statement, else (simulated sources only) the

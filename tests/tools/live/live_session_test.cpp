@@ -5,6 +5,7 @@
 #include "stereo_config.h"
 
 #include "../../support/allocation_counter.h"
+#include "test_files.h"
 
 #include <gtest/gtest.h>
 
@@ -16,10 +17,7 @@
 namespace chromocap {
 namespace {
 
-std::string env(const char* name) {
-  const char* v = std::getenv(name);
-  return v ? v : "";
-}
+using testing::env;
 
 RgbImage copyOf(const RgbImageView& view) {
   RgbImage image(view.width, view.height);
@@ -141,6 +139,26 @@ TEST(LiveSession, TheStereoConfigComesFromTheSessionsTrackerConfig) {
   EXPECT_EQ(c.temporal, defaults.temporal);
   EXPECT_EQ(c.maxOffsetNs, defaults.maxOffsetNs);
   EXPECT_TRUE(c.validate()) << c.validate().message();
+}
+
+// The modes built for a camera size check the first frame of each view against it, naming the
+// source: here camera 2's half-size frame in the two-camera hand mode.
+TEST(LiveSession, AFrameOfAnotherSizeThanTheCameraModelIsRefusedNamingItsSource) {
+  eval::LiveOptions o = gloveOptions();
+  o.secondSource = true;
+  Result<std::unique_ptr<eval::LiveSession>> live = eval::openLiveSession(o);
+  ASSERT_TRUE(live) << live.message();
+  const CameraIntrinsics camera = (*live)->scene().camera;
+  RgbImage full(camera.width, camera.height), half(camera.width / 2, camera.height / 2);
+  const std::array<Frame, 2> views = {Frame{full.view(), 7, 0}, Frame{half.view(), 7, 0}};
+  const std::string names[2] = {"sim:one", "sim:two"};
+  eval::LivePoses poses;
+  const Status st = (*live)->track(views, 0, names, poses);
+  ASSERT_FALSE(st);
+  EXPECT_NE(st.message().find("sim:two: frame 7 is " + std::to_string(camera.width / 2) + "x" +
+                              std::to_string(camera.height / 2) + ", but the camera model is"),
+            std::string::npos)
+      << st.message();
 }
 
 TEST(LiveSession, ARealSecondCameraWithoutAProfileIsRefusedNamingTheKeys) {

@@ -6,6 +6,8 @@
 //   - the body: joints within `chromocap body evaluate`'s accuracy on the same frames, BVH out;
 //   - bad set-ups refused with the option at fault named.
 #include "../calib/cli_run.h"
+#include "json_lines.h"
+#include "test_files.h"
 
 #include "assets.h"
 #include "sim/two_hand_simulator.h"
@@ -28,32 +30,10 @@ namespace {
 namespace fs = std::filesystem;
 using testing::runCli;
 
-std::string env(const char* name) {
-  const char* v = std::getenv(name);
-  return v ? v : "";
-}
-
-struct TempDir {
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("live_track_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  fs::path path;
-};
-
-std::vector<nlohmann::json> readLines(const std::string& path) {
-  std::vector<nlohmann::json> out;
-  std::ifstream in(path);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
-  return out;
-}
-
-std::string garment(const std::string& name) { return env("CHROMOCAP_SOURCE_DIR") + "/deploy/garments/" + name; }
+using testing::env;
+using testing::garmentPath;
+using testing::readJsonLines;
+using testing::TempDir;
 
 double meanDistance(const nlohmann::json& joints2, const Joints2& truth) {
   double sum = 0;
@@ -69,13 +49,13 @@ TEST(LiveTrack, TwoGlovesKeepTheirIdentitiesThroughACrossing) {
                                      env("CHROMOCAP_TEST_DB_RIGHT") + "' --sink json:" + out);
   ASSERT_EQ(run.status, 0) << run.output;
   EXPECT_NE(run.output.find("tracking two hands"), std::string::npos) << run.output;
-  const std::vector<nlohmann::json> lines = readLines(out);
+  const std::vector<nlohmann::json> lines = readJsonLines(out);
   ASSERT_EQ(lines.size(), 120u);  // one line per hand and frame
 
   // The truth of the very frames the command rendered (evaluate --hands 2 renders the same).
   const HandModel left = HandModel::create(190.0f, HandSide::kLeft), right = HandModel::create(190.0f, HandSide::kRight);
-  Result<Garment> g0 = eval::loadGarment(garment("glove20.garment"));
-  Result<Garment> g1 = eval::loadGarment(garment("glove20-right.garment"));
+  Result<Garment> g0 = eval::loadGarment(garmentPath("glove20.garment"));
+  Result<Garment> g1 = eval::loadGarment(garmentPath("glove20-right.garment"));
   ASSERT_TRUE(g0 && g1);
   sim::TwoHandSimulator simulator({sim::SimulatedHand{&left, *g0}, sim::SimulatedHand{&right, *g1}}, {});
   Result<poses::TwoHandSequence> seq = poses::TwoHandSequence::make("crossing", 60, 1);
@@ -107,7 +87,7 @@ TEST(LiveTrack, TwoGlovesKeepTheirIdentitiesThroughACrossing) {
 // Mean |z_est - z_true| of the wrist over the frames found, against `chromocap simulate`'s
 // truth.jsonl (camera 1 renders exactly what the one-camera simulator renders).
 double wristDepthError(const std::string& jsonl, const std::vector<nlohmann::json>& truth, int& found) {
-  const std::vector<nlohmann::json> lines = readLines(jsonl);
+  const std::vector<nlohmann::json> lines = readJsonLines(jsonl);
   EXPECT_EQ(lines.size(), truth.size());
   double sum = 0;
   found = 0;
@@ -123,7 +103,7 @@ TEST(LiveTrack, TwoCamerasPlaceTheWristDepthBetterThanOne) {
   TempDir dir;
   const std::string db = env("CHROMOCAP_TEST_DB");
   ASSERT_EQ(runCli("simulate --sequence medley --frames 60 -o '" + dir.file("truth") + "'").status, 0);
-  const std::vector<nlohmann::json> truth = readLines(dir.file("truth/truth.jsonl"));
+  const std::vector<nlohmann::json> truth = readJsonLines(dir.file("truth/truth.jsonl"));
   ASSERT_EQ(truth.size(), 60u);
   const std::string common = "track sim:medley --frames 60 --db '" + db + "' --sink json:";
   const testing::CliRun one = runCli(common + dir.file("one.jsonl"));
@@ -170,16 +150,16 @@ double bodyRms(const std::vector<nlohmann::json>& lines, const std::vector<nlohm
 
 TEST(LiveTrack, TheBodyInTwoCamerasGivesJointsWithinTheEvaluateCommandsAccuracy) {
   TempDir dir;
-  const std::string db = env("CHROMOCAP_TEST_BODY_DB"), shirt = garment("shirt20.garment");
+  const std::string db = env("CHROMOCAP_TEST_BODY_DB"), shirt = garmentPath("shirt20.garment");
   ASSERT_EQ(runCli("body simulate --sequence reach --lamp --frames 60 -o '" + dir.file("truth") + "'").status, 0);
-  const std::vector<nlohmann::json> truth = readLines(dir.file("truth/truth.jsonl"));
+  const std::vector<nlohmann::json> truth = readJsonLines(dir.file("truth/truth.jsonl"));
   ASSERT_EQ(truth.size(), 60u);
   const testing::CliRun run = runCli("track sim:reach --lamp --max-frames 60 --db '" + db + "' --garment '" + shirt +
                                      "' --source2 sim:reach --sink json:" + dir.file("body.jsonl") + " --bvh " +
                                      dir.file("body.bvh"));
   ASSERT_EQ(run.status, 0) << run.output;
   EXPECT_NE(run.output.find("tracking body, two cameras"), std::string::npos) << run.output;
-  const std::vector<nlohmann::json> lines = readLines(dir.file("body.jsonl"));
+  const std::vector<nlohmann::json> lines = readJsonLines(dir.file("body.jsonl"));
   ASSERT_EQ(lines.size(), 60u);
   int found = 0;
   const double rms = bodyRms(lines, truth, found);
@@ -205,7 +185,7 @@ TEST(LiveTrack, TheBodyInTwoCamerasGivesJointsWithinTheEvaluateCommandsAccuracy)
 TEST(LiveTrack, BadSetUpsAreRefusedNamingTheOption) {
   TempDir dir;
   const std::string db = env("CHROMOCAP_TEST_DB"), right = env("CHROMOCAP_TEST_DB_RIGHT");
-  const std::string body = env("CHROMOCAP_TEST_BODY_DB"), shirt = garment("shirt20.garment");
+  const std::string body = env("CHROMOCAP_TEST_BODY_DB"), shirt = garmentPath("shirt20.garment");
   struct Case {
     std::string args, says;
   };
@@ -213,7 +193,7 @@ TEST(LiveTrack, BadSetUpsAreRefusedNamingTheOption) {
       // A shirt with one camera.
       {"track sim:reach --db '" + body + "' --garment '" + shirt + "'", "give the second one with --source2"},
       // A second database of the first one's side.
-      {"track sim:crossing --db '" + db + "' --db2 '" + db + "' --garment2 '" + garment("glove20.garment") + "'",
+      {"track sim:crossing --db '" + db + "' --db2 '" + db + "' --garment2 '" + garmentPath("glove20.garment") + "'",
        "--db2: "},
       // Two cameras without their extrinsics (a real second camera, no profile).
       {"track folder:'" + dir.file("") + "' --db '" + db + "' --source2 folder:'" + dir.file("") + "'",
