@@ -72,10 +72,12 @@ Result<Sources> openSources(const std::string& uri, const ApplianceConfig& confi
   return out;
 }
 
-std::unique_ptr<RotatingRecorder> makeRecorder(const ApplianceConfig& config, const std::string& uri) {
+// Camera `camera`'s recorder (0: `record`, 1: `record2` or the path derived from `record`),
+// recording what `uri` delivers; none without `record`.
+std::unique_ptr<RotatingRecorder> makeRecorder(const ApplianceConfig& config, const std::string& uri, int camera) {
   if (config.record.empty()) return nullptr;
   RecordOptions o;
-  o.path = config.record;
+  o.path = camera == 0 ? config.record : config.record2.empty() ? secondCameraRecordingPath(config.record) : config.record2;
   o.maxBytes = static_cast<std::uint64_t>(config.recordMaxMb) << 20;
   o.keep = config.recordKeep;
   o.codec = config.recordRaw ? platform::RecordingCodec::Raw : platform::RecordingCodec::Deflate;
@@ -84,12 +86,12 @@ std::unique_ptr<RotatingRecorder> makeRecorder(const ApplianceConfig& config, co
     if (c == '"' || c == '\\') escaped += '\\';
     if (static_cast<unsigned char>(c) >= 0x20) escaped += c;
   }
-  o.settings = "{\"source\":\"" + escaped + "\",\"recorder\":\"chromocapd\"}";
+  o.settings = "{\"source\":\"" + escaped + "\",\"camera\":" + std::to_string(camera + 1) + ",\"recorder\":\"chromocapd\"}";
   return std::make_unique<RotatingRecorder>(std::move(o));
 }
 
 bool sameRecording(const ApplianceConfig& a, const ApplianceConfig& b) {
-  return a.record == b.record && a.recordMaxMb == b.recordMaxMb && a.recordKeep == b.recordKeep &&
+  return a.record == b.record && a.record2 == b.record2 && a.recordMaxMb == b.recordMaxMb && a.recordKeep == b.recordKeep &&
          a.recordRaw == b.recordRaw;
 }
 
@@ -173,7 +175,7 @@ struct Appliance::Parts {
   std::vector<NamedSink> sinks;
   std::string sourceUri;
   Sources source;  // camera 1, camera 2 (when the session has two views)
-  std::unique_ptr<RotatingRecorder> recorder;
+  std::array<std::unique_ptr<RotatingRecorder>, 2> recorder;  // per camera
   std::array<FileStamp, 2> databaseStamp;  // database, database2 when last opened or tried
   std::string describeSources() const {
     return source[1] ? source[0]->name() + " + " + source[1]->name() : source[0]->name();
@@ -230,6 +232,11 @@ bool Appliance::apply(const ApplianceConfig& next, std::string& why, bool reopen
     }
     sinks.emplace_back(sinkUri, std::move(sink.value()));
   }
+  if (!next.record2.empty() && (next.record.empty() || active.views() < 2)) {
+    why = next.record.empty() ? "record2: needs record (camera 1's recording)"
+                              : "record2: there is no second camera (give source2)";
+    return false;
+  }
   Sources source;
   if (!cur.source[0] || uri != cur.sourceUri || next.source2 != cur.config.source2 || next.pace != cur.config.pace ||
       (session && startsWith(uri, "sim:"))) {  // the simulator renders with the session's models
@@ -262,9 +269,13 @@ bool Appliance::apply(const ApplianceConfig& next, std::string& why, bool reopen
   for (auto& [sinkUri, sink] : cur.sinks)
     if (sink) sendNeutral(*sink);  // a sink leaving the configuration says 'no glove' last
   cur.sinks = std::move(sinks);
-  if (!cur.recorder || !sameRecording(cur.config, next) || newSource) {  // a new source: a new file
-    finishRecording(cur.recorder);
-    cur.recorder = makeRecorder(next, cur.sourceUri);
+  if (!cur.recorder[0] || !sameRecording(cur.config, next) || newSource) {  // a new source: a new file
+    for (int c = 0; c < 2; ++c) {
+      finishRecording(cur.recorder[static_cast<std::size_t>(c)]);
+      if (cur.source[static_cast<std::size_t>(c)])
+        cur.recorder[static_cast<std::size_t>(c)] =
+            makeRecorder(next, c == 0 ? cur.sourceUri : next.source2, c);
+    }
   }
   cur.config = next;
   if (wasRunning) startPipeline();
@@ -277,7 +288,7 @@ void Appliance::startPipeline() {
   parts.sources = {p.source[0].get(), p.source[1].get()};
   parts.session = p.session.get();
   for (auto& [uri, sink] : p.sinks) parts.sinks.push_back(sink.get());
-  parts.recorder = p.recorder.get();
+  parts.recorders = {p.recorder[0].get(), p.recorder[1].get()};
   parts.clock = &kClock;
   parts.monotonicTimestamps =
       (startsWith(p.sourceUri, "v4l2:") || startsWith(p.sourceUri, "libcamera:")) && p.config.pace == 0;
@@ -336,8 +347,11 @@ int Appliance::run(const ConfigLoader& loader, const ServiceNotifier& notifier) 
   const sigset_t signals = serviceSignals();
   Parts& p = *parts_;
   startPipeline();
-  std::printf("chromocapd: tracking %s from %s%s%s\n", eval::toString(p.session->mode()), p.describeSources().c_str(),
-              p.recorder ? ", recording to " : "", p.config.record.c_str());
+  std::string recording;
+  for (const auto& recorder : p.recorder)
+    if (recorder) recording += (recording.empty() ? ", recording to " : " + ") + recorder->path();
+  std::printf("chromocapd: tracking %s from %s%s\n", eval::toString(p.session->mode()), p.describeSources().c_str(),
+              recording.c_str());
   std::fflush(stdout);
   notifier.notify("READY=1\nSTATUS=tracking " + p.describeSources());
 
@@ -392,7 +406,7 @@ int Appliance::run(const ConfigLoader& loader, const ServiceNotifier& notifier) 
 void Appliance::shutdown() {
   pipeline_.stop();
   Parts& p = *parts_;
-  finishRecording(p.recorder);
+  for (auto& recorder : p.recorder) finishRecording(recorder);
   for (auto& [uri, sink] : p.sinks)
     if (sink) sendNeutral(*sink);
   const PipelineSnapshot s = pipeline_.snapshot();

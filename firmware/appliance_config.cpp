@@ -110,6 +110,8 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
         return Status::error(where + "rerank: '" + value + "' is not within 1.." + std::to_string(kHammingMaxK));
     } else if (key == "record") {
       config.record = value;
+    } else if (key == "record2") {
+      config.record2 = value;
     } else if (key == "record_max_mb") {
       if (!parseInt(value, 0, 1 << 20, config.recordMaxMb))
         return Status::error(where + "record_max_mb: '" + value + "' is not a size in MiB >= 0");
@@ -129,7 +131,7 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
     } else {
       return Status::error(where + "unknown key '" + std::string(key) +
                            "' (known: database, garment, database2, garment2, colours, profile, scale_hand, source, source2, sink, sequence, frames, "
-                           "neighbours, lookup, rerank, strip, overlay, record, record_max_mb, record_keep, record_codec, "
+                           "neighbours, lookup, rerank, strip, overlay, record, record2, record_max_mb, record_keep, record_codec, "
                            "pace, stats)");
     }
   }

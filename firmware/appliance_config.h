@@ -43,6 +43,9 @@ struct ApplianceConfig {
   // Recording (rotating_recorder.h): every captured frame to `record` (empty: off), segments
   // of at most recordMaxMb MiB (0: no limit), the newest recordKeep kept (0: all).
   std::string record;
+  // A two-camera session (source2) records camera 2 too, with the same limits, to record2
+  // (empty: secondCameraRecordingPath(record), rec-camera2.ccrec). Needs record.
+  std::string record2;
   int recordMaxMb = 0;
   int recordKeep = 0;
   // record_codec: deflate (zlib, lossless, ~5x smaller; the default) or raw frames, which cost

@@ -142,7 +142,9 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "hamming", "brute-force"}));
   app.add_option("--rerank", cli.rerank, "K of §4.2: Hamming candidates re-ranked exactly")
       ->check(CLI::Range(1, static_cast<int>(kHammingMaxK)));
-  app.add_option("--record", cli.record, "Record every captured frame to this file (.ccrec; replay with --source recording:FILE)");
+  app.add_option("--record", cli.record, "Record every captured frame to this file (.ccrec; replay with --source recording:FILE); with --source2 camera 2 too (--record2)");
+  app.add_option("--record2", cli.record2,
+                 "With --source2: camera 2's recording (default: --record's FILE with -camera2 before its extension)");
   app.add_option("--record-max-mb", cli.recordMaxMb, "Start a new recording segment at this size (MiB; 0: no limit)")
       ->check(CLI::Range(0, 1 << 20));
   app.add_option("--record-keep", cli.recordKeep, "Keep only the newest N finished segments (0: all)")
@@ -184,6 +186,7 @@ int run(int argc, char** argv) {
     if (app.count("--lookup")) parseLookupMethod(lookup, config.lookup);  // checked by IsMember
     if (app.count("--rerank")) config.rerank = cli.rerank;
     if (app.count("--record")) config.record = cli.record;
+    if (app.count("--record2")) config.record2 = cli.record2;
     if (app.count("--record-max-mb")) config.recordMaxMb = cli.recordMaxMb;
     if (app.count("--record-keep")) config.recordKeep = cli.recordKeep;
     if (app.count("--record-codec"))  // checked by IsMember

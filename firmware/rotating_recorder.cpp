@@ -16,6 +16,14 @@ std::string recordingSegmentPath(const std::string& path, std::uint64_t index) {
   return path.substr(0, dot) + n + path.substr(dot);
 }
 
+std::string secondCameraRecordingPath(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash) || dot == slash + 1)
+    return path + "-camera2";
+  return path.substr(0, dot) + "-camera2" + path.substr(dot);
+}
+
 RotatingRecorder::RotatingRecorder(RecordOptions options) : options_(std::move(options)) {}
 
 RotatingRecorder::~RotatingRecorder() { (void)finish(); }

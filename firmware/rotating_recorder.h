@@ -35,6 +35,12 @@ struct RecordOptions {
 // The path of segment `index` of a recording at `path`.
 std::string recordingSegmentPath(const std::string& path, std::uint64_t index);
 
+// Where the second camera of a two-camera session records when `record2` is not given: FILE
+// with "-camera2" before its extension (rec.ccrec -> rec-camera2.ccrec, whose segments are
+// rec-camera2.1.ccrec, ...). Each camera's recording replays on its own: --source
+// recording:rec.ccrec --source2 recording:rec-camera2.ccrec.
+std::string secondCameraRecordingPath(const std::string& path);
+
 class RotatingRecorder {
  public:
   explicit RotatingRecorder(RecordOptions options);
@@ -50,6 +56,7 @@ class RotatingRecorder {
   std::uint64_t frames() const { return frames_; }      // over all segments
   std::uint64_t segments() const { return segments_; }  // started so far
   const std::string& currentPath() const { return current_; }  // the last segment started
+  const std::string& path() const { return options_.path; }    // segment 0's
 
  private:
   Status startSegment(const Frame& frame);

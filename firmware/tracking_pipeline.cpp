@@ -115,9 +115,10 @@ void TrackingPipeline::captureLoop(int camera) {
     }
     // After the hand-over, so recording (deflate) delays only the next capture, which the
     // driver's queue absorbs, never the frame being tracked.
-    if (camera == 0 && parts_.recorder && !parts_.recorder->failed()) {
-      if (Status s = parts_.recorder->append(frame); !s && !recordErrorReported_) {
-        recordErrorReported_ = true;
+    RotatingRecorder* recorder = parts_.recorders[c];
+    if (recorder && !recorder->failed()) {
+      if (Status s = recorder->append(frame); !s && !recordErrorReported_[c]) {
+        recordErrorReported_[c] = true;
         std::fprintf(stderr, "chromocapd: recording stopped (tracking goes on): %s\n", s.message().c_str());
       }
     }

@@ -1,6 +1,6 @@
 // The appliance's threads (issue 10 point 4). A capture thread per camera waits on its source,
 // copies each frame into that camera's latest-frame exchange (frame_exchange.h) and, for camera
-// 1 when recording, appends it to the recording; the tracking thread takes the newest frame of
+// when recording, appends it to that camera's recording; the tracking thread takes the newest frame of
 // each camera, tracks it (the live session, eval::LiveSession: one glove, two gloves, one glove
 // in two cameras, the body), sends the poses to every sink and measures capture -> report
 // latency. A slow tracker therefore drops frames (counted per camera) instead of falling
@@ -45,7 +45,8 @@ struct PipelineParts {
   std::array<FrameSource*, kMaxCameras> sources{};
   eval::LiveSession* session = nullptr;
   std::vector<eval::LiveSink*> sinks;
-  RotatingRecorder* recorder = nullptr;  // optional; camera 1's frames
+  // Optional, per camera: every frame that camera captured (camera 2's only with two views).
+  std::array<RotatingRecorder*, kMaxCameras> recorders{};
   const Clock* clock = nullptr;
   // True when the sources' timestamps are CLOCK_MONOTONIC capture times (V4L2, libcamera):
   // latency is then measured from them. Otherwise (files, recordings, the simulator) from the
@@ -111,7 +112,7 @@ class TrackingPipeline {
   SampleWindow pairOffset_;  // |camera 2 - camera 1| of the tracked pairs
   std::string failure_;
   std::string databaseFault_;
-  bool recordErrorReported_ = false;
+  std::array<bool, kMaxCameras> recordErrorReported_{};  // each written by its capture thread only
 };
 
 }  // namespace chromocap::firmware

@@ -14,7 +14,7 @@ if(TARGET chromocapd)
   set_tests_properties(build_firmware_test_database PROPERTIES FIXTURES_SETUP firmware_test_database
     LABELS firmware TIMEOUT 900)
   chromocap_add_test(NAME chromocapd_service_test SOURCES chromocapd_service_test.cpp
-    LIBS chromocap::platform chromocap_test_files LABELS firmware)
+    LIBS chromocap_daemon chromocap_test_files LABELS firmware)
   target_compile_definitions(chromocapd_service_test PRIVATE CHROMOCAPD_PATH="$<TARGET_FILE:chromocapd>")
   add_dependencies(chromocapd_service_test chromocapd)
   set_tests_properties(chromocapd_service_test PROPERTIES FIXTURES_REQUIRED firmware_test_database

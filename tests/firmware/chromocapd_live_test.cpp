@@ -190,6 +190,11 @@ TEST(ChromocapdLive, BadConfigurationsAreRefusedNamingTheKey) {
        "profile: " + profile + ": field 'stereo'"},
       {db + "source = sim:medley\nsource2 = sim:alphabet\n", "source2 sim:alphabet: with source sim:medley"},
       {db + "garment2 = " + garmentPath("glove20-right.garment") + "\nsource = sim:medley\n", "garment2: "},
+      // Camera 2's recording needs a camera 2, and camera 1's recording beside it.
+      {db + "source = sim:medley\nrecord = /tmp/x.ccrec\nrecord2 = /tmp/y.ccrec\n",
+       "record2: there is no second camera (give source2)"},
+      {db + "source = sim:medley\nsource2 = sim:medley\nrecord2 = /tmp/y.ccrec\n",
+       "record2: needs record (camera 1's recording)"},
   };
   for (const Case& c : cases) {
     TempDir dir;

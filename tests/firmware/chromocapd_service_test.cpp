@@ -5,6 +5,7 @@
 // finished recording that replays bit for bit. Faults (issue 10 point 7): the database
 // truncated or replaced while mapped, a full disk while recording.
 #include "daemon_harness.h"
+#include "rotating_recorder.h"
 
 #include "chromocap/platform/capture/recording.h"
 #include "chromocap/platform/png_file.h"
@@ -205,6 +206,136 @@ TEST(ChromocapdService, SigtermMidRecordingLeavesARecordingThatReplaysBitForBit)
   EXPECT_TRUE(second.pixels == first.pixels);
 }
 
+
+// Frames that deflate well (smooth ramps, one per frame), at the simulated profile's 640x480.
+std::vector<RgbImage> rampClip(int n, int seed) {
+  std::vector<RgbImage> v;
+  for (int i = 0; i < n; ++i) {
+    RgbImage img(640, 480);
+    for (int y = 0; y < 480; ++y)
+      for (int x = 0; x < 640; ++x) {
+        std::uint8_t* px = img.pixel(x, y);
+        px[0] = static_cast<std::uint8_t>(x / 3 + 17 * i + seed);
+        px[1] = static_cast<std::uint8_t>(y / 2 + 29 * i);
+        px[2] = static_cast<std::uint8_t>((x + y) / 5 + 41 * seed);
+      }
+    v.push_back(std::move(img));
+  }
+  return v;
+}
+
+void writeClip(const std::string& path, const std::vector<RgbImage>& clip, std::uint64_t firstSequence,
+               std::uint64_t firstNs) {
+  auto writer = platform::RecordingWriter::create(path, {640, 480, platform::RecordingCodec::Deflate, "{}"});
+  ASSERT_TRUE(writer) << writer.message();
+  for (std::size_t i = 0; i < clip.size(); ++i)
+    ASSERT_TRUE((*writer)->append(Frame{clip[i].view(), firstSequence + i, firstNs + 33'000'000 * i}));
+  ASSERT_TRUE((*writer)->finish());
+}
+
+// Every segment of a rotated recording (rec.ccrec, rec.1.ccrec, ...) in order, as one.
+Replayed replaySegments(const std::string& path, int& segments) {
+  Replayed all;
+  segments = 0;
+  for (std::uint64_t i = 0; fs::exists(recordingSegmentPath(path, i)); ++i, ++segments) {
+    const Replayed r = replay(recordingSegmentPath(path, i));
+    all.pixels.insert(all.pixels.end(), r.pixels.begin(), r.pixels.end());
+    all.sequences.insert(all.sequences.end(), r.sequences.begin(), r.sequences.end());
+    all.timestamps.insert(all.timestamps.end(), r.timestamps.begin(), r.timestamps.end());
+  }
+  return all;
+}
+
+// The frames of `clip` (looped) with `firstSequence` and `firstNs` as writeClip numbered them.
+void expectLoopedClip(const Replayed& r, const std::vector<RgbImage>& clip, std::uint64_t firstSequence,
+                      std::uint64_t firstNs) {
+  for (std::size_t i = 0; i < r.pixels.size(); ++i) {
+    const std::size_t k = i % clip.size();
+    EXPECT_EQ(r.sequences[i], firstSequence + k) << "frame " << i;
+    EXPECT_EQ(r.timestamps[i], firstNs + 33'000'000 * k) << "frame " << i;
+    ASSERT_EQ(0, std::memcmp(r.pixels[i].data(), clip[k].data(), r.pixels[i].size())) << "frame " << i;
+  }
+}
+
+// The first n frames of `a` are `b`'s first n, to the bit.
+void expectPrefix(const Replayed& prefix, const Replayed& of) {
+  ASSERT_LE(prefix.pixels.size(), of.pixels.size());
+  for (std::size_t i = 0; i < prefix.pixels.size(); ++i) {
+    EXPECT_EQ(prefix.sequences[i], of.sequences[i]) << "frame " << i;
+    EXPECT_EQ(prefix.timestamps[i], of.timestamps[i]) << "frame " << i;
+    ASSERT_TRUE(prefix.pixels[i] == of.pixels[i]) << "frame " << i;
+  }
+}
+
+// Two cameras (one glove in two cameras, the profile's stereo statement): --record records
+// both, camera 2 to FILE-camera2 (or --record2), each a recording of its own that replays bit
+// for bit, and the pair replays through the appliance with --source / --source2 recording:,
+// rotated at the same size limit for both.
+TEST(ChromocapdService, TwoCamerasAreBothRecordedAndReplayAsAPair) {
+  ASSERT_FALSE(env("CHROMOCAP_TEST_DB").empty());
+  TempDir dir;
+  const auto clip1 = rampClip(3, 1), clip2 = rampClip(3, 2);
+  writeClip(dir.file("camera1.ccrec"), clip1, 100, 50'000'000);
+  writeClip(dir.file("camera2.ccrec"), clip2, 300, 58'000'000);  // 8 ms after camera 1
+  const std::string profile = dir.file("stereo.profile");
+  {
+    std::string text = readAll(env("CHROMOCAP_SOURCE_DIR") + "/fuzz/corpus/profile/simulated.profile");
+    const std::size_t end = text.rfind("end");
+    ASSERT_NE(end, std::string::npos);
+    text.insert(end,
+                "camera2 width 640 height 480 fx 600 fy 600 cx 320 cy 240\n"
+                "distortion2 k1 0 k2 0 p1 0 p2 0 k3 0\n"
+                "stereo rotation 0.9510565163 0 -0.3090169944 0 1 0 0.3090169944 0 0.9510565163 translation -300 0 60 rms 0.3\n");
+    writeText(profile, text);
+  }
+  // 1. Both "cameras" looping until SIGTERM arrives mid-stream; camera 2 to the derived path.
+  const std::string recorded = dir.file("pair.ccrec"), recorded2 = dir.file("pair-camera2.ccrec");
+  {
+    NotifySocket notify(dir.file("notify"));
+    Daemon daemon({"--db", env("CHROMOCAP_TEST_DB"), "--profile", profile, "--scale-hand", "--source",
+                   "recording:" + dir.file("camera1.ccrec") + "?loop=1", "--source2",
+                   "recording:" + dir.file("camera2.ccrec") + "?loop=1", "--record", recorded},
+                  notify.path(), dir.file("log"), 0);
+    ASSERT_TRUE(notify.waitFor("READY=1", kStartMs)) << readAll(dir.file("log"));
+    EXPECT_NE(readAll(dir.file("log")).find("recording to " + recorded + " + " + recorded2), std::string::npos)
+        << readAll(dir.file("log"));
+    // A few loops: a 640x480 deflate frame costs milliseconds to read and to write again.
+    std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+    daemon.signal(SIGTERM);
+    ASSERT_EQ(daemon.wait(10'000), 0) << readAll(dir.file("log"));
+  }
+  EXPECT_FALSE(fs::exists(recorded + ".partial"));
+  EXPECT_FALSE(fs::exists(recorded2 + ".partial"));
+  const Replayed first1 = replay(recorded), first2 = replay(recorded2);
+  ASSERT_GT(first1.pixels.size(), clip1.size()) << "at least one loop recorded";
+  ASSERT_GT(first2.pixels.size(), clip2.size()) << "at least one loop recorded";
+  expectLoopedClip(first1, clip1, 100, 50'000'000);
+  expectLoopedClip(first2, clip2, 300, 58'000'000);
+
+  // 2. The pair replayed through the appliance and recorded again, raw, in segments of 1 MiB
+  // (a 640x480 frame is 0.9 MiB: two a segment), camera 2 to --record2. The run ends when
+  // the first camera's recording does, so each new recording is a prefix of its original.
+  const std::string again = dir.file("again.ccrec"), again2 = dir.file("again-second.ccrec");
+  {
+    NotifySocket notify(dir.file("notify2"));
+    Daemon daemon({"--db", env("CHROMOCAP_TEST_DB"), "--profile", profile, "--scale-hand", "--source", "recording:" + recorded,
+                   "--source2", "recording:" + recorded2, "--record", again, "--record2", again2, "--record-codec",
+                   "raw", "--record-max-mb", "1"},
+                  notify.path(), dir.file("log2"), 0);
+    EXPECT_EQ(daemon.wait(kStartMs), 0) << readAll(dir.file("log2"));
+  }
+  EXPECT_NE(readAll(dir.file("log2")).find("tracking one hand, two cameras"), std::string::npos)
+      << readAll(dir.file("log2"));
+  int segments1 = 0, segments2 = 0;
+  const Replayed second1 = replaySegments(again, segments1), second2 = replaySegments(again2, segments2);
+  EXPECT_FALSE(fs::exists(dir.file("again-camera2.ccrec"))) << "record2 names camera 2's file";
+  ASSERT_GE(second1.pixels.size(), 3u) << readAll(dir.file("log2"));
+  ASSERT_GE(second2.pixels.size(), 3u) << readAll(dir.file("log2"));
+  EXPECT_EQ(segments1, static_cast<int>((second1.pixels.size() + 1) / 2));  // the size limit, for both
+  EXPECT_EQ(segments2, static_cast<int>((second2.pixels.size() + 1) / 2));
+  expectPrefix(second1, first1);
+  expectPrefix(second2, first2);
+}
 
 // The database truncated in place while chromocapd has it mapped: no crash (the SIGBUS guard),
 // the journal names the file, every report is 'no glove' while it is so, and a new database
