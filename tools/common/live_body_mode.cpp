@@ -4,6 +4,7 @@
 #include "assets.h"
 #include "body_database.h"
 #include "profile_file.h"
+#include "running_median.h"
 #include "sim/body_simulator.h"
 
 #include <algorithm>
@@ -41,8 +42,10 @@ class BodyLive final : public LiveSession {
   LiveMode mode() const override { return LiveMode::kBody; }
 
   // §6.1.2's unsynchronised webcams: the pairing's offset enters the IK as view 1's lead in
-  // frame periods (BodyTrackerConfig::view1Lead). The tracker is built on the first pair, with
-  // that pair's offset: the lead is a constant of the tracker (docs/BODY.md).
+  // frame periods (BodyTrackerConfig::view1Lead). Two free-running cameras drift apart, so the
+  // lead follows the running median of the last kLeadWindow pairs' offsets (the median: one
+  // frame delivered late by its driver does not move it); the tracker is built on the first
+  // pair and its lead set before every later one (docs/BODY.md).
   Status track(std::span<const Frame> frames, std::int64_t offsetNs, std::span<const std::string> names,
                LivePoses& out) override {
     if (!tracker_) {
@@ -55,16 +58,21 @@ class BodyLive final : public LiveSession {
                                ", but camera " + std::to_string(v + 1) + " of the rig is " + std::to_string(c.width) +
                                "x" + std::to_string(c.height));
       }
+      offsets_.add(offsetNs);
       BodyTrackerConfig config = config_;
-      config.view1Lead = std::clamp(static_cast<float>(static_cast<double>(offsetNs) * 1e-9 / period_), -2.0f, 2.0f);
+      config.view1Lead = lead();
       Result<std::unique_ptr<BodyTracker>> t = BodyTracker::create(p_->model, p_->garment, p_->colours, p_->whiteBalance,
                                                                    p_->database.view(), p_->rig, config);
       if (!t) return t.status();
       tracker_ = std::move(t.value());
+    } else {
+      offsets_.add(offsetNs);
+      tracker_->setView1Lead(lead());
     }
     out.hands = 0;
     out.isBody = true;
     out.body = tracker_->track({frames[0].image, frames[1].image});
+    out.bodyView1Lead = tracker_->view1Lead();
     return Status::ok();
   }
   void reset() override {
@@ -87,6 +95,10 @@ class BodyLive final : public LiveSession {
   BodyTrackerConfig config_;
   double period_;
   std::unique_ptr<BodyTracker> tracker_;
+  static constexpr std::size_t kLeadWindow = 15;  // half a second at 30 fps
+  RunningMedian<kLeadWindow> offsets_;
+
+  float lead() const { return std::clamp(static_cast<float>(offsets_.median() * 1e-9 / period_), -2.0f, 2.0f); }
 };
 
 }  // namespace

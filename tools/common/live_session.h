@@ -54,7 +54,7 @@ struct LiveOptions {
   MultiHandConfig multi;
   int stereoRounds = 2;           // StereoTrackerConfig::rounds
   bool compensateOffset = true;   // StereoTrackerConfig::compensateOffset
-  BodyTrackerConfig body;         // view1Lead is set per pair from the pairing's offset
+  BodyTrackerConfig body;         // view1Lead follows the pairing's offsets (running median)
   double framePeriodSeconds = 1.0 / 30.0;  // the body's lead is the offset in frame periods
   LiveKeys keys;
 };
@@ -65,6 +65,7 @@ struct LivePoses {
   std::array<TrackedPose, kMaxHands> hand{};
   bool isBody = false;
   BodyTrackResult body;
+  float bodyView1Lead = 0.0f;  // the lead the body was tracked with (frame periods; docs/BODY.md)
   std::uint64_t frame = 0, timestampNs = 0;  // camera 1's
   std::int64_t offsetNs = 0;                 // camera 2 - camera 1 (0 with one camera)
 };

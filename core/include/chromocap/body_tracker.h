@@ -106,6 +106,12 @@ class BodyTracker {
   BodyTrackResult track(const std::array<RgbImageView, kBodyViews>& frames);
   void reset();  // forget the previous frame (a new sequence)
 
+  // View 1's lead (BodyTrackerConfig::view1Lead) from the next frame on, for cameras whose
+  // offset drifts (the live session follows the pairing's running median). Clamped to -2..2;
+  // a non-finite lead is ignored. No allocation.
+  void setView1Lead(float lead);
+  float view1Lead() const;
+
   // The current white balance of view v (for tests and tools).
   const Mat3f& whiteBalance(int view) const;
 

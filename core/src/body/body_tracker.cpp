@@ -5,6 +5,8 @@
 #include "chromocap/hamming_lookup.h"
 #include "chromocap/pose_math.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -109,6 +111,13 @@ void BodyTracker::reset() {
   impl_->previous.reset();
   for (body::BodyView& v : impl_->views) v.reset();
 }
+
+void BodyTracker::setView1Lead(float lead) {
+  if (!std::isfinite(lead)) return;
+  impl_->config.view1Lead = std::clamp(lead, -2.0f, 2.0f);
+}
+
+float BodyTracker::view1Lead() const { return impl_->config.view1Lead; }
 
 const Mat3f& BodyTracker::whiteBalance(int view) const {
   return impl_->views[static_cast<std::size_t>(view)].whiteBalance();

@@ -2,6 +2,7 @@
 // nothing, on frames of the mode's own simulated sources (live_sim_sources.h).
 #include "live_session.h"
 #include "live_sim_sources.h"
+#include "running_median.h"
 #include "stereo_config.h"
 
 #include "../../support/allocation_counter.h"
@@ -159,6 +160,69 @@ TEST(LiveSession, AFrameOfAnotherSizeThanTheCameraModelIsRefusedNamingItsSource)
                               std::to_string(camera.height / 2) + ", but the camera model is"),
             std::string::npos)
       << st.message();
+}
+
+TEST(LiveSession, TheRunningMedianKeepsTheLastNValues) {
+  eval::RunningMedian<5> m;
+  EXPECT_EQ(m.median(), 0.0);
+  for (std::int64_t v : {10, -40, 30}) m.add(v);
+  EXPECT_EQ(m.median(), 10.0);
+  m.add(20);
+  EXPECT_EQ(m.median(), 15.0);  // even count: the middle two
+  for (std::int64_t v : {50, 60, 70}) m.add(v);  // the window: 30, 20, 50, 60, 70
+  EXPECT_EQ(m.size(), 5u);
+  EXPECT_EQ(m.median(), 50.0);
+  m.clear();
+  EXPECT_EQ(m.size(), 0u);
+}
+
+// Two free-running cameras drift apart: the body's view-1 lead follows the running median of
+// the pairing's offsets (15 pairs), not the first pair's offset, and one pair delivered the
+// other way round (-20 ms) does not throw it.
+TEST(LiveSession, TheBodysViewOneLeadFollowsADriftingPairingOffset) {
+  eval::LiveOptions o;
+  o.session.database = env("CHROMOCAP_TEST_BODY_DB");
+  o.session.garment = env("CHROMOCAP_SOURCE_DIR") + "/deploy/garments/shirt20.garment";
+  o.secondSource = true;
+  o.simulatedSources = true;
+  Result<std::unique_ptr<eval::LiveSession>> live = eval::openLiveSession(o);
+  ASSERT_TRUE(live) << live.message();
+  eval::SimSourceOptions so;
+  so.sequence = "reach";
+  so.frames = 20;
+  Result<std::array<std::unique_ptr<FrameSource>, 2>> sources = eval::openSimulatedSources((*live)->scene(), so);
+  ASSERT_TRUE(sources) << sources.message();
+  const std::string names[2] = {"camera 1", "camera 2"};
+  eval::LivePoses poses;
+  int found = 0;
+  for (int i = 0; i < 20; ++i) {
+    std::array<RgbImage, 2> images;
+    std::uint64_t t0 = 0;
+    for (int v = 0; v < 2; ++v) {
+      Frame f;
+      ASSERT_EQ((*sources)[static_cast<std::size_t>(v)]->next(f, 100), 0);
+      images[static_cast<std::size_t>(v)] = copyOf(f.image);
+      if (v == 0) t0 = f.timestampNs;
+    }
+    const std::int64_t offset = i == 6 ? -20'000'000 : i * 1'500'000;  // 0 .. 28.5 ms
+    const std::array<Frame, 2> views = {Frame{images[0].view(), static_cast<std::uint64_t>(i), t0},
+                                        Frame{images[1].view(), static_cast<std::uint64_t>(i),
+                                              static_cast<std::uint64_t>(static_cast<std::int64_t>(t0) + offset)}};
+    const Status st = (*live)->track(views, offset, names, poses);
+    ASSERT_TRUE(st) << st.message();
+    found += poses.body.found;
+    if (i == 0) {
+      EXPECT_FLOAT_EQ(poses.bodyView1Lead, 0.0f);
+    } else if (i == 1) {
+      EXPECT_NEAR(poses.bodyView1Lead, 0.75e-3 * 30, 1e-5);  // median of 0, 1.5 ms
+    } else if (i == 6) {
+      EXPECT_NEAR(poses.bodyView1Lead, 3e-3 * 30, 1e-5);  // of 0 .. 7.5 and -20 ms: 3 ms
+    }
+  }
+  // The last 15: pairs 5..19, 7.5, -20, 10.5 .. 28.5 ms: the median is 18 ms, 0.54 periods
+  // (the first pair's offset would give 0, the last pair's alone 0.855).
+  EXPECT_NEAR(poses.bodyView1Lead, 18e-3 * 30, 1e-5);
+  EXPECT_GE(found, 10);
 }
 
 TEST(LiveSession, ARealSecondCameraWithoutAProfileIsRefusedNamingTheKeys) {
