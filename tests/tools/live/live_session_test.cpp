@@ -83,6 +83,16 @@ eval::LiveOptions gloveOptions() {
   return o;
 }
 
+// The shirt in two simulated cameras.
+eval::LiveOptions bodyOptions() {
+  eval::LiveOptions o;
+  o.session.database = env("CHROMOCAP_TEST_BODY_DB");
+  o.session.garment = testing::garmentPath("shirt20.garment");
+  o.secondSource = true;
+  o.simulatedSources = true;
+  return o;
+}
+
 TEST(LiveSession, OneGloveTracksWithoutAllocating) {
   int found = 0;
   EXPECT_EQ(allocationsAfterTheFirst(gloveOptions(), "medley", 5, eval::LiveMode::kOneHand, found), 0);
@@ -106,11 +116,7 @@ TEST(LiveSession, OneGloveInTwoCamerasTracksWithoutAllocating) {
 }
 
 TEST(LiveSession, TheBodyTracksWithoutAllocatingAfterTheFirstPair) {
-  eval::LiveOptions o;
-  o.session.database = env("CHROMOCAP_TEST_BODY_DB");
-  o.session.garment = env("CHROMOCAP_SOURCE_DIR") + "/deploy/garments/shirt20.garment";
-  o.secondSource = true;
-  o.simulatedSources = true;
+  const eval::LiveOptions o = bodyOptions();
   int found = 0;
   EXPECT_EQ(allocationsAfterTheFirst(o, "reach", 5, eval::LiveMode::kBody, found), 0);
   EXPECT_GE(found, 4);
@@ -180,11 +186,7 @@ TEST(LiveSession, TheRunningMedianKeepsTheLastNValues) {
 // the pairing's offsets (15 pairs), not the first pair's offset, and one pair delivered the
 // other way round (-20 ms) does not throw it.
 TEST(LiveSession, TheBodysViewOneLeadFollowsADriftingPairingOffset) {
-  eval::LiveOptions o;
-  o.session.database = env("CHROMOCAP_TEST_BODY_DB");
-  o.session.garment = env("CHROMOCAP_SOURCE_DIR") + "/deploy/garments/shirt20.garment";
-  o.secondSource = true;
-  o.simulatedSources = true;
+  const eval::LiveOptions o = bodyOptions();
   Result<std::unique_ptr<eval::LiveSession>> live = eval::openLiveSession(o);
   ASSERT_TRUE(live) << live.message();
   eval::SimSourceOptions so;
