@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 
@@ -27,12 +28,15 @@ inline std::string garmentPath(const std::string& name) {
 }
 
 // A fresh folder for the running test, named after its suite, its name and this process (test
-// programs run in parallel under ctest), removed with everything in it at the end.
+// programs run in parallel under ctest), short enough for a Unix socket inside it, removed with everything in it at the end.
 struct TempDir {
   TempDir() {
     const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = std::filesystem::temp_directory_path() / ("chromocap_" + std::string(test->test_suite_name()) + "." +
-                                                     test->name() + "." + std::to_string(::getpid()));
+    // At most ~50 characters, so that a socket path inside stays within sun_path's 108.
+    const std::string name = std::string(test->test_suite_name()) + "." + test->name();
+    path = std::filesystem::temp_directory_path() /
+           ("cc_" + name.substr(0, 32) + "." + std::to_string(std::hash<std::string>{}(name) % 100000) + "." +
+            std::to_string(::getpid()));
     std::filesystem::remove_all(path);
     std::filesystem::create_directories(path);
   }

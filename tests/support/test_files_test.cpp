@@ -17,8 +17,8 @@ TEST(TestFiles, ATempDirIsTheTestsOwnAndIsRemovedWithItsFiles) {
     TempDir dir;
     kept = dir.path;
     EXPECT_TRUE(std::filesystem::is_directory(dir.path));
-    EXPECT_NE(dir.path.filename().string().find("TestFiles.ATempDirIsTheTestsOwnAndIsRemovedWithItsFiles"),
-              std::string::npos);
+    EXPECT_EQ(dir.path.filename().string().rfind("cc_TestFiles.ATempDir", 0), 0u);
+    EXPECT_LT(dir.file("notify").size(), 100u);  // a Unix socket's path fits sun_path
     writeText(dir.file("a.txt"), "one\ntwo\n");
     EXPECT_EQ(readAll(dir.file("a.txt")), "one\ntwo\n");
     TempDir again;  // a second one in the same test starts empty
