@@ -157,7 +157,7 @@ sample() {
         if ($i == "p99") p99 = $(i+1)
         if ($i == "max" && $(i+2) == "ms,") mx = $(i+1)
         if ($i == "total" && $(i+2) == "ms,") trk = $(i+1)
-        if ($(i+1) == "frames" && $(i+2) == "tracked") n = $i
+        if ($(i+1) == "frames" && $(i+2) ~ /^tracked,?$/) n = $i
       }
       printf "%.1f,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", t / 1e9, n, rss, fds, fps, win, tot, p50, p99, mx, trk
     }' >>"$csv"
