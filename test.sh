@@ -19,13 +19,17 @@ tests/vm/arm64/build-debs.sh
 # the shared 2 cores and nothing boots them; docs/RESULTS.md "armhf packages".
 ctest --preset host-relwithdebinfo -j "$jobs"
 
-# ASan + UBSan (Debug) over a subset: the recording, appliance-config and pipeline tests. Not
-# the whole suite (its cold build does not fit the CI budget on 2 cores) and not
-# chromocapd_service_test (timing-bound: ~1 fps under ASan). docs/RESULTS.md "Sanitizers".
-echo "== host-asan: build and run the recording, config and pipeline tests"
+# ASan + UBSan (host-asan: -O1 -g1, assertions on, -fno-sanitize-recover=all) over every host
+# test that does not boot a VM (label vm): the unit tests of core, platform, output, firmware and
+# tools, and the end-to-end tests with the fixtures that build their databases through the CLI.
+# Left out, both because ASan changes what they measure, not because of a report:
+#   chromocapd_service_test - its watchdog (WatchdogSec=0.3) and pacing windows are timing-bound;
+#   chromocapd_soak_short   - it checks RSS stays within 2 MiB, and ASan's quarantine grows RSS.
+# Cost, cold and warm: docs/RESULTS.md "Sanitizers".
+echo "== host-asan: build and run every non-VM host test under ASan + UBSan"
 cmake --preset host-asan >/dev/null
-cmake --build --preset host-asan -j "$jobs" --target appliance_config_test firmware_pipeline_parts_test capture_recording_test capture_recording_fault_test
-ctest --preset host-asan -j "$jobs" -R '^(appliance_config_test|firmware_pipeline_parts_test|capture_recording_test|capture_recording_fault_test)$'
+cmake --build --preset host-asan -j "$jobs"
+ctest --preset host-asan -j "$jobs" -LE vm -E '^(chromocapd_service_test|chromocapd_soak_short)$'
 
 # Every parser of outside data under libFuzzer, a few seconds each on its checked-in corpus
 # (fuzz/; the long campaign is tools/fuzz/run-fuzzers.sh).
