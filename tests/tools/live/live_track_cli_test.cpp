@@ -20,7 +20,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -166,12 +166,25 @@ TEST(LiveTrack, TheBodyInTwoCamerasGivesJointsWithinTheEvaluateCommandsAccuracy)
 
   const testing::CliRun evaluate = runCli("body evaluate --db '" + db + "' --sequences reach --frames 60");
   ASSERT_EQ(evaluate.status, 0) << evaluate.output;
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(evaluate.output, m, std::regex(R"(reach\s+prior\+wb\s+(\d+)\s+(\d+)\s+([\d.]+))")))
-      << evaluate.output;
-  const double evaluated = std::stod(m[3]);
+  // The row "reach  prior+wb  <frames> <found> <rms mm> ...". Read with a stream, not
+  // std::regex: GCC 12 at -O1 with ASan warns (-Wmaybe-uninitialized) inside <regex>.
+  int evaluatedFound = -1;
+  double evaluated = -1.0;
+  {
+    std::istringstream rows(evaluate.output);
+    for (std::string row; std::getline(rows, row);) {
+      std::istringstream fields(row);
+      std::string sequence, variant;
+      int frames = 0;
+      if (fields >> sequence >> variant >> frames >> evaluatedFound >> evaluated && sequence == "reach" &&
+          variant == "prior+wb")
+        break;
+      evaluatedFound = -1;
+    }
+  }
+  ASSERT_GE(evaluatedFound, 0) << "no 'reach prior+wb' row in:\n" << evaluate.output;
   std::printf("body RMS joint error: track %.1f mm (%d of 60 found), body evaluate %.1f mm\n", rms, found, evaluated);
-  EXPECT_GE(found, std::stoi(m[2]));
+  EXPECT_GE(found, evaluatedFound);
   EXPECT_LE(rms, evaluated + 0.5);  // the same tracker on the same frames: the evaluate's accuracy
   EXPECT_LE(rms, 30.0);             // issue 11's target
 
