@@ -10,10 +10,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <optional>
-#include <regex>
 #include <set>
 #include <string>
 
@@ -41,36 +41,41 @@ std::map<std::uint32_t, DbcMessage> loadDbc() {
   const std::string path = std::string(src ? src : ".") + "/firmware/chromocap.dbc";
   std::ifstream in(path);
   EXPECT_TRUE(in.good()) << "cannot read " << path;
-  const std::regex bo(R"(^BO_ (\d+) (\w+): (\d+) \w+)");
-  const std::regex sg(
-      R"(^ SG_ (\w+) : (\d+)\|(\d+)@([01])([+-]) \(([-\d.eE]+),([-\d.eE]+)\) \[[^\]]*\] "[^"]*" .*)");
-  const std::regex fd(R"(^BA_ "VFrameFormat" BO_ (\d+) (\d+);)");
+  // Read with sscanf, not std::regex: GCC 12 at -O1 with ASan (the host-asan preset) warns
+  // -Wmaybe-uninitialized inside <regex>, an error under -Werror. %n checks the whole line matched.
   std::map<std::uint32_t, DbcMessage> db;
   DbcMessage* current = nullptr;
   std::string line;
-  std::smatch m;
   while (std::getline(in, line)) {
-    if (std::regex_match(line, m, bo)) {
-      const auto id = static_cast<std::uint32_t>(std::stoul(m[1]));
+    unsigned id = 0;
+    int a = 0, b = 0, end = -1;
+    char name[128] = {}, node[128] = {}, order = 0, sign = 0;
+    double factor = 0, offset = 0;
+    const char* text = line.c_str();
+    const int length = static_cast<int>(line.size());
+    if (std::sscanf(text, "BO_ %u %127[A-Za-z0-9_]: %d %127[A-Za-z0-9_]%n", &id, name, &a, node, &end) == 4 &&
+        end == length) {
       current = &db[id];
       current->id = id;
-      current->name = m[2];
-      current->dlc = std::stoi(m[3]);
-    } else if (std::regex_match(line, m, sg)) {
+      current->name = name;
+      current->dlc = a;
+    } else if (end = -1; std::sscanf(text, " SG_ %127[A-Za-z0-9_] : %d|%d@%c%c (%lf,%lf) [%n",
+                                      name, &a, &b, &order, &sign, &factor, &offset, &end) == 7 &&
+                         end > 0 && line.rfind(" SG_ ", 0) == 0 && (order == '0' || order == '1') &&
+                         (sign == '+' || sign == '-')) {
       EXPECT_NE(current, nullptr) << line;
       if (!current) continue;
       DbcSignal s;
-      s.name = m[1];
-      s.start = std::stoi(m[2]);
-      s.length = std::stoi(m[3]);
-      s.intel = m[4] == "1";
-      s.isSigned = m[5] == "-";
-      s.factor = std::stod(m[6]);
-      s.offset = std::stod(m[7]);
+      s.name = name;
+      s.start = a;
+      s.length = b;
+      s.intel = order == '1';
+      s.isSigned = sign == '-';
+      s.factor = factor;
+      s.offset = offset;
       current->signals.push_back(s);
-    } else if (std::regex_match(line, m, fd)) {
-      const auto id = static_cast<std::uint32_t>(std::stoul(m[1]));
-      if (db.count(id)) db[id].fd = std::stoi(m[2]) >= 14;  // StandardCAN_FD / ExtendedCAN_FD
+    } else if (end = -1; std::sscanf(text, "BA_ \"VFrameFormat\" BO_ %u %d;%n", &id, &a, &end) == 2 && end == length) {
+      if (db.count(id)) db[id].fd = a >= 14;  // StandardCAN_FD / ExtendedCAN_FD
     } else if (line.rfind(" SG_", 0) == 0 || line.rfind("BO_ ", 0) == 0) {
       ADD_FAILURE() << "unparsed DBC line: " << line;
     } else if (line.empty()) {
