@@ -21,15 +21,15 @@ ctest --preset host-relwithdebinfo -j "$jobs"
 
 # ASan + UBSan (host-asan: -O1 -g1, assertions on, -fno-sanitize-recover=all) over every host
 # test that does not boot a VM (label vm): the unit tests of core, platform, output, firmware and
-# tools, and the end-to-end tests with the fixtures that build their databases through the CLI.
-# Left out, both because ASan changes what they measure, not because of a report:
-#   chromocapd_service_test - its watchdog (WatchdogSec=0.3) and pacing windows are timing-bound;
-#   chromocapd_soak_short   - it checks RSS stays within 2 MiB, and ASan's quarantine grows RSS.
-# Cost, cold and warm: docs/RESULTS.md "Sanitizers".
+# tools, chromocapd's service and fault tests, and the end-to-end tests with the fixtures that
+# build their databases through the CLI. LeakSanitizer's suppressions (third-party caches only)
+# are tests/sanitizers/lsan.supp. Left out, because ASan changes what it measures, not because of
+# a report: chromocapd_soak_short checks that RSS grows by at most 2 MiB, and ASan's quarantine
+# of freed memory grows RSS by design. Cost, cold and warm: docs/RESULTS.md "Sanitizers".
 echo "== host-asan: build and run every non-VM host test under ASan + UBSan"
 cmake --preset host-asan >/dev/null
 cmake --build --preset host-asan -j "$jobs"
-ctest --preset host-asan -j "$jobs" -LE vm -E '^(chromocapd_service_test|chromocapd_soak_short)$'
+ctest --preset host-asan -j "$jobs" -LE vm -E '^chromocapd_soak_short$'
 
 # Every parser of outside data under libFuzzer, a few seconds each on its checked-in corpus
 # (fuzz/; the long campaign is tools/fuzz/run-fuzzers.sh).

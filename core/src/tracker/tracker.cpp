@@ -285,6 +285,9 @@ HandPose Tracker::refine(const Frame& frame, const HandPose& lookedUp) {
                                                               p_->classify.ids(), region)
                                        : lookedUp;
   HandPose q = prior;
+  // The refine stage's colours are this frame's only if it ran: when the prior renders nothing
+  // in the region it does not, and its buffer still holds the last frame's region.
+  bool refined = false;
   if (p_->ik) {
     const int rendered = p_->render->render(prior, region);
     const std::uint64_t t1 = now();
@@ -292,6 +295,7 @@ HandPose Tracker::refine(const Frame& frame, const HandPose& lookedUp) {
     if (rendered > 0) {
       p_->refine->refine(frame.image, region, p_->classify.whiteBalanceQ12(),
                          p_->render->patchIds(), 2.0f * diagnostics_.crop.halfSize);
+      refined = true;
       const std::uint64_t t2 = now();
       times.refine = t2 - t1;
       const IkResult& ik = p_->ik->solve(p_->render->predicted(), p_->refine->patches(), region, prior);
@@ -322,7 +326,7 @@ HandPose Tracker::refine(const Frame& frame, const HandPose& lookedUp) {
     if (config_.stages.whiteBalance) {
       p_->expectedPixels = rendered;
       p_->classify.updateWhiteBalance(frame.image, region, p_->render->patchIds(),
-                                      p_->refine ? p_->refine->regionColours() : ConstIdImageView{});
+                                      refined ? p_->refine->regionColours() : ConstIdImageView{});
     }
     const std::uint64_t t1 = now();
     times.whiteBalance = t1 - t;
