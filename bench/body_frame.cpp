@@ -5,6 +5,7 @@
 // Database: $CHROMOCAP_BODY_DB, else a 2000-entry one built at start-up.
 #include "body_database.h"
 #include "body_evaluation.h"
+#include "colour_calibration.h"
 #include "sim/body_sequences.h"
 
 #include "chromocap/body_tracker.h"
@@ -46,7 +47,7 @@ struct Setup {
       bytes = *dbbuild::buildBodyDatabase(model, shirt, o)->serialise();
       db.emplace(*DatabaseView::open(bytes, "bench body database"));
     }
-    colours = *bodyeval::fitShirtColourModel(model, shirt, {});
+    colours = *eval::fitColourModelFromSimulation(model, shirt);
     sim::BodySimulationConfig config;
     config.lamp = true;
     sim::BodySimulator simulator(model, shirt, config);

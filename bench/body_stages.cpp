@@ -7,6 +7,7 @@
 //
 //   taskset -c 1 body_stages --db shirt.chromodb [--frames 60] [--neither]
 #include "body_evaluation.h"
+#include "colour_calibration.h"
 #include "sim/body_sequences.h"
 #include "stage_stats.h"
 
@@ -55,7 +56,7 @@ int run(int argc, char** argv) {
   const BodyModel model = *BodyModel::create();
   sim::BodySimulationConfig simConfig;
   simConfig.lamp = true;
-  Result<ColourModel> colours = bodyeval::fitShirtColourModel(model, *shirt, {});
+  Result<ColourModel> colours = eval::fitColourModelFromSimulation(model, *shirt);
   if (!colours) return std::fprintf(stderr, "body_stages: %s\n", colours.message().c_str()), 2;
   sim::BodySimulator simulator(model, *shirt, simConfig);
   std::vector<std::vector<sim::BodyFrame>> clips;

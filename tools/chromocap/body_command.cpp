@@ -3,6 +3,7 @@
 
 #include "assets.h"
 #include "body_evaluation.h"
+#include "colour_calibration.h"
 #include "bvh_body.h"
 #include "sim/body_sequences.h"
 #include "sim/body_simulator.h"
@@ -122,7 +123,7 @@ int runEvaluate(const EvaluateArgs& a) {
     std::cerr << who << s.message() << "\n";
     return 2;
   }
-  Result<ColourModel> colours = bodyeval::fitShirtColourModel(*model, *garment, {});
+  Result<ColourModel> colours = eval::fitColourModelFromSimulation(*model, *garment);
   if (!colours) {
     std::cerr << who << colours.message() << "\n";
     return 1;

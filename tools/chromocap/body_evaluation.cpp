@@ -36,24 +36,6 @@ double jointError2(const BodyJoints3& a, const BodyJoints3& b) {
 
 }  // namespace
 
-Result<ColourModel> fitShirtColourModel(const BodyModel& model, const Garment& garment,
-                                        const sim::BodySimulationConfig& config, int frames) {
-  sim::BodySimulationConfig plain = config;
-  plain.lamp = false;
-  plain.seed = 7001;
-  Result<sim::BodySequence> seq = sim::BodySequence::make("reach", 0, 7001);
-  if (!seq) return seq.status();
-  sim::BodySimulator simulator(model, garment, plain);
-  std::vector<std::vector<RgbSample>> samples(kColourCount);
-  for (int i = 0; i < frames; ++i) {
-    const sim::BodyFrame f = simulator.render(*seq, i * (seq->frameCount() / frames));
-    for (int v = 0; v < kBodyViews; ++v)
-      eval::collectLabelledPixels(f.images[static_cast<std::size_t>(v)].view(),
-                                  f.views[static_cast<std::size_t>(v)].colourIds.view(), samples);
-  }
-  return fitColourModel(samples);
-}
-
 std::vector<NamedConfig> priorComparison() {
   BodyTrackerConfig ours, neither;
   neither.posePrior = false;

@@ -18,11 +18,6 @@
 
 namespace chromocap::bodyeval {
 
-// The shirt's Gaussian colour model from labelled interior pixels of simulated frames (both
-// views) under the simulator's plain key light (§5.2's scribbled initialisation).
-Result<ColourModel> fitShirtColourModel(const BodyModel& model, const Garment& garment,
-                                        const sim::BodySimulationConfig& config, int frames = 6);
-
 struct NamedConfig {
   std::string name;  // "prior+wb", "no prior, no wb", ...
   BodyTrackerConfig config;

@@ -3,6 +3,7 @@
 
 #include "assets.h"
 #include "body_database.h"
+#include "colour_calibration.h"
 #include "profile_file.h"
 #include "running_median.h"
 #include "sim/body_simulator.h"
@@ -142,9 +143,9 @@ Result<std::unique_ptr<LiveSession>> openBody(const LiveOptions& o) {
   } else if (profile) {
     Result<std::optional<ColourModel>> c = profileColours(*profile, o.session.profile);
     if (!c) return Status::error(k.profile + ": " + c.message());
-    colours = c->has_value() ? Result<ColourModel>(**c) : fitBodyColourModelFromSimulation(*model, *garment);
+    colours = c->has_value() ? Result<ColourModel>(**c) : fitColourModelFromSimulation(*model, *garment);
   } else {
-    colours = fitBodyColourModelFromSimulation(*model, *garment);
+    colours = fitColourModelFromSimulation(*model, *garment);
   }
   if (!colours) return colours.status();
   auto parts = std::unique_ptr<BodyParts>(new BodyParts{std::move(model.value()), std::move(garment.value()),

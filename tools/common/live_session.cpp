@@ -1,9 +1,6 @@
 #include "live_session.h"
 
 #include "assets.h"
-#include "colour_calibration.h"
-#include "sim/body_sequences.h"
-#include "sim/body_simulator.h"
 
 #include <vector>
 
@@ -55,26 +52,6 @@ Result<std::unique_ptr<LiveSession>> openLiveSession(const LiveOptions& options)
     case LiveMode::kBody: return openBody(options);
   }
   return Status::error("unknown live mode");
-}
-
-// As bodyeval::fitShirtColourModel: labelled interior pixels of both views of six frames of
-// 'reach' under the plain key light, seeded apart from every evaluation sequence.
-Result<ColourModel> fitBodyColourModelFromSimulation(const BodyModel& model, const Garment& garment) {
-  constexpr int kFrames = 6;
-  constexpr std::uint64_t kSeed = 7001;
-  sim::BodySimulationConfig plain;
-  plain.seed = kSeed;
-  Result<sim::BodySequence> seq = sim::BodySequence::make("reach", 0, kSeed);
-  if (!seq) return seq.status();
-  sim::BodySimulator simulator(model, garment, plain);
-  std::vector<std::vector<RgbSample>> samples(kColourCount);
-  for (int i = 0; i < kFrames; ++i) {
-    const sim::BodyFrame f = simulator.render(*seq, i * (seq->frameCount() / kFrames));
-    for (int v = 0; v < kBodyViews; ++v)
-      collectLabelledPixels(f.images[static_cast<std::size_t>(v)].view(),
-                            f.views[static_cast<std::size_t>(v)].colourIds.view(), samples);
-  }
-  return fitColourModel(samples);
 }
 
 }  // namespace chromocap::eval

@@ -115,8 +115,4 @@ Result<std::unique_ptr<LiveSession>> openTwoHands(const LiveOptions& options);
 Result<std::unique_ptr<LiveSession>> openStereoHand(const LiveOptions& options);
 Result<std::unique_ptr<LiveSession>> openBody(const LiveOptions& options);
 
-// The body's colour model fitted on simulated frames of the shirt under plain white light
-// (§5.2's labelled initialisation; the glove's is colour_calibration.h).
-Result<ColourModel> fitBodyColourModelFromSimulation(const BodyModel& model, const Garment& garment);
-
 }  // namespace chromocap::eval

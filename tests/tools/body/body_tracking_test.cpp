@@ -1,6 +1,7 @@
 // The body tracker end to end on simulated two-camera sequences (§6.3): accurate with the
 // pose prior and white balance, and better than without them; frames allocate nothing.
 #include "body_evaluation.h"
+#include "colour_calibration.h"
 
 #include "allocation_counter.h"
 #include "body_database.h"
@@ -38,7 +39,7 @@ struct Fixture {
     Result<DatabaseWriter> w = dbbuild::buildBodyDatabase(model, shirt, o);
     EXPECT_TRUE(w.isOk()) << w.message();
     bytes = *w->serialise();
-    colours = *bodyeval::fitShirtColourModel(model, shirt, {});
+    colours = *eval::fitColourModelFromSimulation(model, shirt);
     return *DatabaseView::open(bytes, "body test database");
   }
 };
