@@ -301,6 +301,9 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
                   "--hands 2: the other hand's garment (default: deploy/garments/glove20-right.garment)");
   cmd->add_option("--picture", args->twoHands.picture,
                   "--hands 2: write <prefix>-<sequence>.png, six whole frames with both hands' skeletons");
+  cmd->add_option("--picture-frames", args->twoHands.pictureFrames,
+                  "--hands 2: the frames of --picture (default: six spread over the sequence)")
+      ->check(CLI::NonNegativeNumber)->delimiter(',');
   cmd->add_option("--challenge", args->twoHands.challenge,
                   "--hands 2: a lost hand looks at every glove each N frames (0: never; multi_hand_tracker.h)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();

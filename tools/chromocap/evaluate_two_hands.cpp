@@ -38,6 +38,7 @@ int runTwoHandEvaluate(const eval::SessionOptions& first, const TwoHandEvaluateA
     eval::TwoHandRunOptions runOptions;
     runOptions.perFrame = perFrame ? &std::cout : nullptr;
     runOptions.pictureTiles = args.picture.empty() ? 0 : 6;
+    if (!args.picture.empty() && !args.pictureFrames.empty()) runOptions.pictureFrames = args.pictureFrames;
     eval::TwoHandRun run = eval::runTwoHands(*s.tracker, simulator, *seq, {&s.model(0), &s.model(1)}, runOptions);
     all.push_back(run.metrics);
     if (!args.picture.empty()) {

@@ -14,6 +14,7 @@ struct TwoHandEvaluateArgs {
   std::string secondDatabase;  // --db2
   std::string secondGarment;   // --garment2
   std::string picture;         // --picture PREFIX: <prefix>-<sequence>.png
+  std::vector<int> pictureFrames;  // --picture-frames: these frames (default six evenly spread)
   int challenge = MultiHandConfig{}.challengeInterval;  // --challenge N (multi_hand_tracker.h)
 };
 

@@ -51,7 +51,8 @@ TwoHandRun runTwoHands(MultiHandTracker& tracker, sim::TwoHandSimulator& simulat
   m.frames = sequence.frameCount();
   std::array<std::vector<FrameRecord>, 2> records;
   std::vector<std::uint64_t> frameNs;
-  const int tiles = options.pictureTiles;
+  const std::vector<int>& chosen = options.pictureFrames;
+  const int tiles = options.pictureTiles > 0 && !chosen.empty() ? static_cast<int>(chosen.size()) : options.pictureTiles;
   const int w = simulator.config().camera.width, h = simulator.config().camera.height;
   if (tiles > 0) run.picture = RgbImage(tiles * (w / 2), h / 2);
   for (int i = 0; i < sequence.frameCount(); ++i) {
@@ -77,6 +78,9 @@ TwoHandRun runTwoHands(MultiHandTracker& tracker, sim::TwoHandSimulator& simulat
       r.truth2 = simulated.truth[k].joints2;
       r.times = tracker.tracker(hand).diagnostics().times;
       records[k].push_back(r);
+      if (p.found)
+        m.worstJointErrorMm[k] = std::max(m.worstJointErrorMm[k],
+                                          static_cast<double>(rootRelativeJointError(p.joints3, simulated.truth[k].joints3)));
       if (p.found && meanDistance(p.joints2, simulated.truth[k].joints2) <
                          meanDistance(p.joints2, simulated.truth[1 - k].joints2))
         ++m.identityKept[k];
@@ -99,7 +103,10 @@ TwoHandRun runTwoHands(MultiHandTracker& tracker, sim::TwoHandSimulator& simulat
       *options.perFrame << line << "\n" << std::flush;
     }
     const int n = sequence.frameCount();
-    if (tiles > 0 && n > 0) {
+    if (tiles > 0 && !chosen.empty()) {
+      for (std::size_t t = 0; t < chosen.size(); ++t)
+        if (chosen[t] == i) pasteShrunk(run.picture, annotated(simulated, poses), static_cast<int>(t) * (w / 2), 0, 2);
+    } else if (tiles > 0 && n > 0) {
       const int every = std::max(1, n / tiles);
       if ((i - every / 2) % every == 0 && (i - every / 2) / every < tiles && i >= every / 2)
         pasteShrunk(run.picture, annotated(simulated, poses), ((i - every / 2) / every) * (w / 2), 0, 2);
@@ -120,15 +127,16 @@ TwoHandRun runTwoHands(MultiHandTracker& tracker, sim::TwoHandSimulator& simulat
 std::string twoHandTable(const std::vector<TwoHandMetrics>& all) {
   std::ostringstream out;
   out << "| sequence | hand | frames | tracked | identity kept | yielded | joint error mm (mean / median) | "
-         "mean-pose baseline mm | 2-D error px | both hands ms (median) |\n"
-         "|---|---|---|---|---|---|---|---|---|---|\n";
+         "worst frame mm | mean-pose baseline mm | 2-D error px | both hands ms (median) |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|\n";
   char line[384];
   for (const auto& m : all)
     for (int h = 0; h < 2; ++h) {
       const SequenceMetrics& s = m.hands[static_cast<std::size_t>(h)];
-      std::snprintf(line, sizeof line, "| %s | %d | %d | %d | %.1f%% | %d | %.1f / %.1f | %.1f | %.1f | %.2f |\n",
+      std::snprintf(line, sizeof line, "| %s | %d | %d | %d | %.1f%% | %d | %.1f / %.1f | %.1f | %.1f | %.1f | %.2f |\n",
                     m.name.c_str(), h, s.frames, s.found, 100.0 * m.identityRate(h), m.yielded[static_cast<std::size_t>(h)],
-                    s.jointErrorMm, s.jointErrorMedianMm, s.meanPoseErrorMm, s.keypointErrorPx,
+                    s.jointErrorMm, s.jointErrorMedianMm, m.worstJointErrorMm[static_cast<std::size_t>(h)],
+                    s.meanPoseErrorMm, s.keypointErrorPx,
                     static_cast<double>(m.medianFrameNs) * 1e-6);
       out << line;
     }

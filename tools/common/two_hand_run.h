@@ -24,6 +24,7 @@ struct TwoHandMetrics {
   std::array<SequenceMetrics, 2> hands;  // per hand, as the one-hand evaluation
   std::array<int, 2> identityKept{};     // found frames nearer the hand's own truth
   std::array<int, 2> yielded{};          // frames a hand lost a duplicate resolution
+  std::array<double, 2> worstJointErrorMm{};  // the largest root-relative joint error of a found frame
   std::uint64_t medianFrameNs = 0;       // both trackers together
   double identityRate(int hand) const {
     const int found = hands[static_cast<std::size_t>(hand)].found;
@@ -34,6 +35,7 @@ struct TwoHandMetrics {
 struct TwoHandRunOptions {
   std::ostream* perFrame = nullptr;  // one line per frame when set
   int pictureTiles = 0;              // whole frames (half size) side by side in the picture
+  std::vector<int> pictureFrames;    // those frames (with pictureTiles > 0), else evenly spread
 };
 
 struct TwoHandRun {

@@ -19,8 +19,10 @@
 //      sees its own glove whole and the other's rim hidden; the hand behind sees the front
 //      glove hidden at this frame's pose. A hand lost while its box touched the other's
 //      (hidden behind it, most often) is held as the hidden hand for lostHoldFrames frames,
-//      its last box and pose moving on at their last velocity, so the tracker in front does
-//      not take in the other glove's visible rim.
+//      its last box and pose moving on at the velocity it last had apart from the other (the
+//      frames before the loss, half hidden, give the visible part's motion, not the hand's), so
+//      the tracker in front does not take in the other glove's visible rim, nor the glove as
+//      it comes out on the other side.
 //      The challenge: a lost hand sees the frame unhidden every challengeInterval frames, so
 //      a glove the other tracker took while this hand's own was out of view comes to step 2.
 //   2. Unsure locks (dropUnsure): a hand behind the other, their boxes touching, or one just

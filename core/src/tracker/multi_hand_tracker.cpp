@@ -142,6 +142,8 @@ void MultiHandTracker::reset() {
   last_.fill(GloveBox{});
   prev_.fill(GloveBox{});
   held_.fill(0);
+  heldStep_.fill(Vec3f::Zero());
+  heldBoxStep_.fill(Vec2f::Zero());
   yielded_.fill(false);
   ambiguous_ = true;
   frames_ = 0;
@@ -297,15 +299,11 @@ void MultiHandTracker::holdLostHands(std::span<const TrackedPose> out) {
       held_[k] = 0;
     } else if (present(last_[k]) && !yielded_[k] && out[o].found &&
                boxesTouch(last_[k], out[o].box, static_cast<float>(config_.hideMarginPx))) {
-      // Held from the next frame on, two frames after its last box: moved on by its last
-      // image and wrist velocity (constant velocity, the temporal state it had).
+      // Held from the next frame on, two frames after its last box: moved on at the image and
+      // wrist velocity it last had while apart from the other (see track()). Its motion in
+      // the frames before the loss is not taken: half hidden, its box is the visible part's
+      // and its pose drifts with it, often standing still or moving with the front hand.
       held_[k] = config_.lostHoldFrames;
-      heldStep_[k] = Vec3f::Zero();
-      heldBoxStep_[k] = Vec2f::Zero();
-      if (present(prev_[k])) {
-        heldStep_[k] = lastPose_[k].head<3>() - prevPose_[k].head<3>();
-        heldBoxStep_[k] = Vec2f(last_[k].x - prev_[k].x, last_[k].y - prev_[k].y);
-      }
       heldBox_[k] = last_[k], heldPose_[k] = lastPose_[k];
       advanceHeld(h, 2);
     } else if (held_[k] > 0) {
@@ -405,6 +403,20 @@ void MultiHandTracker::track(const Frame& frame, std::span<TrackedPose> out) {
       ambiguous_ = !(out[0].found && out[1].found);
     } else if (!apart) {
       ambiguous_ = true;
+    }
+  }
+  if (count_ == 2 && swaps_ == swapsBefore) {
+    // The velocity a held hand moves on at (heldStep_, heldBoxStep_): measured on the frames
+    // in which the hand was found twice running apart from the other (boxes not touching),
+    // kept through the frames in which they touch; zero until measured.
+    for (int h = 0; h < 2; ++h) {
+      const auto k = static_cast<std::size_t>(h);
+      const auto o = static_cast<std::size_t>(1 - h);
+      if (!out[k].found || !present(last_[k])) continue;
+      const GloveBox other = out[o].found ? out[o].box : held_[o] > 0 ? heldBox_[o] : GloveBox{};
+      if (present(other) && boxesTouch(out[k].box, other, static_cast<float>(config_.hideMarginPx))) continue;
+      heldStep_[k] = out[k].pose.head<3>() - lastPose_[k].head<3>();
+      heldBoxStep_[k] = Vec2f(out[k].box.x - last_[k].x, out[k].box.y - last_[k].y);
     }
   }
   for (int h = 0; h < count_; ++h) {

@@ -63,7 +63,7 @@ TEST(BodyTracking, ThePriorAndWhiteBalanceBeatNeitherUnderTheLamp) {
       std::printf("%s %s: %.1f mm (lookup %.1f mm), %.2f ms\n", s.sequence.c_str(), c.config.c_str(), c.rmsJointMm,
                   c.rmsPriorMm, c.medianMs);
     }
-  EXPECT_LT(ours, 40.0);
+  EXPECT_LT(ours, 30.0);  // issue 11: <= 3 cm (25 mm here, 2,000 entries, under the lamp)
   EXPECT_LT(ours, 0.9 * neither) << "ours " << ours << " mm, neither " << neither << " mm";
 }
 

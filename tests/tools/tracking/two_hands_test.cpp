@@ -100,15 +100,16 @@ TEST_F(TwoHands, TouchingHandsComeWithinAFewPixels) {
   EXPECT_TRUE(touching);
 }
 
-// Identity through the crossing: each tracked hand nearer its own truth in >= 95% of the
-// frames it is found, and found in most frames.
+// Identity through the crossing: each tracked hand nearer its own truth in every frame it is
+// found (95.5% for the front hand before the held hand moved at its velocity apart), and found
+// in most frames.
 TEST_F(TwoHands, KeepsEachHandsIdentityThroughACrossing) {
   const eval::TwoHandRun r = run("crossing", 120);
   for (int h = 0; h < 2; ++h) {
     SCOPED_TRACE("hand " + std::to_string(h));
     const auto& m = r.metrics.hands[static_cast<std::size_t>(h)];
-    EXPECT_GE(m.found, 80) << "of " << m.frames;
-    EXPECT_GE(r.metrics.identityRate(h), 0.95) << r.metrics.identityKept[static_cast<std::size_t>(h)] << " of " << m.found;
+    EXPECT_GE(m.found, 100) << "of " << m.frames;
+    EXPECT_GE(r.metrics.identityRate(h), 0.99) << r.metrics.identityKept[static_cast<std::size_t>(h)] << " of " << m.found;
   }
 }
 
@@ -165,6 +166,9 @@ TEST_F(TwoHands, JointErrorApartIsWithinReasonOfOneHand) {
 // first and sees the other glove hidden at its pose render, the hand behind is reported lost
 // while hidden rather than tracked onto the front glove (multi_hand_tracker.h, steps 1-2).
 // Before that, the front hand was 45-190 mm off at the crossings (26 mm mean over 90 frames).
+// While the hand behind is held hidden it moves at its velocity apart, so the front hand does
+// not take its glove as it comes out on the other side (before: 189 mm in the worst frame of
+// the second crossing).
 TEST_F(TwoHands, CrossingHandsAreTrackedAboutAsWellAsApart) {
   const eval::TwoHandRun apart = run("apart", 90);
   const eval::TwoHandRun crossing = run("crossing", 90);
@@ -174,6 +178,8 @@ TEST_F(TwoHands, CrossingHandsAreTrackedAboutAsWellAsApart) {
     const auto& c = crossing.metrics.hands[static_cast<std::size_t>(h)];
     EXPECT_LT(c.jointErrorMm, 1.5 * a.jointErrorMm + 5.0) << "apart: " << a.jointErrorMm << " mm";
     EXPECT_LT(c.jointErrorMm, 20.0);
+    EXPECT_LT(crossing.metrics.worstJointErrorMm[static_cast<std::size_t>(h)], 50.0);
+    EXPECT_GE(crossing.metrics.identityRate(h), 0.99);
   }
 }
 
