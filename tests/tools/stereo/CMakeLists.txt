@@ -12,3 +12,11 @@ add_test(NAME evaluate_stereo_refuses_profile_without_stereo
 set_tests_properties(evaluate_stereo_refuses_profile_without_stereo PROPERTIES LABELS tools
   FIXTURES_REQUIRED test_database
   PASS_REGULAR_EXPRESSION "simulated.profile: field 'stereo': missing")
+
+# The two-camera evaluation through the CLI, camera 2 30 ms late: every pair tracked, the mean
+# wrist depth error with two cameras under 2 cm (issue 11's target; 7.0 mm here, one camera
+# 26.2 mm).
+add_test(NAME evaluate_stereo_cli
+  COMMAND chromocap evaluate --db ${TEST_DB} --stereo --stereo-offset-ms 30 --sequence medley --frames 10)
+set_tests_properties(evaluate_stereo_cli PROPERTIES LABELS tools FIXTURES_REQUIRED test_database TIMEOUT 900
+  PASS_REGULAR_EXPRESSION "\\| medley \\| 30 \\| 10 \\| 10 / 10 / 10 \\| [0-9.]+ / [0-9.]+ \\| 1?[0-9]\\.[0-9] / ")
