@@ -116,16 +116,16 @@ TEST_F(TwoHands, KeepsEachHandsIdentityThroughACrossing) {
 // Touching (thumb and index fingers in contact for a third of the sequence) is harder than
 // crossing: the two gloves are one blob of glove colours (docs/TWO_HANDS.md has the numbers).
 // Each tracker sees the other glove hidden in the boxes' overlap (multi_hand_tracker.h, step 1),
-// so both stay on their own glove while touching: the 2-D joints within a few pixels, as apart
-// (without the overlap hidden, 21-23 px on these databases).
+// so both stay on their own glove while touching: the 2-D joints within 3 px, as apart (1.9 px
+// now; without the overlap hidden, 21-23 px on these databases).
 TEST_F(TwoHands, KeepsIdentityWhenTheHandsTouch) {
   const eval::TwoHandRun r = run("touching", 90);
   for (int h = 0; h < 2; ++h) {
     SCOPED_TRACE("hand " + std::to_string(h));
     const auto& m = r.metrics.hands[static_cast<std::size_t>(h)];
-    EXPECT_GE(r.metrics.identityRate(h), 0.95);
-    EXPECT_GE(m.found, 80) << "of " << m.frames;
-    EXPECT_LT(m.keypointErrorPx, 5.0);
+    EXPECT_GE(r.metrics.identityRate(h), 0.99);
+    EXPECT_GE(m.found, 85) << "of " << m.frames;
+    EXPECT_LT(m.keypointErrorPx, 3.0);
   }
 }
 
@@ -156,7 +156,7 @@ TEST_F(TwoHands, JointErrorApartIsWithinReasonOfOneHand) {
   alone /= static_cast<double>(errors.size());
   for (int h = 0; h < 2; ++h) {
     const auto& m = two.metrics.hands[static_cast<std::size_t>(h)];
-    EXPECT_GE(m.found, 80) << "hand " << h;
+    EXPECT_GE(m.found, 85) << "hand " << h;
     EXPECT_LT(m.jointErrorMm, 1.5 * alone + 3.0) << "hand " << h << "; the left hand alone: " << alone << " mm";
     EXPECT_LT(m.jointErrorMm, m.meanPoseErrorMm) << "hand " << h;
   }
@@ -188,8 +188,8 @@ TEST_F(TwoHands, TheYokeAndTrackballMotionsAreTrackedWithBothIdentities) {
     const eval::TwoHandRun r = run(name, 90);
     for (int h = 0; h < 2; ++h) {
       SCOPED_TRACE(std::string(name) + " hand " + std::to_string(h));
-      EXPECT_GE(r.metrics.hands[static_cast<std::size_t>(h)].found, 70);
-      EXPECT_GE(r.metrics.identityRate(h), 0.95);
+      EXPECT_GE(r.metrics.hands[static_cast<std::size_t>(h)].found, 85);
+      EXPECT_GE(r.metrics.identityRate(h), 0.99);
     }
   }
 }
