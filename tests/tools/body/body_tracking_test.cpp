@@ -1,6 +1,7 @@
 // The body tracker end to end on simulated two-camera sequences (§6.3): accurate with the
 // pose prior and white balance, and better than without them; frames allocate nothing.
 #include "body_evaluation.h"
+#include "colour_calibration.h"
 
 #include "allocation_counter.h"
 #include "body_database.h"
@@ -38,7 +39,7 @@ struct Fixture {
     Result<DatabaseWriter> w = dbbuild::buildBodyDatabase(model, shirt, o);
     EXPECT_TRUE(w.isOk()) << w.message();
     bytes = *w->serialise();
-    colours = *bodyeval::fitShirtColourModel(model, shirt, {});
+    colours = *eval::fitColourModelFromSimulation(model, shirt);
     return *DatabaseView::open(bytes, "body test database");
   }
 };
@@ -62,7 +63,7 @@ TEST(BodyTracking, ThePriorAndWhiteBalanceBeatNeitherUnderTheLamp) {
       std::printf("%s %s: %.1f mm (lookup %.1f mm), %.2f ms\n", s.sequence.c_str(), c.config.c_str(), c.rmsJointMm,
                   c.rmsPriorMm, c.medianMs);
     }
-  EXPECT_LT(ours, 40.0);
+  EXPECT_LT(ours, 30.0);  // issue 11: <= 3 cm (25 mm here, 2,000 entries, under the lamp)
   EXPECT_LT(ours, 0.9 * neither) << "ours " << ours << " mm, neither " << neither << " mm";
 }
 
