@@ -274,6 +274,12 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--prior-spread-gain", args->session.tracker.priorSpreadGain,
                   "§4.3 Q per frame = Q + this x the blended neighbours' spread (1: the Eq. 4.1\n"
                   "mixture's covariance; 0: Q alone; ik_prior_spread.h)")->capture_default_str();
+  cmd->add_option("--temporal-blend-gain", args->session.tracker.temporalBlendGain,
+                  "§4.3.1 before Eq. 4.1: the k neighbours re-weighted by their agreement with the\n"
+                  "previous frame's pose under (P + Q)^-1, to this power (temporal_blend.h; 0: off)")->capture_default_str();
+  cmd->add_option("--area-ratio-power", args->session.tracker.correspondences.areaRatioPower,
+                  "§4.3 a patch constraint's weight times (smaller / larger of its observed and\n"
+                  "predicted pixel counts) to this power (ik_correspondences.h; 0: off)")->capture_default_str();
   cmd->add_option("--rotation-search-deg", args->session.tracker.rotationSearch.stepDeg,
                   "§4.3 the prior's rotation chosen before the IK among turns of this many degrees\n"
                   "about each camera axis, by matching their renderings with the classified colours\n"

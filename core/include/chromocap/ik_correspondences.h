@@ -33,6 +33,11 @@ struct CorrespondenceConfig {
   // On by default: on rendered scenes it cut the joint error after one solve from 10.3 to
   // 6.1 mm (ik_correspondences_test, docs/IK.md).
   bool keepVertexOffset = true;
+  // A patch seen as a sliver of its predicted area (a curled finger's patch in a fist, half
+  // hidden by the palm), or predicted as a sliver of what is seen, pairs two centroids of
+  // different parts of the patch: the weight above is multiplied by (smaller / larger of the
+  // two pixel counts) to this power, so such a pair pulls weakly instead of fully. 0: off.
+  float areaRatioPower = 0.0f;
   Status validate() const;         // names the offending field
 };
 

@@ -93,5 +93,11 @@ struct BlendedEstimate {
 // the weighted quaternion mean) and geometries with the Eq. 4.1 weights. At most
 // kMaxNeighbours are used; an empty span gives the zero estimate. No allocation.
 BlendedEstimate blendNeighbours(const DatabaseView& database, std::span<const Neighbour> neighbours);
+// The same blend with the caller's weights instead of Eq. 4.1's (temporal_blend.h re-weights them
+// by the previous frame's pose), one per neighbour, >= 0 and summing to 1 as blendWeights() and
+// reweightByPrevious() give them (the geometry is their plain weighted sum). A zero sum, or no
+// neighbour, gives the zero estimate.
+BlendedEstimate blendNeighbours(const DatabaseView& database, std::span<const Neighbour> neighbours,
+                                std::span<const float> weights);
 
 }  // namespace chromocap

@@ -107,6 +107,11 @@ struct TrackerConfig {
   // §4.3 Q per frame: Q + priorSpreadGain x the k neighbours' spread about their blend (the
   // moment-matched covariance of the Eq. 4.1 mixture at 1; ik_prior_spread.h). 0: Q alone.
   float priorSpreadGain = 0.0f;
+  // §4.3.1 before Eq. 4.1: with the temporal stage and a previous pose q_h, each neighbour's
+  // weight is multiplied by exp(-g/2 |q_i - q_h|^2 under (P + Q)^-1) on rotation and fingers
+  // before the blend (temporal_blend.h; g = 1 is the posterior of the neighbours given q_h).
+  // 0: Eq. 4.1 alone. The first frame after a loss has no q_h and uses Eq. 4.1.
+  float temporalBlendGain = 0.0f;
   RotationSearchConfig rotationSearch;
   WhiteBalanceTrackerConfig whiteBalance;
   // While tracking, the search region's half side is (1 + regionMargin) times the previous

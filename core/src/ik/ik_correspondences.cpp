@@ -43,6 +43,8 @@ Status CorrespondenceConfig::validate() const {
   if (!(halfWeightPixels > 0.0f)) return Status::error("ik.half_weight_pixels: must be positive");
   if (!(depthToleranceMm >= 0.0f))
     return Status::error("ik.depth_tolerance_mm: must be zero or positive");
+  if (!(areaRatioPower >= 0.0f && areaRatioPower <= 8.0f))
+    return Status::error("ik.area_ratio_power: must be 0..8");
   return Status::ok();
 }
 
@@ -171,6 +173,7 @@ CorrespondenceStatus CorrespondenceBuilder::build(const PredictedRender& predict
     if (!active[pi] || v < 0) continue;
     const auto i = static_cast<std::size_t>(p - 1);
     const auto m = static_cast<float>(std::min(seen.count[i], rendered.count[i]));
+    const auto larger = static_cast<float>(std::max(seen.count[i], rendered.count[i]));
     IkConstraint& c = out.items[static_cast<std::size_t>(out.count++)];
     c.vertex = v;
     c.observed = seen.centroid[i];
@@ -178,6 +181,7 @@ CorrespondenceStatus CorrespondenceBuilder::build(const PredictedRender& predict
     c.offset = config_.keepVertexOffset ? Vec2f(pixel_[static_cast<std::size_t>(v)] - c.predicted)
                                         : Vec2f::Zero();
     c.weight = m / (m + config_.halfWeightPixels);
+    if (config_.areaRatioPower > 0.0f) c.weight *= std::pow(m / larger, config_.areaRatioPower);
     c.patch = static_cast<std::uint8_t>(p);
   }
   return CorrespondenceStatus::kOk;

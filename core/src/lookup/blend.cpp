@@ -31,12 +31,20 @@ void blendWeights(std::span<const Neighbour> neighbours, std::span<float> weight
 }
 
 BlendedEstimate blendNeighbours(const DatabaseView& database, std::span<const Neighbour> neighbours) {
-  BlendedEstimate estimate;
   const std::size_t n = std::min(neighbours.size(), kMaxNeighbours);
-  if (n == 0) return estimate;
   std::array<float, kMaxNeighbours> weights{};
-  std::array<HandPose, kMaxNeighbours> poses;
   blendWeights(neighbours.first(n), std::span<float>(weights).first(n));
+  return blendNeighbours(database, neighbours.first(n), std::span<const float>(weights).first(n));
+}
+
+BlendedEstimate blendNeighbours(const DatabaseView& database, std::span<const Neighbour> neighbours,
+                                std::span<const float> weights) {
+  BlendedEstimate estimate;
+  const std::size_t n = std::min({neighbours.size(), weights.size(), kMaxNeighbours});
+  float total = 0.f;
+  for (std::size_t i = 0; i < n; ++i) total += weights[i];
+  if (n == 0 || !(total > 0.f)) return estimate;  // blendPoses needs a positive sum
+  std::array<HandPose, kMaxNeighbours> poses;
   Vec2f wrist = Vec2f::Zero();
   float crop = 0.f, depth = 0.f;
   for (std::size_t i = 0; i < n; ++i) {
@@ -46,7 +54,7 @@ BlendedEstimate blendNeighbours(const DatabaseView& database, std::span<const Ne
     crop += weights[i] * g.cropHalfSize;
     depth += weights[i] * g.wristDepthOffsetMm;
   }
-  estimate.pose = blendPoses(std::span<const HandPose>(poses).first(n), std::span<const float>(weights).first(n));
+  estimate.pose = blendPoses(std::span<const HandPose>(poses).first(n), weights.first(n));
   estimate.geometry = EntryGeometry{wrist, crop, depth};
   return estimate;
 }

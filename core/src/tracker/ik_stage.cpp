@@ -17,14 +17,14 @@ Result<IkStage> IkStage::create(const HandModel& model, const CameraIntrinsics& 
 }
 
 void IkStage::setPriorSpread(const DatabaseView& database, std::span<const Neighbour> neighbours,
-                             const HandPose& blend, const HandPose& placed) {
-  const std::size_t n = std::min(neighbours.size(), kMaxNeighbours);
+                             std::span<const float> weights, const HandPose& blend,
+                             const HandPose& placed) {
+  const std::size_t n = std::min({neighbours.size(), weights.size(), kMaxNeighbours});
   framePrior_ = priorSpreadGain_ > 0.0 && n > 1;
   if (!framePrior_) return;
   for (std::size_t i = 0; i < n; ++i) neighbourPoses_[i] = database.pose(neighbours[i].index);
-  blendWeights(neighbours.first(n), std::span<float>(neighbourWeights_).first(n));
   const PoseCovariance s = neighbourSpread(std::span<const HandPose>(neighbourPoses_).first(n),
-                                           std::span<const float>(neighbourWeights_).first(n), blend, placed);
+                                           weights.first(n), blend, placed);
   priorInformation_ = priorInformation(prior_, s, priorSpreadGain_);
 }
 

@@ -30,9 +30,10 @@ class IkStage {
                         const std::optional<HandPose>& start = std::nullopt);
   // §4.3 Q for this frame's solves: Q + priorSpreadGain * the neighbours' spread about their
   // blend (ik_prior_spread.h). Without a call (or with gain 0) the solves use Q.
-  // `neighbours` are those `blend` was made of (Eq. 4.1 weights), `placed` is it in the camera.
+  // `neighbours` and `weights` are those `blend` was made of (BlendStage: Eq. 4.1's, or
+  // re-weighted by q_h), `placed` is it in the camera.
   void setPriorSpread(const DatabaseView& database, std::span<const Neighbour> neighbours,
-                      const HandPose& blend, const HandPose& placed);
+                      std::span<const float> weights, const HandPose& blend, const HandPose& placed);
   // The final pose of this frame becomes q_h of the next one.
   void remember(const HandPose& q) { previous_ = q; }
   void forget() { previous_.reset(); }
@@ -57,7 +58,6 @@ class IkStage {
   bool framePrior_ = false;         // setPriorSpread() was called for this frame
   PoseCovariance priorInformation_; // (Q + gain S)^-1 of this frame
   std::array<HandPose, kMaxNeighbours> neighbourPoses_;
-  std::array<float, kMaxNeighbours> neighbourWeights_{};
   std::optional<HandPose> previous_;
   IkConstraintSet constraints_;
   IkResult result_;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "chromocap/tracker.h"
+#include "tracker/blend_stage.h"
 #include "tracker/classify_stage.h"
 #include "tracker/ik_stage.h"
 #include "tracker/locate_stage.h"
@@ -27,6 +28,7 @@ struct Tracker::Pipeline {
   // Exactly one of the two lookups is set.
   std::unique_ptr<BruteForceLookup> bruteForce;
   std::unique_ptr<HammingLookup> hamming;
+  tracking::BlendStage blend;  // Eq. 4.1, re-weighted by q_h (TrackerConfig::temporalBlendGain)
   // Present when any of IK, pose-assisted colour or white balance runs.
   std::optional<tracking::PoseRender> render;
   std::optional<tracking::RefineStage> refine;  // with IK

@@ -9,6 +9,11 @@
 
 namespace chromocap::tracking {
 
+Eigen::Quaternionf cropRayRotation(const Crop& crop, const CameraIntrinsics& camera) {
+  const Vec3d centreRay = camera.unproject(Vec2d(crop.centreX, crop.centreY));
+  return Eigen::Quaternionf::FromTwoVectors(Vec3f::UnitZ(), centreRay.cast<float>());
+}
+
 HandPose placeInCamera(const BlendedEstimate& blended, const Crop& crop,
                        const CameraIntrinsics& camera, float referenceDepthMm,
                        float handScale) {
@@ -19,9 +24,7 @@ HandPose placeInCamera(const BlendedEstimate& blended, const Crop& crop,
   const Vec2f wristPixel = tinyToImage(crop, g.wristTiny);
   const Vec3d wristRay = camera.unproject(wristPixel.cast<double>());
   const Vec3d wrist = wristRay * (wristDepth / wristRay.z());
-  const Vec3d centreRay = camera.unproject(Vec2d(crop.centreX, crop.centreY));
-  const Eigen::Quaternionf toRay =
-      Eigen::Quaternionf::FromTwoVectors(Vec3f::UnitZ(), centreRay.cast<float>());
+  const Eigen::Quaternionf toRay = cropRayRotation(crop, camera);
   setPoseRotation(q, (toRay * poseRotation(q)).normalized());
   q[dof::kTx] = static_cast<float>(wrist.x());
   q[dof::kTy] = static_cast<float>(wrist.y());

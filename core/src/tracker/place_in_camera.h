@@ -7,6 +7,8 @@
 #include "chromocap/lookup.h"
 #include "chromocap/mean_shift_crop.h"
 
+#include <Eigen/Geometry>
+
 namespace chromocap::tracking {
 
 // A query crop of half-size h sees the hand's centre at about referenceDepth * h0 / h, where
@@ -20,6 +22,10 @@ namespace chromocap::tracking {
 // and orientation; only the placement scales: a hand k times larger seen at the same image
 // size is k times farther, so both depths above are multiplied by k (§6.1.1's automatic hand
 // size tracks one database with twelve model sizes).
+// The turn placeInCamera gives an entry's orientation: the optical axis onto the ray through
+// the crop's centre (applied on the left, camera frame).
+Eigen::Quaternionf cropRayRotation(const Crop& crop, const CameraIntrinsics& camera);
+
 HandPose placeInCamera(const BlendedEstimate& blended, const Crop& crop,
                        const CameraIntrinsics& camera, float referenceDepthMm,
                        float handScale = 1.0f);

@@ -44,7 +44,8 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
   auto p = std::unique_ptr<Pipeline>(new Pipeline{
       tracking::SearchRegion(camera.width, camera.height,
                              {config.regionMargin, config.regionMinHalfSize, config.fullSearchInterval}),
-      std::nullopt, std::move(classify.value()), std::nullopt, nullptr, nullptr, std::nullopt,
+      std::nullopt, std::move(classify.value()), std::nullopt, nullptr, nullptr,
+      tracking::BlendStage(config.ikCovariances, on.temporal ? config.temporalBlendGain : 0.0f), std::nullopt,
       std::nullopt, std::nullopt, std::nullopt, 0});
   if (on.silhouetteGate) p->gate.emplace(camera.width, camera.height, config.silhouetteGate);
   if (on.localise) {
@@ -373,14 +374,13 @@ TrackedPose Tracker::track(const Frame& frame) {
   if (k == 0) return notFound(frame, TrackStatus::kNoGlove);
 
   const std::size_t blended = config_.stages.blend ? k : 1;
-  const BlendedEstimate estimate = blendNeighbours(
-      database_, std::span<const Neighbour>(diagnostics_.neighbours.data(), blended));
+  const std::span<const Neighbour> used(diagnostics_.neighbours.data(), blended);
+  const BlendedEstimate estimate =
+      p_->blend.blend(database_, used, crop, camera_, p_->ik ? p_->ik->previous() : std::nullopt);
   diagnostics_.prior = model_.clampToLimits(
       tracking::placeInCamera(estimate, crop, camera_, database_.metadata().referenceDepthMm,
                               model_.handLengthMm() / database_.metadata().handLengthMm));
-  if (p_->ik)
-    p_->ik->setPriorSpread(database_, std::span<const Neighbour>(diagnostics_.neighbours.data(), blended),
-                           estimate.pose, diagnostics_.prior);
+  if (p_->ik) p_->ik->setPriorSpread(database_, used, p_->blend.weights(), estimate.pose, diagnostics_.prior);
   times.blend = now() - t4;
 
   TrackedPose out;

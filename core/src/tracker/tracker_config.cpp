@@ -23,6 +23,8 @@ Status TrackerConfig::validate() const {
     return Status::error("tracker.ik_rounds: " + std::to_string(ikRounds) + " is outside 1..4");
   if (!(priorSpreadGain >= 0.0f && priorSpreadGain <= 100.0f))
     return Status::error("tracker.prior_spread_gain: must be 0..100");
+  if (!(temporalBlendGain >= 0.0f && temporalBlendGain <= 100.0f))
+    return Status::error("tracker.temporal_blend_gain: must be 0..100");
   if (!(rotationSearch.stepDeg >= 0.0f && rotationSearch.stepDeg <= 90.0f))
     return Status::error("tracker.rotation_search.step_deg: must be 0..90");
   if (rotationSearch.levels < 1 || rotationSearch.levels > 4)

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <random>
 #include <set>
@@ -202,6 +203,58 @@ TEST_F(IkCorrespondences, RejectsMismatchedInput) {
   Result<CorrespondenceBuilder> r = CorrespondenceBuilder::create(model_.mesh(), camera_, config);
   ASSERT_FALSE(r.isOk());
   EXPECT_NE(r.message().find("ik.half_weight_pixels"), std::string::npos);
+  config = {};
+  config.areaRatioPower = -1.0f;
+  r = CorrespondenceBuilder::create(model_.mesh(), camera_, config);
+  ASSERT_FALSE(r.isOk());
+  EXPECT_NE(r.message().find("ik.area_ratio_power"), std::string::npos);
+}
+
+// A patch seen as a sliver of its predicted area (most of it hidden, as a curled finger's in a
+// fist) pulls with the area ratio's share of its weight; the others keep theirs times their own
+// ratio, and with the power 0 (off) every weight is m / (m + halfWeightPixels).
+TEST_F(IkCorrespondences, ASliverOfAPatchPullsWithItsAreaRatio) {
+  renderScene(41);
+  // Keep only every tenth row of the largest observed patch: a tenth of its pixels, its
+  // centroid about where it was.
+  std::array<Vec2f, kPatchCount> centroid{};
+  std::array<std::uint32_t, kPatchCount> seen{}, rendered{};
+  computeIdCentroids(predicted_.ids.view(), kPatchCount, centroid, rendered);
+  computeIdCentroids(observed_.ids.view(), kPatchCount, centroid, seen);
+  const auto largest = static_cast<std::size_t>(std::max_element(seen.begin(), seen.end()) - seen.begin());
+  const auto sliver = static_cast<std::uint8_t>(largest + 1);
+  for (int y = 0; y < camera_.height; ++y)
+    for (int x = 0; x < camera_.width; ++x)
+      if (observed_.ids.at(x, y) == sliver && y % 10 != 0) observed_.ids.at(x, y) = kBackground;
+  computeIdCentroids(observed_.ids.view(), kPatchCount, centroid, seen);
+  ASSERT_LT(seen[largest] * 5, rendered[largest]);
+
+  IkConstraintSet off, on, squared;
+  ASSERT_EQ(builder().build(predicted_.predicted(), observed_.ids.view(), whole(), off), CorrespondenceStatus::kOk);
+  CorrespondenceConfig config;
+  config.areaRatioPower = 1.0f;
+  ASSERT_EQ(builder(config).build(predicted_.predicted(), observed_.ids.view(), whole(), on), CorrespondenceStatus::kOk);
+  config.areaRatioPower = 2.0f;
+  ASSERT_EQ(builder(config).build(predicted_.predicted(), observed_.ids.view(), whole(), squared), CorrespondenceStatus::kOk);
+  ASSERT_EQ(off.count, on.count);
+  ASSERT_EQ(off.count, squared.count);
+  bool sawSliver = false;
+  for (int k = 0; k < off.count; ++k) {
+    const IkConstraint &a = off.items[static_cast<std::size_t>(k)], &b = on.items[static_cast<std::size_t>(k)];
+    ASSERT_EQ(a.patch, b.patch);
+    EXPECT_EQ(a.vertex, b.vertex);  // the pairing is the same; only the weight changes
+    const auto i = static_cast<std::size_t>(a.patch - 1);
+    const float m = static_cast<float>(std::min(seen[i], rendered[i]));
+    const float ratio = m / static_cast<float>(std::max(seen[i], rendered[i]));
+    EXPECT_FLOAT_EQ(a.weight, m / (m + 40.0f));
+    EXPECT_NEAR(b.weight, a.weight * ratio, 1e-6f);
+    EXPECT_NEAR(squared.items[static_cast<std::size_t>(k)].weight, a.weight * ratio * ratio, 1e-6f);
+    if (a.patch == sliver) {
+      sawSliver = true;
+      EXPECT_LT(b.weight, 0.2f * a.weight);
+    }
+  }
+  EXPECT_TRUE(sawSliver);
 }
 
 }  // namespace
