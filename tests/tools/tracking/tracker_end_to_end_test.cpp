@@ -263,9 +263,13 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
   }
   EXPECT_EQ(testing::allocationCount() - before, 0);
   EXPECT_EQ(found, static_cast<int>(frames.size()) - 4);
-  // The same with the prior's per-frame covariance from the neighbours (ik_prior_spread.h).
+  // The same with the prior's per-frame covariance from the neighbours (ik_prior_spread.h), the
+  // neighbours re-weighted by q_h before the blend (temporal_blend.h; the loss at frame 8 starts
+  // it again without history) and the constraints weighted by their area ratio.
   TrackerConfig spread = s.tracker->config();
   spread.priorSpreadGain = 1.0f;
+  spread.temporalBlendGain = 1.0f;
+  spread.correspondences.areaRatioPower = 1.0f;
   ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
   for (int i = 0; i < 3; ++i) {
     f.image = frames[static_cast<std::size_t>(i)].view();
@@ -279,6 +283,8 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
   EXPECT_EQ(testing::allocationCount() - spreadBefore, 0);
   // The same with the rotation search before the IK (rotation_search.h), three rounds.
   spread.priorSpreadGain = TrackerConfig{}.priorSpreadGain;
+  spread.temporalBlendGain = TrackerConfig{}.temporalBlendGain;
+  spread.correspondences = TrackerConfig{}.correspondences;
   spread.rotationSearch = {12.0f, 3, 2};
   ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
   for (int i = 0; i < 3; ++i) {
