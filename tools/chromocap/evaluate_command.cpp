@@ -15,6 +15,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <vector>
@@ -282,6 +283,18 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
                   "Rounds of the rotation search, each at half the last one's step")->capture_default_str();
   cmd->add_option("--rotation-search-downscale", args->session.tracker.rotationSearch.downscale,
                   "The rotation search renders at 1/this of the frame's resolution")->capture_default_str();
+  cmd->add_option("--rotation-search-score", args->session.tracker.rotationSearch.score,
+                  "What a rotation-search candidate is scored on: colours (every pixel whose colour\n"
+                  "differs) or rotation-patches (the palm-bone patches rendered alone; agreement counts,\n"
+                  "colours only fingers wear are neutral; rotation_search.h)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, RotationScore>{
+          {"colours", RotationScore::kAllColours}, {"rotation-patches", RotationScore::kRotationPatches}}));
+  cmd->add_option("--rotation-search-neighbours", args->session.tracker.rotationSearch.neighbourCandidates,
+                  "Up to this many of the k neighbours' rotations are rotation-search candidates\n"
+                  "(also turns the search on without --rotation-search-deg)")->capture_default_str();
+  cmd->add_option("--rotation-search-below-patches", args->session.tracker.rotationSearch.searchBelowPatches,
+                  "Run the rotation search only when fewer than this many palm-bone patches are\n"
+                  "visible in the prior's rendering (0: every frame)")->capture_default_str();
   cmd->add_flag("--breakdown", args->breakdown,
                 "Split each sequence's joint error into global rotation and finger angles, per finger\n"
                 "and per finger DOF, for the tracked pose and for the prior q_p (before IK)");

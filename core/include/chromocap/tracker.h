@@ -66,12 +66,25 @@ struct TrackerStages {
   bool silhouetteGate = true;  // §5.3.3's d before the crop: pixels no motion of the last pose explains are cut
 };
 
+// How the rotation search scores a candidate.
+enum class RotationScore : std::uint8_t {
+  kAllColours,       // +1 per pixel whose rendered and classified colour ids differ (session 7)
+  kRotationPatches,  // over the rotation patches' rendered pixels only: +1 differs, -1 agrees
+};
+
 // §4.3 / §5.3.4: the prior's rotation chosen among a few by comparing their renderings with the
-// classified colours before the IK (core/src/tracker/rotation_search.h). stepDeg 0: off.
+// classified colours before the IK (core/src/tracker/rotation_search.h). Off unless enabled()
+// (stepDeg 0 and no neighbour candidates).
 struct RotationSearchConfig {
-  float stepDeg = 0.0f;  // the first round's turn about each camera axis, degrees
+  float stepDeg = 0.0f;  // the first round's turn about each camera axis, degrees (0: no turns)
   int levels = 2;        // rounds of ±step about x, y, z, each at half the last one's step
   int downscale = 2;     // candidates are rendered at 1/downscale of the frame's resolution
+  RotationScore score = RotationScore::kAllColours;
+  int neighbourCandidates = 0;  // up to this many of the k neighbours' rotations are candidates
+  // 0: search every frame; n > 0: only when fewer than n rotation patches are visible in the
+  // prior's rendering (the IK then lacks rotation constraints; rotation_search.h).
+  int searchBelowPatches = 0;
+  bool enabled() const { return stepDeg > 0.0f || neighbourCandidates > 0; }
 };
 
 struct TrackerConfig {

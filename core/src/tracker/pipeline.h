@@ -31,7 +31,7 @@ struct Tracker::Pipeline {
   std::optional<tracking::PoseRender> render;
   std::optional<tracking::RefineStage> refine;  // with IK
   std::optional<tracking::IkStage> ik;
-  std::optional<tracking::RotationSearch> rotation;  // with IK and rotationSearch.stepDeg > 0
+  std::optional<tracking::RotationSearch> rotation;  // with IK and rotationSearch.enabled()
   int expectedPixels = 0;  // the last final pose's rendered area (0 after a loss)
   // A whole-frame search's §5.1 modes and their regions (Tracker::locateHand).
   std::array<LocatorResult, kMaxLocatorCandidates> modes{};

@@ -80,7 +80,7 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
         config.priorSpreadGain);
     if (!ik) return ik.status();
     p->ik.emplace(std::move(ik.value()));
-    if (config.rotationSearch.stepDeg > 0.0f)
+    if (config.rotationSearch.enabled())
       p->rotation.emplace(model, camera, garment, config.rotationSearch);
   }
   return std::unique_ptr<Tracker>(new Tracker(config, database, model, camera, clock, std::move(p)));
@@ -381,6 +381,9 @@ TrackedPose Tracker::track(const Frame& frame) {
   if (p_->ik)
     p_->ik->setPriorSpread(database_, std::span<const Neighbour>(diagnostics_.neighbours.data(), blended),
                            estimate.pose, diagnostics_.prior);
+  if (p_->rotation)
+    p_->rotation->setNeighbours(database_, std::span<const Neighbour>(diagnostics_.neighbours.data(), k),
+                                estimate.pose, diagnostics_.prior);
   times.blend = now() - t4;
 
   TrackedPose out;

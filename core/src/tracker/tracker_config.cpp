@@ -28,6 +28,15 @@ Status TrackerConfig::validate() const {
   if (rotationSearch.levels < 1 || rotationSearch.levels > 4)
     return Status::error("tracker.rotation_search.levels: " + std::to_string(rotationSearch.levels) +
                          " is outside 1..4");
+  if (rotationSearch.neighbourCandidates < 0 ||
+      rotationSearch.neighbourCandidates > static_cast<int>(kMaxNeighbours))
+    return Status::error("tracker.rotation_search.neighbour_candidates: " +
+                         std::to_string(rotationSearch.neighbourCandidates) + " is outside 0.." +
+                         std::to_string(kMaxNeighbours));
+  if (rotationSearch.searchBelowPatches < 0 || rotationSearch.searchBelowPatches > kPatchCount)
+    return Status::error("tracker.rotation_search.search_below_patches: " +
+                         std::to_string(rotationSearch.searchBelowPatches) + " is outside 0.." +
+                         std::to_string(kPatchCount));
   if (rotationSearch.downscale < 1 || rotationSearch.downscale > 8)
     return Status::error("tracker.rotation_search.downscale: " +
                          std::to_string(rotationSearch.downscale) + " is outside 1..8");

@@ -2,6 +2,9 @@
 // rendering matches the classified colours best is the answer, and the search allocates nothing.
 #include "tracker/rotation_search.h"
 
+#include "../database/database_test_support.h"
+
+#include "chromocap/patch_layout.h"
 #include "chromocap/pose_math.h"
 
 #include <gtest/gtest.h>
@@ -42,6 +45,18 @@ struct Scene {
     const Vec3f axis = Vec3f(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f).normalized();
     setPoseRotation(q, Eigen::Quaternionf(Eigen::AngleAxisf(40.0f * kDeg * u(rng), axis)) * poseRotation(q));
     return model.clampToLimits(q);
+  }
+  // q with other finger angles: 0.1..0.9 of each range, drawn afresh (the lookup's fingers
+  // are often this wrong in a fist; docs/RESULTS.md "Where the residual is").
+  HandPose otherFingers(const HandPose& q, std::mt19937& rng) const {
+    std::uniform_real_distribution<float> u(0.1f, 0.9f);
+    HandPose out = q;
+    for (int i = dof::kFirstFinger; i < kDofCount; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const float a = u(rng);
+      out[i] = (1.0f - a) * model.lowerLimits()[k] + a * model.upperLimits()[k];
+    }
+    return model.clampToLimits(out);
   }
   // The classified colours of a frame showing `q`: its rendering, patch ids mapped to colours.
   void observe(const HandPose& q) {
@@ -118,16 +133,137 @@ TEST(RotationSearch, KeepsAPriorThatIsRightAndTakesTheRightHistory) {
   EXPECT_EQ(search.search(prior, truth, s.colours.view(), ImageRegion{700, 500, 800, 600}), prior);
 }
 
+TEST(RotationSearch, RotationPatchesAreThePalmBonesPatches) {
+  // Derived from the mesh's skinning: the glove's ten palm-slab patches, no finger patch (the
+  // thumb's proximal patch covers the metacarpal, which moves with the thumb's angles).
+  const std::array<bool, kPatchCount + 1> r = rotationPatches(HandModel::create().mesh());
+  EXPECT_FALSE(r[0]);
+  for (int p = 1; p <= kPatchCount; ++p)
+    EXPECT_EQ(r[static_cast<std::size_t>(p)], patch::isBackOfHand(p) || patch::isPalmSide(p)) << "patch " << p;
+}
+
+// The prior's rotation 15° off *and* its fingers wrong: the rotation-patch score still turns
+// it toward the observed rotation; the all-colour score is printed beside it for comparison.
+TEST(RotationSearch, RotationPatchScoreFindsTheRotationUnderWrongFingers) {
+  Scene s;
+  RotationSearchConfig config{12.0f, 2, 2};
+  config.score = RotationScore::kRotationPatches;
+  RotationSearch palm(s.model, s.camera, s.garment, config);
+  RotationSearch colours(s.model, s.camera, s.garment, {12.0f, 2, 2});
+  std::mt19937 rng(19);
+  float before = 0.0f, after = 0.0f, afterColours = 0.0f;
+  constexpr int kScenes = 8;
+  for (int i = 0; i < kScenes; ++i) {
+    const HandPose truth = s.truth(rng);
+    s.observe(truth);
+    const HandPose prior = s.otherFingers(s.turned(truth, 15.0f, rng), rng);
+    const HandPose& best = palm.search(prior, std::nullopt, s.colours.view(), kRegion);
+    const float e = rotationErrorDeg(best, truth);
+    const float eC = rotationErrorDeg(colours.search(prior, std::nullopt, s.colours.view(), kRegion), truth);
+    std::printf("scene %d: %.1f -> %.1f deg (all colours %.1f), candidate %d\n", i, rotationErrorDeg(prior, truth), e,
+                eC, palm.bestCandidate());
+    EXPECT_LE(palm.bestCost(), palm.priorCost());
+    EXPECT_EQ(best.segment<20>(dof::kFirstFinger), prior.segment<20>(dof::kFirstFinger));
+    before += rotationErrorDeg(prior, truth);
+    after += e;
+    afterColours += eC;
+  }
+  before /= kScenes;
+  after /= kScenes;
+  std::printf("mean %.1f -> %.1f deg (all colours %.1f)\n", before, after, afterColours / kScenes);
+  EXPECT_LT(after, 0.6f * before) << "mean rotation error " << before << " -> " << after << " deg";
+}
+
+// A three-entry database whose second entry has the observed rotation: with the neighbours'
+// rotations as candidates (and no axis steps) the search takes it, and with only the first
+// neighbour allowed it cannot.
+TEST(RotationSearch, TakesTheNeighbourWhoseRotationIsSeen) {
+  Scene s;
+  std::mt19937 rng(23);
+  const HandPose truth = s.truth(rng);
+  s.observe(truth);
+  const HandPose prior = s.turned(truth, 20.0f, rng);
+  DatabaseWriter w(testing::testMetadata());
+  for (std::uint32_t i = 0; i < 3; ++i) {
+    DatabaseEntry e = testing::syntheticEntry(i);
+    e.pose = i == 1 ? truth : s.turned(truth, 30.0f, rng);
+    e.pose.segment<3>(dof::kTx).setZero();
+    ASSERT_TRUE(w.add(e).isOk());
+  }
+  const testing::OpenedDatabase db = testing::openBytes(testing::serialised(w));
+  ASSERT_TRUE(db.view.isOk()) << db.view.message();
+  const std::array<Neighbour, 3> neighbours{{{0, 10}, {1, 20}, {2, 30}}};
+  HandPose blend = prior;  // placed on the optical axis: the camera's rotation is the blend's
+  blend.segment<3>(dof::kTx).setZero();
+
+  RotationSearchConfig config{0.0f, 2, 2};
+  config.neighbourCandidates = 3;
+  config.score = RotationScore::kRotationPatches;
+  ASSERT_TRUE(config.enabled());
+  RotationSearch search(s.model, s.camera, s.garment, config);
+  search.setNeighbours(*db.view, neighbours, blend, prior);
+  const HandPose& best = search.search(prior, std::nullopt, s.colours.view(), kRegion);
+  EXPECT_EQ(search.bestCandidate(), 3);  // 0 q_p, 1 q_h (none), 2..4 the neighbours
+  EXPECT_LT(rotationErrorDeg(best, truth), 0.5f);
+
+  config.neighbourCandidates = 1;
+  RotationSearch first(s.model, s.camera, s.garment, config);
+  first.setNeighbours(*db.view, neighbours, blend, prior);
+  EXPECT_GT(rotationErrorDeg(first.search(prior, std::nullopt, s.colours.view(), kRegion), truth), 5.0f);
+  EXPECT_NE(first.bestCandidate(), 3);
+}
+
+// searchBelowPatches: the rule that the IK's palm centroids pin the rotation when enough
+// rotation patches are in view.
+TEST(RotationSearch, SkipsTheSearchWhenEnoughPalmPatchesAreVisible) {
+  Scene s;
+  std::mt19937 rng(5);
+  const HandPose truth = s.truth(rng);
+  s.observe(truth);
+  const HandPose prior = s.turned(truth, 15.0f, rng);
+  RotationSearchConfig config{12.0f, 2, 2};
+  RotationSearch always(s.model, s.camera, s.garment, config);
+  (void)always.search(prior, std::nullopt, s.colours.view(), kRegion);
+  EXPECT_TRUE(always.searched());
+  const int visible = always.visibleRotationPatches();
+  ASSERT_GE(visible, 1);
+  ASSERT_LE(visible, 10);
+
+  config.searchBelowPatches = visible;  // as many as are in view: the IK has them, no search
+  RotationSearch gated(s.model, s.camera, s.garment, config);
+  EXPECT_EQ(gated.search(prior, std::nullopt, s.colours.view(), kRegion), prior);
+  EXPECT_FALSE(gated.searched());
+  EXPECT_EQ(gated.bestCandidate(), 0);
+
+  config.searchBelowPatches = visible + 1;  // one more than in view: search
+  RotationSearch searching(s.model, s.camera, s.garment, config);
+  const HandPose& best = searching.search(prior, std::nullopt, s.colours.view(), kRegion);
+  EXPECT_TRUE(searching.searched());
+  EXPECT_EQ(best, always.search(prior, std::nullopt, s.colours.view(), kRegion));
+}
+
 TEST(RotationSearch, SearchAllocatesNothing) {
   Scene s;
-  RotationSearch search(s.model, s.camera, s.garment, {12.0f, 3, 2});
+  RotationSearchConfig config{12.0f, 3, 2};
+  config.score = RotationScore::kRotationPatches;
+  config.neighbourCandidates = 2;
+  RotationSearch search(s.model, s.camera, s.garment, config);
   std::mt19937 rng(3);
   const HandPose truth = s.truth(rng);
   s.observe(truth);
   const HandPose prior = s.turned(truth, 15.0f, rng);
+  DatabaseWriter w(testing::testMetadata());
+  for (std::uint32_t i = 0; i < 3; ++i) ASSERT_TRUE(w.add(testing::syntheticEntry(i)).isOk());
+  const testing::OpenedDatabase db = testing::openBytes(testing::serialised(w));
+  ASSERT_TRUE(db.view.isOk()) << db.view.message();
+  const std::array<Neighbour, 3> neighbours{{{0, 10}, {1, 20}, {2, 30}}};
+  search.setNeighbours(*db.view, neighbours, prior, prior);
   (void)search.search(prior, truth, s.colours.view(), kRegion);
   const long before = testing::allocationCount();
-  for (int i = 0; i < 3; ++i) (void)search.search(prior, truth, s.colours.view(), kRegion);
+  for (int i = 0; i < 3; ++i) {
+    search.setNeighbours(*db.view, neighbours, prior, prior);
+    (void)search.search(prior, truth, s.colours.view(), kRegion);
+  }
   EXPECT_EQ(testing::allocationCount(), before);
 }
 

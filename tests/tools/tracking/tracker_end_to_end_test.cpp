@@ -277,20 +277,28 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
     s.tracker->track(f);
   }
   EXPECT_EQ(testing::allocationCount() - spreadBefore, 0);
-  // The same with the rotation search before the IK (rotation_search.h), three rounds.
+  // The same with the rotation search before the IK (rotation_search.h), three rounds; then
+  // with the rotation-patch score, the neighbours' rotations as candidates and the search
+  // only when few palm patches are visible (searchBelowPatches 20: every frame searches).
   spread.priorSpreadGain = TrackerConfig{}.priorSpreadGain;
-  spread.rotationSearch = {12.0f, 3, 2};
-  ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
-  for (int i = 0; i < 3; ++i) {
-    f.image = frames[static_cast<std::size_t>(i)].view();
-    s.tracker->track(f);
+  RotationSearchConfig all{12.0f, 3, 2};
+  all.score = RotationScore::kRotationPatches;
+  all.neighbourCandidates = 4;
+  all.searchBelowPatches = kPatchCount;
+  for (const RotationSearchConfig& search : {RotationSearchConfig{12.0f, 3, 2}, all}) {
+    spread.rotationSearch = search;
+    ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
+    for (int i = 0; i < 3; ++i) {
+      f.image = frames[static_cast<std::size_t>(i)].view();
+      s.tracker->track(f);
+    }
+    const long searchBefore = testing::allocationCount();
+    for (std::size_t i = 3; i < frames.size(); ++i) {
+      f.image = frames[i].view();
+      s.tracker->track(f);
+    }
+    EXPECT_EQ(testing::allocationCount() - searchBefore, 0);
   }
-  const long searchBefore = testing::allocationCount();
-  for (std::size_t i = 3; i < frames.size(); ++i) {
-    f.image = frames[i].view();
-    s.tracker->track(f);
-  }
-  EXPECT_EQ(testing::allocationCount() - searchBefore, 0);
   spread.rotationSearch = TrackerConfig{}.rotationSearch;
   ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
 }
