@@ -28,7 +28,7 @@
 //    the mesh's skinning, so for the glove the ten back-of-hand and palm-side patches); its
 //    pixels move with the global pose and not with any finger angle, so a candidate cannot buy
 //    a better score by moving where the prior's (possibly wrong) fingers land. They are
-//    rendered alone (a sub-mesh of their own vertices, so a candidate also costs less), not
+//    rendered alone (a sub-mesh of their own vertices: fewer to project and set up), not
 //    behind the prior's fingers, which may be wrong. A rendered pixel scores -1 where the
 //    classified colour agrees, 0 where it is a colour that only finger patches wear (the
 //    garment says which: a finger in front of the palm is no evidence about the palm's turn)
@@ -47,10 +47,13 @@
 //    the prior is handed on untouched (searched() is false).
 //
 // Off by default (RotationSearchConfig::enabled() is false). Measured on the 20k database
-// (docs/RESULTS.md, issue 8 "session 7"): the session-7 form fixes the fist frames' drift
-// (open-close at seed 5 20.9 -> 11.4 mm) but makes medley at seed 5 clearly worse (10.7 -> 14.6
-// mm: a candidate that matches the colours better by a few pixels is not a better rotation when
-// the pose's fingers are wrong), and 14 renders at half resolution cost ~2.7 ms of CPU a frame.
+// (docs/RESULTS.md, issue 8 "session 7" and "session 8"): both scores fix the fist frames'
+// drift (open-close at seed 5 20.9 -> 11.4 mm with all colours, 10.9 with the rotation
+// patches) and both make other sequences clearly worse (medley at seed 5 10.7 -> 14.6 / 14.3
+// mm, rigid at seed 11 15.5 -> 18.6 with the rotation patches), so the loss is not the score
+// trading the fingers for the rotation; the neighbours' candidates change little, and
+// searchBelowPatches never fires at n <= 5 (every frame shows >= 5 palm-slab patches). 14
+// renders at half resolution cost ~2.7 ms of CPU a frame with the whole mesh (session 7).
 #pragma once
 
 #include "chromocap/camera.h"

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <numbers>
 #include <random>
+#include <string>
 
 namespace chromocap::tracking {
 namespace {
@@ -240,6 +241,26 @@ TEST(RotationSearch, SkipsTheSearchWhenEnoughPalmPatchesAreVisible) {
   const HandPose& best = searching.search(prior, std::nullopt, s.colours.view(), kRegion);
   EXPECT_TRUE(searching.searched());
   EXPECT_EQ(best, always.search(prior, std::nullopt, s.colours.view(), kRegion));
+}
+
+TEST(RotationSearch, BadSettingsAreRefusedNamingTheField) {
+  TrackerConfig config;
+  EXPECT_TRUE(config.validate().isOk());
+  EXPECT_FALSE(config.rotationSearch.enabled());  // off by default
+  config.rotationSearch.neighbourCandidates = static_cast<int>(kMaxNeighbours) + 1;
+  Status s = config.validate();
+  ASSERT_FALSE(s.isOk());
+  EXPECT_NE(s.message().find("tracker.rotation_search.neighbour_candidates"), std::string::npos) << s.message();
+  config.rotationSearch.neighbourCandidates = 4;
+  EXPECT_TRUE(config.rotationSearch.enabled());
+  config.rotationSearch.searchBelowPatches = -1;
+  s = config.validate();
+  ASSERT_FALSE(s.isOk());
+  EXPECT_NE(s.message().find("tracker.rotation_search.search_below_patches"), std::string::npos) << s.message();
+  config.rotationSearch.searchBelowPatches = kPatchCount + 1;
+  EXPECT_FALSE(config.validate().isOk());
+  config.rotationSearch.searchBelowPatches = 3;
+  EXPECT_TRUE(config.validate().isOk());
 }
 
 TEST(RotationSearch, SearchAllocatesNothing) {
