@@ -69,7 +69,7 @@ struct TrackerStages {
 // How the rotation search scores a candidate.
 enum class RotationScore : std::uint8_t {
   kAllColours,       // +1 per pixel whose rendered and classified colour ids differ (session 7)
-  kRotationPatches,  // over the rotation patches' rendered pixels only: +1 differs, -1 agrees
+  kRotationPatches,  // the palm-bone patches rendered alone: -1 agrees, +1 differs, 0 finger colours
 };
 
 // §4.3 / §5.3.4: the prior's rotation chosen among a few by comparing their renderings with the
