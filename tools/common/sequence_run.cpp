@@ -66,12 +66,14 @@ SequenceRun SequenceRunner::run(Tracker& tracker, SimulatedFrameSource& source,
     r.times = tracker.diagnostics().times;
     const float error = pose.found ? rootRelativeJointError(r.estimate3, r.truth3) : 0.0f;
     if (options.perFrame) {
-      char line[256];
+      char line[320];
       const TrackerDiagnostics& d = tracker.diagnostics();
       char search[32] = "region";  // whole-frame searches say which §5.1 mode was kept
       if (d.fullFrame) std::snprintf(search, sizeof search, "full, mode %d", d.locatorMode);
-      char gate[40] = "";  // what the silhouette gate cut (silhouette_gate.h)
-      if (d.gateCut > 0) std::snprintf(gate, sizeof gate, ", gate cut %d px", d.gateCut);
+      char gate[64] = "";  // what the silhouette gate cut (silhouette_gate.h)
+      if (d.gateCut > 0)
+        std::snprintf(gate, sizeof gate, ", gate cut %d px%s%s", d.gateCut, d.gateLimited ? " (capped)" : "",
+                      d.gateReleased ? ", released" : "");
       if (pose.found)
         std::snprintf(line, sizeof line,
                       "%s frame %4d  joint error %6.1f mm  keypoints %6.1f px  conf %.2f  %6.2f ms  "

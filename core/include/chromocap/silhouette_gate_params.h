@@ -10,10 +10,15 @@ struct SilhouetteGateParams {
   float reachFraction = 0.2f;  // of the hand box's longer side: the motion allowed between frames
   int minReach = 8;            // pixels: a small, distant hand still moves a few pixels
   float minExplained = 0.5f;   // kept glove pixels / predicted area below this: the gate stands aside
+  // Kept glove pixels / predicted area above this: the reach shrinks (pixel by pixel of
+  // distance) until what it keeps is at most this much of the predicted area. A hand's image
+  // area changes little between two frames; more means an object against the hand, which a
+  // fixed reach would let in by a band a frame (silhouette_gate.h).
+  float maxGrowth = 1.1f;
 };
 
-// reachFraction in [0, 2], minReach in [1, 200], minExplained in [0, 1]; the message names the
-// field (tracker.silhouette_gate.*).
+// reachFraction in [0, 2], minReach in [1, 200], minExplained in [0, 1], maxGrowth in [1, 100];
+// the message names the field (tracker.silhouette_gate.*).
 Status validateSilhouetteGateParams(const SilhouetteGateParams& params);
 
 }  // namespace chromocap

@@ -114,6 +114,12 @@ struct TrackerConfig {
   float keepTrackConfidence = 0.2f;
   float lostConfidence = 0.05f;
   int lostAfterFrames = 3;
+  // The silhouette gate is the last pose's prediction; on a track held on the wrong thing it
+  // explains that thing frame after frame. When the gate cut a frame and the lookup's
+  // confidence stays below gateReleaseConfidence for gateReleaseFrames such frames, the gate
+  // stands aside and the next frame is a whole-frame search without it (docs/LOCATE.md).
+  float gateReleaseConfidence = 0.2f;
+  int gateReleaseFrames = 3;
   // Best-match distance (pixels of the tiny image) at which confidence falls to 1/e.
   float confidenceScalePx = 2.0f;
 
@@ -155,6 +161,8 @@ struct TrackerDiagnostics {
   int glovePixels = 0;    // classified glove pixels inside the region
   int gateCut = 0;        // of those, cut by the silhouette gate (0 when it stood aside or is off)
   bool gateApplied = false;  // the gate had a prediction that explained the frame, and cut by it
+  bool gateLimited = false;  // it kept only maxGrowth x the predicted area (an object against the hand)
+  bool gateReleased = false; // this frame's poor lookups released the gate: the next one searches whole, ungated
   LocatorResult located;  // §5.1 (when the stage ran)
   int locatorMode = 0;    // which of a whole-frame search's modes was chosen (0: §5.1's first)
   bool recoverySearched = false;  // §5.3.1: too few pixels classified, the W cache was searched
@@ -224,6 +232,7 @@ class Tracker {
   float candidateDistance(const Frame& frame, const LocatorResult& located, const ImageRegion& region);
   bool cropAround(const ImageRegion& region, const LocatorResult& located, Crop& crop, ImageRegion& hand);
   HandPose refine(const Frame& frame, const HandPose& prior);
+  void releaseGateIfWrong(float confidence);
 
   TrackerConfig config_;
   const DatabaseView& database_;
@@ -233,6 +242,7 @@ class Tracker {
   std::unique_ptr<Pipeline> p_;
   float lastConfidence_ = 0.0f;  // of the last frame found (0 after a loss)
   int weakFrames_ = 0;           // consecutive frames below lostConfidence
+  int gatedWeakFrames_ = 0;      // consecutive gated frames below gateReleaseConfidence
   TrackerDiagnostics diagnostics_;
 };
 

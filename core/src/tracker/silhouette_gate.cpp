@@ -19,7 +19,11 @@ inline void relax(std::uint16_t& d, std::uint16_t neighbour, int step) {
 }  // namespace
 
 SilhouetteGate::SilhouetteGate(int width, int height, const SilhouetteGateParams& params)
-    : width_(width), height_(height), params_(params), distance_(width, height, kFar) {}
+    : width_(width),
+      height_(height),
+      params_(params),
+      distance_(width, height, kFar),
+      admitted_(static_cast<std::size_t>(width + height) + 1, 0) {}
 
 void SilhouetteGate::forget() {
   armed_ = false;
@@ -59,6 +63,7 @@ void SilhouetteGate::predict(ConstIdImageView silhouette, const ImageRegion& ren
   // guess by about that much.
   reach_ = std::max(params_.minReach, static_cast<int>(std::lround(params_.reachFraction * static_cast<float>(handSide)))) +
            static_cast<int>(std::lround(0.5f * std::hypot(mx, my)));
+  reach_ = std::min(reach_, width_ + height_);  // farther than the frame reaches nothing new
   box_ = ImageRegion{bounds.x0 - reach_, bounds.y0 - reach_, bounds.x1 + reach_, bounds.y1 + reach_}
              .clippedTo(width_, height_);
   for (int y = box_.y0; y < box_.y1; ++y) {
@@ -110,25 +115,46 @@ bool SilhouetteGate::allows(int x, int y) const {
 }
 
 // Row by row: in row y the prediction's row is v = y - shiftY_, and only the columns whose
-// u = x - shiftX_ fall in the box can be allowed; the rest of the row is cut whole.
-GateResult SilhouetteGate::apply(IdImageView ids, const ImageRegion& region) const {
+// u = x - shiftX_ fall in the box can be allowed; the rest of the row is cut whole. The first
+// pass counts the glove pixels within the reach by their distance in whole pixels, so that the
+// reach can be shrunk to what maxGrowth admits without a second look at the distances.
+GateResult SilhouetteGate::apply(IdImageView ids, const ImageRegion& region) {
   GateResult result;
   if (!armed_) return result;
   const ImageRegion r = region.clippedTo(width_, height_);
-  const int limit = kStraight * reach_;
+  int limit = kStraight * reach_;
   const int xa = std::clamp(box_.x0 + shiftX_, r.x0, r.x1), xb = std::clamp(box_.x1 + shiftX_, r.x0, r.x1);
   const auto predicted = [&](int y) -> const std::uint16_t* {
     const int v = y - shiftY_;
     return v >= box_.y0 && v < box_.y1 ? &distance_.at(0, v) : nullptr;
   };
+  std::fill_n(admitted_.begin(), reach_ + 1, 0);
   for (int y = r.y0; y < r.y1; ++y) {
     const std::uint16_t* d = predicted(y);
     if (!d) continue;
     const std::uint8_t* row = ids.row(y);
-    for (int x = xa; x < xb; ++x) result.kept += row[x] != kBackground && d[x - shiftX_] <= limit;
+    for (int x = xa; x < xb; ++x) {
+      const int dx = d[x - shiftX_];
+      if (row[x] == kBackground || dx > limit) continue;
+      ++result.kept;
+      ++admitted_[static_cast<std::size_t>(dx / kStraight)];
+    }
   }
   if (static_cast<float>(result.kept) < params_.minExplained * static_cast<float>(area_)) return result;
+  // More than the hand can have become since the last frame: an object against it. Keep the
+  // nearest pixels up to maxGrowth x the predicted area (the silhouette's own pixels, at
+  // distance 0, are never more than the area), so the object is not admitted a band a frame.
+  const auto allowed = static_cast<int>(params_.maxGrowth * static_cast<float>(area_));
+  if (result.kept > allowed) {
+    int sum = 0, px = 0;
+    while (px <= reach_ && sum + admitted_[static_cast<std::size_t>(px)] <= allowed)
+      sum += admitted_[static_cast<std::size_t>(px++)];
+    limit = kStraight * px - 1;  // distances below px whole pixels
+    result.limited = true;
+    result.kept = sum;
+  }
   result.applied = true;
+  result.reach = limit / kStraight;
   const auto cut = [&](std::uint8_t& id) {
     result.cut += id != kBackground;
     id = kBackground;
@@ -159,6 +185,8 @@ Status validateSilhouetteGateParams(const SilhouetteGateParams& p) {
     return Status::error("tracker.silhouette_gate.min_reach: must be 1..200 pixels");
   if (!(p.minExplained >= 0.0f && p.minExplained <= 1.0f))
     return Status::error("tracker.silhouette_gate.min_explained: must be 0..1");
+  if (!(p.maxGrowth >= 1.0f && p.maxGrowth <= 100.0f))
+    return Status::error("tracker.silhouette_gate.max_growth: must be 1..100");
   return Status::ok();
 }
 

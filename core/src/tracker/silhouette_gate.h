@@ -21,6 +21,12 @@
 // frame and the crop grows as without it, so the gate never loses a hand that a frame without
 // it would have found.
 //
+// A fixed reach alone lets an object that stays against the hand in by a band every frame: the
+// pose grows toward the band, the next prediction covers it and admits the next band. The
+// image area of a hand changes little between two frames, so the gate also caps what it keeps
+// at maxGrowth x the predicted area, keeping the pixels nearest the prediction (the hand's
+// moved parts are nearer than an object's far side).
+//
 // The distance is a 3-4 chamfer transform (Borgefors 1986; within 8% of Euclidean) over the
 // silhouette's box grown by the reach, in integers; all scratch is frame-sized and made once.
 #pragma once
@@ -30,6 +36,7 @@
 #include "chromocap/types.h"
 
 #include <cstdint>
+#include <vector>
 
 namespace chromocap::tracking {
 
@@ -38,6 +45,8 @@ struct GateResult {
   bool applied = false;  // false: no prediction, or it explained too little (stood aside)
   int kept = 0;          // glove pixels inside the reach
   int cut = 0;           // glove pixels cleared (0 when not applied)
+  bool limited = false;  // more than maxGrowth x the predicted area was in reach: the reach shrank
+  int reach = 0;         // the reach applied, pixels (when applied)
 };
 
 class SilhouetteGate {
@@ -54,12 +63,15 @@ class SilhouetteGate {
 
   // Clears the glove ids of `region` (frame pixels; `ids` frame-sized) that lie beyond the
   // reach of the moved silhouette, unless the kept ones explain less than minExplained of the
-  // predicted area (then nothing changes).
-  GateResult apply(IdImageView ids, const ImageRegion& region) const;
+  // predicted area (then nothing changes). When more than maxGrowth x the predicted area lies
+  // within the reach, the reach shrinks to the largest whole-pixel distance that keeps at most
+  // that much (GateResult::limited). No allocation.
+  GateResult apply(IdImageView ids, const ImageRegion& region);
 
   // Whether frame pixel (x, y) is within the reach of the moved prediction (armed only).
   bool allows(int x, int y) const;
   int reach() const { return reach_; }
+  int area() const { return area_; }  // the prediction's pixels
   int shiftX() const { return shiftX_; }
   int shiftY() const { return shiftY_; }
 
@@ -69,6 +81,7 @@ class SilhouetteGate {
   int width_, height_;
   SilhouetteGateParams params_;
   Image<std::uint16_t> distance_;  // 3 x pixels to the silhouette, inside box_
+  std::vector<int> admitted_;      // apply's scratch: kept glove pixels per whole-pixel distance
   ImageRegion box_;                // the silhouette's box grown by the reach
   bool armed_ = false;
   bool haveCentre_ = false;

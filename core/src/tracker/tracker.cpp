@@ -114,6 +114,7 @@ void Tracker::reset() {
   if (p_->gate) p_->gate->forget();
   lastConfidence_ = 0.0f;
   weakFrames_ = 0;
+  gatedWeakFrames_ = 0;
 }
 
 void Tracker::forgetTrack() {
@@ -123,6 +124,7 @@ void Tracker::forgetTrack() {
   if (p_->gate) p_->gate->forget();
   lastConfidence_ = 0.0f;
   weakFrames_ = 0;
+  gatedWeakFrames_ = 0;
 }
 
 std::uint64_t Tracker::now() const { return clock_ ? clock_->nowNs() : 0; }
@@ -137,6 +139,7 @@ TrackedPose Tracker::notFound(const Frame& frame, TrackStatus why) {
     if (p_->gate) p_->gate->forget();
     lastConfidence_ = 0.0f;
     weakFrames_ = 0;
+    gatedWeakFrames_ = 0;
   }
   TrackedPose out;
   out.frame = frame.sequence;
@@ -233,6 +236,7 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
     if (p_->gate) {  // §5.3.3's d: what the last pose cannot explain is not the glove
       const tracking::GateResult g = p_->gate->apply(p_->classify.editableIds(), region);
       diagnostics_.gateApplied = g.applied;
+      diagnostics_.gateLimited = g.limited;
       diagnostics_.gateCut = g.cut;
       diagnostics_.glovePixels -= g.cut;
       const std::uint64_t t3 = now();
@@ -266,6 +270,27 @@ bool Tracker::keepTrack() const {
   if (lastConfidence_ < config_.keepTrackConfidence) return false;
   const ImageRegion tracked = p_->region.aroundLast();
   return !tracked.contains(static_cast<int>(l.centreX), static_cast<int>(l.centreY));
+}
+
+// The gate can only be as right as the pose it was predicted from. A track held on an object
+// (or a pose that took an object in) makes a prediction that explains the object, so the gate
+// keeps it, the lookup keeps matching it poorly and nothing moves the track away: a region
+// search around it finds it again, and a periodic whole-frame search comes too late and, at a
+// confidence above keepTrackConfidence, is ignored. Poor lookups on gated frames are the sign;
+// after gateReleaseFrames of them the next frame is searched whole without the gate (its
+// §5.1 modes weighed by the lookup, locatorCandidates), and the history goes with it.
+void Tracker::releaseGateIfWrong(float confidence) {
+  if (!p_->gate || !p_->gate->armed()) {
+    gatedWeakFrames_ = 0;
+    return;
+  }
+  gatedWeakFrames_ = diagnostics_.gateApplied && confidence < config_.gateReleaseConfidence ? gatedWeakFrames_ + 1 : 0;
+  if (gatedWeakFrames_ < config_.gateReleaseFrames) return;
+  p_->region.lost();
+  p_->gate->forget();
+  if (p_->ik) p_->ik->forget();
+  gatedWeakFrames_ = 0;
+  diagnostics_.gateReleased = true;
 }
 
 // §5.3.3-§5.3.5 after the lookup: rasterize the prior, re-classify with it, IK, and W for the
@@ -336,6 +361,8 @@ TrackedPose Tracker::track(const Frame& frame) {
   diagnostics_.glovePixels = 0;
   diagnostics_.gateCut = 0;
   diagnostics_.gateApplied = false;
+  diagnostics_.gateLimited = false;
+  diagnostics_.gateReleased = false;
   diagnostics_.located = {};
   diagnostics_.locatorMode = 0;
   diagnostics_.refined = {};
@@ -399,6 +426,7 @@ TrackedPose Tracker::track(const Frame& frame) {
     if (p_->gate) p_->gate->forget();
     weakFrames_ = 0;
   }
+  releaseGateIfWrong(out.confidence);
   times.total = now() - t0;
   return out;
 }

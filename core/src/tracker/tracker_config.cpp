@@ -34,6 +34,9 @@ Status TrackerConfig::validate() const {
   if (!(lostConfidence >= 0.0f && lostConfidence <= 1.0f))
     return Status::error("tracker.lost_confidence: must be 0..1");
   if (lostAfterFrames < 1) return Status::error("tracker.lost_after_frames: must be at least 1");
+  if (!(gateReleaseConfidence >= 0.0f && gateReleaseConfidence <= 1.0f))
+    return Status::error("tracker.gate_release_confidence: must be 0..1");
+  if (gateReleaseFrames < 1) return Status::error("tracker.gate_release_frames: must be at least 1");
   if (Status s = validateMeanShiftParams(crop); !s) return s;
   if (Status s = validateSilhouetteGateParams(silhouetteGate); !s) return s;
   return Status::ok();

@@ -127,6 +127,59 @@ TEST(SilhouetteGate, StandsAsideWhenThePredictionExplainsTooLittle) {
   EXPECT_EQ(countIds(s.ids, s.whole), all);
 }
 
+// An object that stays against the hand (a hand resting on a mousepad): within the reach it
+// adds more glove pixels than a hand's image can gain between two frames, so the gate keeps the
+// nearest pixels up to maxGrowth x the predicted area. Without the cap the whole band of the
+// reach is admitted, and a pose that grows toward it admits the next band in the next frame.
+TEST(SilhouetteGate, AdmitsNoMoreThanTheHandCanGrowInAFrame) {
+  Scene s;
+  // A box along the whole right side and under the wrist: 3x the band of the touching object.
+  for (int y = 150; y < 330; ++y)
+    for (int x = 256; x < 400; ++x) s.ids.at(x, y) = 7;
+  for (int y = 240; y < 330; ++y)
+    for (int x = 160; x < 256; ++x) s.ids.at(x, y) = 8;
+  const ImageRegion hand{200, 150, 256, 240};
+  const int handPixels = countIds(s.ids, hand);
+  const int predicted = countIds(s.silhouette, s.whole);
+
+  Image<std::uint8_t> uncapped = s.ids;
+  SilhouetteGateParams loose;
+  loose.maxGrowth = 100.0f;
+  SilhouetteGate open(kWidth, kHeight, loose);
+  open.predict(s.silhouette.view(), s.whole, 90);
+  const GateResult u = open.apply(uncapped.view(), s.whole);
+  ASSERT_TRUE(u.applied);
+  EXPECT_FALSE(u.limited);
+  EXPECT_GT(2 * u.kept, 3 * predicted) << "the test's object must reach well into the band";
+
+  SilhouetteGate gate(kWidth, kHeight, {});
+  gate.predict(s.silhouette.view(), s.whole, 90);
+  const GateResult g = gate.apply(s.ids.view(), s.whole);
+  ASSERT_TRUE(g.applied);
+  EXPECT_TRUE(g.limited);
+  EXPECT_LT(g.reach, gate.reach());
+  EXPECT_GE(g.reach, 0);
+  EXPECT_LE(g.kept, static_cast<int>(SilhouetteGateParams{}.maxGrowth * static_cast<float>(predicted)));
+  EXPECT_EQ(g.kept, countIds(s.ids, s.whole));
+  EXPECT_EQ(countIds(s.ids, hand), handPixels) << "a pixel of the hand was cut";
+}
+
+// On the desk the hand's own pixels are about the predicted area: the cap changes nothing.
+TEST(SilhouetteGate, LeavesAHandThatMovedWithinTheReachWhole) {
+  SilhouetteGate gate(kWidth, kHeight, {});
+  Image<std::uint8_t> last(kWidth, kHeight), now(kWidth, kHeight);
+  paintHand(last, 200, 150);
+  paintHand(now, 210, 156);  // 12 px off: inside the 18 px reach
+  const ImageRegion whole = ImageRegion::whole(kWidth, kHeight);
+  gate.predict(last.view(), whole, 90);
+  const int pixels = countIds(now, whole);
+  const GateResult g = gate.apply(now.view(), whole);
+  EXPECT_TRUE(g.applied);
+  EXPECT_FALSE(g.limited);
+  EXPECT_EQ(g.cut, 0);
+  EXPECT_EQ(countIds(now, whole), pixels);
+}
+
 // Only the rendered region of the silhouette counts (PoseRender writes nothing outside it), and
 // an empty render forgets.
 TEST(SilhouetteGate, ReadsTheSilhouetteInsideTheRenderedRegionOnly) {
@@ -162,6 +215,9 @@ TEST(SilhouetteGate, SettingsAreValidated) {
   p = {};
   p.minExplained = 1.5f;
   EXPECT_NE(validateSilhouetteGateParams(p).message().find("min_explained"), std::string::npos);
+  p = {};
+  p.maxGrowth = 0.9f;
+  EXPECT_NE(validateSilhouetteGateParams(p).message().find("max_growth"), std::string::npos);
 }
 
 }  // namespace
