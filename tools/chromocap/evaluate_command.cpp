@@ -282,6 +282,15 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
                   "Rounds of the rotation search, each at half the last one's step")->capture_default_str();
   cmd->add_option("--rotation-search-downscale", args->session.tracker.rotationSearch.downscale,
                   "The rotation search renders at 1/this of the frame's resolution")->capture_default_str();
+  cmd->add_option("--gate-max-growth", args->session.tracker.silhouetteGate.maxGrowth,
+                  "The silhouette gate keeps at most this x the predicted area (silhouette_gate.h;\n"
+                  "100: no cap)")->capture_default_str();
+  cmd->add_option("--gate-release-confidence", args->session.tracker.gateReleaseConfidence,
+                  "Gated frames below this lookup confidence count toward a release of the gate\n"
+                  "(tracker.h; 0: never released)")->capture_default_str();
+  cmd->add_option("--touch-cut-candidates", args->session.tracker.touchCut.candidates,
+                  "On an ungated whole-frame search, the crop's same-colour components tried for removal\n"
+                  "as an object touching the hand (touch_cut.h; 0: off)")->capture_default_str();
   cmd->add_flag("--breakdown", args->breakdown,
                 "Split each sequence's joint error into global rotation and finger angles, per finger\n"
                 "and per finger DOF, for the tracked pose and for the prior q_p (before IK)");

@@ -70,10 +70,14 @@ SequenceRun SequenceRunner::run(Tracker& tracker, SimulatedFrameSource& source,
       const TrackerDiagnostics& d = tracker.diagnostics();
       char search[32] = "region";  // whole-frame searches say which §5.1 mode was kept
       if (d.fullFrame) std::snprintf(search, sizeof search, "full, mode %d", d.locatorMode);
-      char gate[64] = "";  // what the silhouette gate cut (silhouette_gate.h)
-      if (d.gateCut > 0)
-        std::snprintf(gate, sizeof gate, ", gate cut %d px%s%s", d.gateCut, d.gateLimited ? " (capped)" : "",
-                      d.gateReleased ? ", released" : "");
+      char gate[96] = "";  // what the silhouette gate and the touching-object cut removed
+      const int used = d.gateCut > 0 ? std::snprintf(gate, sizeof gate, ", gate cut %d px%s", d.gateCut,
+                                                     d.gateLimited ? " (capped)" : "")
+                                     : 0;
+      if (d.touchCut > 0 || d.releaseTried)
+        std::snprintf(gate + used, sizeof gate - static_cast<std::size_t>(used), "%s%s%s",
+                      d.touchCut > 0 ? ", touching object cut" : "", d.releaseTried ? ", release tried" : "",
+                      d.gateReleased ? " and taken" : "");
       if (pose.found)
         std::snprintf(line, sizeof line,
                       "%s frame %4d  joint error %6.1f mm  keypoints %6.1f px  conf %.2f  %6.2f ms  "

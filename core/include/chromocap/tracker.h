@@ -39,6 +39,7 @@
 #include "chromocap/silhouette_gate_params.h"
 #include "chromocap/status.h"
 #include "chromocap/tiny_image.h"
+#include "chromocap/touch_cut_params.h"
 #include "chromocap/tracked_pose.h"
 
 #include <array>
@@ -125,10 +126,17 @@ struct TrackerConfig {
   int lostAfterFrames = 3;
   // The silhouette gate is the last pose's prediction; on a track held on the wrong thing it
   // explains that thing frame after frame. When the gate cut a frame and the lookup's
-  // confidence stays below gateReleaseConfidence for gateReleaseFrames such frames, the gate
-  // stands aside and the next frame is a whole-frame search without it (docs/LOCATE.md).
+  // confidence stays below gateReleaseConfidence for gateReleaseFrames such frames, the next
+  // frame is also searched whole without the gate, and that answer replaces the track only
+  // when the database matches it better than the gated track's (lookup distance; 0: never
+  // tried; docs/LOCATE.md).
   float gateReleaseConfidence = 0.2f;
   int gateReleaseFrames = 3;
+  // On a whole-frame search the gate did not cut (no track to predict from), same-colour
+  // components of the crop that reach its border are removed when the lookup matches the crop
+  // clearly better without them: an object touching the hand from the first frame
+  // (core/src/tracker/touch_cut.h). candidates 0: off.
+  TouchCutParams touchCut;
   // Best-match distance (pixels of the tiny image) at which confidence falls to 1/e.
   float confidenceScalePx = 2.0f;
 
@@ -171,7 +179,9 @@ struct TrackerDiagnostics {
   int gateCut = 0;        // of those, cut by the silhouette gate (0 when it stood aside or is off)
   bool gateApplied = false;  // the gate had a prediction that explained the frame, and cut by it
   bool gateLimited = false;  // it kept only maxGrowth x the predicted area (an object against the hand)
-  bool gateReleased = false; // this frame's poor lookups released the gate: the next one searches whole, ungated
+  bool releaseTried = false; // after poor gated lookups, this frame was also searched whole without the gate
+  bool gateReleased = false; // ... and that answer matched the database better: the track was replaced
+  int touchCut = 0;          // glove pixels removed as an object touching the hand (touch_cut.h)
   LocatorResult located;  // §5.1 (when the stage ran)
   int locatorMode = 0;    // which of a whole-frame search's modes was chosen (0: §5.1's first)
   bool recoverySearched = false;  // §5.3.1: too few pixels classified, the W cache was searched
@@ -238,8 +248,16 @@ class Tracker {
   bool findGlove(const Frame& frame, std::uint64_t start);
   bool keepTrack() const;
   ImageRegion locateHand(const Frame& frame, const ImageRegion& search);
-  float candidateDistance(const Frame& frame, const LocatorResult& located, const ImageRegion& region);
+  float candidateDistance(const Frame& frame, const LocatorResult& located, const ImageRegion& region, bool cut);
   bool cropAround(const ImageRegion& region, const LocatorResult& located, Crop& crop, ImageRegion& hand);
+  // tracker_recovery.cpp: the crop with the touching-object cut, and the gate's release.
+  bool cropHand(const ImageRegion& region, const LocatorResult& located, bool cut, Crop& crop,
+                ImageRegion& hand, int& removed);
+  int cutTouching(const ImageRegion& region, const LocatorResult& located, Crop& crop, ImageRegion& hand);
+  float lookUpDistance(const Crop& crop);
+  float trackedDistance(const Frame& frame);
+  float wholeFrameDistance(const Frame& frame);
+  void tryRelease(const Frame& frame);
   HandPose refine(const Frame& frame, const HandPose& prior);
   void releaseGateIfWrong(float confidence);
 
@@ -252,6 +270,7 @@ class Tracker {
   float lastConfidence_ = 0.0f;  // of the last frame found (0 after a loss)
   int weakFrames_ = 0;           // consecutive frames below lostConfidence
   int gatedWeakFrames_ = 0;      // consecutive gated frames below gateReleaseConfidence
+  bool releaseTrial_ = false;    // the next frame tries a release (tryRelease)
   TrackerDiagnostics diagnostics_;
 };
 

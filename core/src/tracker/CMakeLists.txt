@@ -6,6 +6,8 @@ target_sources(chromocap_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/locate_stage.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/classify_stage.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/silhouette_gate.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/touch_cut.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/tracker_recovery.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/place_in_camera.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/pose_render.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/refine_stage.cpp

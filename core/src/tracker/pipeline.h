@@ -12,6 +12,7 @@
 #include "tracker/rotation_search.h"
 #include "tracker/search_region.h"
 #include "tracker/silhouette_gate.h"
+#include "tracker/touch_cut.h"
 
 #include <array>
 #include <memory>
@@ -36,6 +37,8 @@ struct Tracker::Pipeline {
   // A whole-frame search's §5.1 modes and their regions (Tracker::locateHand).
   std::array<LocatorResult, kMaxLocatorCandidates> modes{};
   std::array<ImageRegion, kMaxLocatorCandidates> modeRegions{};
+  // With TrackerConfig::touchCut.candidates > 0: an ungated crop's touching objects (touch_cut.h).
+  std::optional<tracking::TouchCut> touchCut{};
 
   std::size_t search(const TinyImage& query, std::span<Neighbour> out) {
     return hamming ? hamming->search(query, out) : bruteForce->search(query, out);

@@ -47,6 +47,7 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
       std::nullopt, std::move(classify.value()), std::nullopt, nullptr, nullptr, std::nullopt,
       std::nullopt, std::nullopt, std::nullopt, 0});
   if (on.silhouetteGate) p->gate.emplace(camera.width, camera.height, config.silhouetteGate);
+  if (config.touchCut.candidates > 0) p->touchCut.emplace(camera.width, camera.height, config.touchCut);
   if (on.localise) {
     Result<tracking::LocateStage> l =
         tracking::LocateStage::create(config.locator, config.locatorMargin, camera.width, camera.height);
@@ -117,6 +118,7 @@ void Tracker::reset() {
   lastConfidence_ = 0.0f;
   weakFrames_ = 0;
   gatedWeakFrames_ = 0;
+  releaseTrial_ = false;
 }
 
 void Tracker::forgetTrack() {
@@ -127,6 +129,7 @@ void Tracker::forgetTrack() {
   lastConfidence_ = 0.0f;
   weakFrames_ = 0;
   gatedWeakFrames_ = 0;
+  releaseTrial_ = false;
 }
 
 std::uint64_t Tracker::now() const { return clock_ ? clock_->nowNs() : 0; }
@@ -142,6 +145,7 @@ TrackedPose Tracker::notFound(const Frame& frame, TrackStatus why) {
     lastConfidence_ = 0.0f;
     weakFrames_ = 0;
     gatedWeakFrames_ = 0;
+    releaseTrial_ = false;
   }
   TrackedPose out;
   out.frame = frame.sequence;
@@ -167,20 +171,18 @@ bool Tracker::cropAround(const ImageRegion& region, const LocatorResult& located
 }
 
 // How well the database matches what one §5.1 mode holds: the best lookup distance of its
-// crop (infinity when it holds no glove-sized crop). No white-balance recovery: an object
-// that is not the glove must not move W.
+// crop (infinity when it holds no glove-sized crop), with a touching object cut when `cut`.
+// No white-balance recovery: an object that is not the glove must not move W.
 float Tracker::candidateDistance(const Frame& frame, const LocatorResult& located,
-                                 const ImageRegion& region) {
+                                 const ImageRegion& region, bool cut) {
   bool searched = false;
   if (p_->classify.classify(frame.image, region, 0, 0, searched) < config_.minGlovePixels)
     return INFINITY;
   Crop crop;
   ImageRegion hand;
-  if (!cropAround(region, located, crop, hand)) return INFINITY;
-  p_->classify.keepOnly(hand);
-  normaliseToTiny(p_->classify.ids(), crop, diagnostics_.query);
-  const std::size_t k = p_->search(diagnostics_.query, std::span<Neighbour>(diagnostics_.neighbours.data(), 1));
-  return k == 0 ? INFINITY : diagnostics_.neighbours[0].distance;
+  int removed = 0;
+  if (!cropHand(region, located, cut, crop, hand, removed)) return INFINITY;
+  return lookUpDistance(crop);
 }
 
 // §5.1 in `search`; a whole-frame search weighs its first modes by the lookup
@@ -194,9 +196,10 @@ ImageRegion Tracker::locateHand(const Frame& frame, const ImageRegion& search) {
                                             std::span(p_->modeRegions).first(n));
   std::size_t best = 0;
   if (found > 1) {
+    const bool cut = !(p_->gate && p_->gate->armed());  // as findGlove will crop the chosen one
     float bestDistance = INFINITY;
     for (std::size_t m = 0; m < static_cast<std::size_t>(found); ++m) {
-      const float d = candidateDistance(frame, p_->modes[m], p_->modeRegions[m]);
+      const float d = candidateDistance(frame, p_->modes[m], p_->modeRegions[m], cut);
       if (d < bestDistance) {
         bestDistance = d;
         best = m;
@@ -248,16 +251,18 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
     }
     Crop crop;
     ImageRegion hand;
+    int removed = 0;
+    // A touching object is cut by the lookup only where no prediction cut (touch_cut.h).
+    const bool cut = diagnostics_.fullFrame && !diagnostics_.gateApplied;
     const bool found = diagnostics_.glovePixels >= config_.minGlovePixels &&
-                       cropAround(region, diagnostics_.located, crop, hand);
+                       cropHand(region, diagnostics_.located, cut, crop, hand, removed);
     t = now();
     times.crop += t - t2;
     if (found) {
       diagnostics_.crop = crop;
       diagnostics_.hand = hand;
-      // The crop's square may take in the edge of an object beside the hand; the database's
-      // renders hold nothing but the hand, so neither may the query.
-      p_->classify.keepOnly(diagnostics_.hand);
+      diagnostics_.touchCut = removed;
+      diagnostics_.glovePixels -= removed;
       return true;
     }
     if (diagnostics_.fullFrame) return false;
@@ -273,27 +278,6 @@ bool Tracker::keepTrack() const {
   if (lastConfidence_ < config_.keepTrackConfidence) return false;
   const ImageRegion tracked = p_->region.aroundLast();
   return !tracked.contains(static_cast<int>(l.centreX), static_cast<int>(l.centreY));
-}
-
-// The gate can only be as right as the pose it was predicted from. A track held on an object
-// (or a pose that took an object in) makes a prediction that explains the object, so the gate
-// keeps it, the lookup keeps matching it poorly and nothing moves the track away: a region
-// search around it finds it again, and a periodic whole-frame search comes too late and, at a
-// confidence above keepTrackConfidence, is ignored. Poor lookups on gated frames are the sign;
-// after gateReleaseFrames of them the next frame is searched whole without the gate (its
-// §5.1 modes weighed by the lookup, locatorCandidates), and the history goes with it.
-void Tracker::releaseGateIfWrong(float confidence) {
-  if (!p_->gate || !p_->gate->armed()) {
-    gatedWeakFrames_ = 0;
-    return;
-  }
-  gatedWeakFrames_ = diagnostics_.gateApplied && confidence < config_.gateReleaseConfidence ? gatedWeakFrames_ + 1 : 0;
-  if (gatedWeakFrames_ < config_.gateReleaseFrames) return;
-  p_->region.lost();
-  p_->gate->forget();
-  if (p_->ik) p_->ik->forget();
-  gatedWeakFrames_ = 0;
-  diagnostics_.gateReleased = true;
 }
 
 // §5.3.3-§5.3.5 after the lookup: rasterize the prior, re-classify with it, IK, and W for the
@@ -369,7 +353,9 @@ TrackedPose Tracker::track(const Frame& frame) {
   diagnostics_.gateCut = 0;
   diagnostics_.gateApplied = false;
   diagnostics_.gateLimited = false;
+  diagnostics_.releaseTried = false;
   diagnostics_.gateReleased = false;
+  diagnostics_.touchCut = 0;
   diagnostics_.located = {};
   diagnostics_.locatorMode = 0;
   diagnostics_.refined = {};
@@ -382,6 +368,7 @@ TrackedPose Tracker::track(const Frame& frame) {
   if (frame.image.width != camera_.width || frame.image.height != camera_.height)
     return notFound(frame, TrackStatus::kFrameSize);
 
+  if (releaseTrial_) tryRelease(frame);
   diagnostics_.cropFound = findGlove(frame, t0);
   if (!diagnostics_.cropFound) return notFound(frame, TrackStatus::kNoGlove);
   const Crop& crop = diagnostics_.crop;

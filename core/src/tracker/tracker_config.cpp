@@ -47,6 +47,7 @@ Status TrackerConfig::validate() const {
   if (gateReleaseFrames < 1) return Status::error("tracker.gate_release_frames: must be at least 1");
   if (Status s = validateMeanShiftParams(crop); !s) return s;
   if (Status s = validateSilhouetteGateParams(silhouetteGate); !s) return s;
+  if (Status s = validateTouchCutParams(touchCut); !s) return s;
   return Status::ok();
 }
 

@@ -9,3 +9,6 @@ target_include_directories(silhouette_gate_test PRIVATE ${PROJECT_SOURCE_DIR}/co
 chromocap_add_test(NAME rotation_search_test SOURCES rotation_search_test.cpp
   LIBS chromocap::core chromocap_allocation_counter LABELS core)
 target_include_directories(rotation_search_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+chromocap_add_test(NAME touch_cut_test SOURCES touch_cut_test.cpp
+  LIBS chromocap::core chromocap_allocation_counter LABELS core)
+target_include_directories(touch_cut_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
