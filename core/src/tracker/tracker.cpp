@@ -48,6 +48,7 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
       tracking::BlendStage(config.ikCovariances, on.temporal ? config.temporalBlendGain : 0.0f), std::nullopt,
       std::nullopt, std::nullopt, std::nullopt, 0});
   if (on.silhouetteGate) p->gate.emplace(camera.width, camera.height, config.silhouetteGate);
+  if (config.touchCut.candidates > 0) p->touchCut.emplace(camera.width, camera.height, config.touchCut);
   if (on.localise) {
     Result<tracking::LocateStage> l =
         tracking::LocateStage::create(config.locator, config.locatorMargin, camera.width, camera.height);
@@ -117,6 +118,8 @@ void Tracker::reset() {
   if (p_->gate) p_->gate->forget();
   lastConfidence_ = 0.0f;
   weakFrames_ = 0;
+  gatedWeakFrames_ = 0;
+  releaseTrial_ = false;
 }
 
 void Tracker::forgetTrack() {
@@ -126,6 +129,8 @@ void Tracker::forgetTrack() {
   if (p_->gate) p_->gate->forget();
   lastConfidence_ = 0.0f;
   weakFrames_ = 0;
+  gatedWeakFrames_ = 0;
+  releaseTrial_ = false;
 }
 
 std::uint64_t Tracker::now() const { return clock_ ? clock_->nowNs() : 0; }
@@ -140,6 +145,8 @@ TrackedPose Tracker::notFound(const Frame& frame, TrackStatus why) {
     if (p_->gate) p_->gate->forget();
     lastConfidence_ = 0.0f;
     weakFrames_ = 0;
+    gatedWeakFrames_ = 0;
+    releaseTrial_ = false;
   }
   TrackedPose out;
   out.frame = frame.sequence;
@@ -165,20 +172,18 @@ bool Tracker::cropAround(const ImageRegion& region, const LocatorResult& located
 }
 
 // How well the database matches what one §5.1 mode holds: the best lookup distance of its
-// crop (infinity when it holds no glove-sized crop). No white-balance recovery: an object
-// that is not the glove must not move W.
+// crop (infinity when it holds no glove-sized crop), with a touching object cut when `cut`.
+// No white-balance recovery: an object that is not the glove must not move W.
 float Tracker::candidateDistance(const Frame& frame, const LocatorResult& located,
-                                 const ImageRegion& region) {
+                                 const ImageRegion& region, bool cut) {
   bool searched = false;
   if (p_->classify.classify(frame.image, region, 0, 0, searched) < config_.minGlovePixels)
     return INFINITY;
   Crop crop;
   ImageRegion hand;
-  if (!cropAround(region, located, crop, hand)) return INFINITY;
-  p_->classify.keepOnly(hand);
-  normaliseToTiny(p_->classify.ids(), crop, diagnostics_.query);
-  const std::size_t k = p_->search(diagnostics_.query, std::span<Neighbour>(diagnostics_.neighbours.data(), 1));
-  return k == 0 ? INFINITY : diagnostics_.neighbours[0].distance;
+  int removed = 0;
+  if (!cropHand(region, located, cut, crop, hand, removed)) return INFINITY;
+  return lookUpDistance(crop);
 }
 
 // §5.1 in `search`; a whole-frame search weighs its first modes by the lookup
@@ -192,9 +197,10 @@ ImageRegion Tracker::locateHand(const Frame& frame, const ImageRegion& search) {
                                             std::span(p_->modeRegions).first(n));
   std::size_t best = 0;
   if (found > 1) {
+    const bool cut = !(p_->gate && p_->gate->armed());  // as findGlove will crop the chosen one
     float bestDistance = INFINITY;
     for (std::size_t m = 0; m < static_cast<std::size_t>(found); ++m) {
-      const float d = candidateDistance(frame, p_->modes[m], p_->modeRegions[m]);
+      const float d = candidateDistance(frame, p_->modes[m], p_->modeRegions[m], cut);
       if (d < bestDistance) {
         bestDistance = d;
         best = m;
@@ -237,6 +243,7 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
     if (p_->gate) {  // §5.3.3's d: what the last pose cannot explain is not the glove
       const tracking::GateResult g = p_->gate->apply(p_->classify.editableIds(), region);
       diagnostics_.gateApplied = g.applied;
+      diagnostics_.gateLimited = g.limited;
       diagnostics_.gateCut = g.cut;
       diagnostics_.glovePixels -= g.cut;
       const std::uint64_t t3 = now();
@@ -245,16 +252,18 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
     }
     Crop crop;
     ImageRegion hand;
+    int removed = 0;
+    // A touching object is cut by the lookup only where no prediction cut (touch_cut.h).
+    const bool cut = diagnostics_.fullFrame && !diagnostics_.gateApplied;
     const bool found = diagnostics_.glovePixels >= config_.minGlovePixels &&
-                       cropAround(region, diagnostics_.located, crop, hand);
+                       cropHand(region, diagnostics_.located, cut, crop, hand, removed);
     t = now();
     times.crop += t - t2;
     if (found) {
       diagnostics_.crop = crop;
       diagnostics_.hand = hand;
-      // The crop's square may take in the edge of an object beside the hand; the database's
-      // renders hold nothing but the hand, so neither may the query.
-      p_->classify.keepOnly(diagnostics_.hand);
+      diagnostics_.touchCut = removed;
+      diagnostics_.glovePixels -= removed;
       return true;
     }
     if (diagnostics_.fullFrame) return false;
@@ -348,6 +357,10 @@ TrackedPose Tracker::track(const Frame& frame) {
   diagnostics_.glovePixels = 0;
   diagnostics_.gateCut = 0;
   diagnostics_.gateApplied = false;
+  diagnostics_.gateLimited = false;
+  diagnostics_.releaseTried = false;
+  diagnostics_.gateReleased = false;
+  diagnostics_.touchCut = 0;
   diagnostics_.located = {};
   diagnostics_.locatorMode = 0;
   diagnostics_.refined = {};
@@ -360,6 +373,7 @@ TrackedPose Tracker::track(const Frame& frame) {
   if (frame.image.width != camera_.width || frame.image.height != camera_.height)
     return notFound(frame, TrackStatus::kFrameSize);
 
+  if (releaseTrial_) tryRelease(frame);
   diagnostics_.cropFound = findGlove(frame, t0);
   if (!diagnostics_.cropFound) return notFound(frame, TrackStatus::kNoGlove);
   const Crop& crop = diagnostics_.crop;
@@ -413,6 +427,7 @@ TrackedPose Tracker::track(const Frame& frame) {
     if (p_->gate) p_->gate->forget();
     weakFrames_ = 0;
   }
+  releaseGateIfWrong(out.confidence);
   times.total = now() - t0;
   return out;
 }
