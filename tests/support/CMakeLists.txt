@@ -12,5 +12,10 @@ if(NOT CHROMOCAP_CORE_ONLY)
   target_include_directories(chromocap_test_files INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(chromocap_test_files INTERFACE GTest::gtest nlohmann_json::nlohmann_json)
 
+  # test_session.h: the end-to-end tests' shared session on the fixture's database.
+  add_library(chromocap_test_session INTERFACE)
+  target_include_directories(chromocap_test_session INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(chromocap_test_session INTERFACE GTest::gtest chromocap::session)
+
   chromocap_add_test(NAME test_files_test SOURCES test_files_test.cpp LIBS chromocap_test_files LABELS tools)
 endif()

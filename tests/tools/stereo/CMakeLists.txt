@@ -1,7 +1,7 @@
 # Two cameras end to end (§8.2.1), on the database tests/tools/tracking's fixture builds.
 set(TEST_DB ${PROJECT_BINARY_DIR}/tests/tools/tracking/e2e-test.chromodb)
 chromocap_add_test(NAME stereo_end_to_end_test SOURCES stereo_end_to_end_test.cpp
-  LIBS chromocap::session chromocap_allocation_counter LABELS tools)
+  LIBS chromocap::session chromocap_test_session chromocap_allocation_counter LABELS tools)
 set_tests_properties(stereo_end_to_end_test PROPERTIES FIXTURES_REQUIRED test_database
   ENVIRONMENT "CHROMOCAP_TEST_DB=${TEST_DB};CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 

@@ -1,6 +1,7 @@
 // Two cameras against one, end to end (§8.2.1): the simulator's stereo rig -> StereoTracker
 // (two full single-view pipelines, fused prior, two-view IK) -> wrist depth against ground
 // truth, on the database the CLI built for this run.
+#include "test_session.h"
 #include "sequence.h"
 #include "session.h"
 #include "sim/stereo_simulator.h"
@@ -22,14 +23,7 @@ namespace {
 
 class StereoEndToEnd : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    eval::SessionOptions options;
-    const char* path = std::getenv("CHROMOCAP_TEST_DB");
-    options.database = path ? path : "";
-    auto opened = eval::openSession(options);
-    ASSERT_TRUE(opened) << opened.message();
-    session_ = std::move(opened.value()).release();
-  }
+  static void SetUpTestSuite() { testing::openTestSession(session_); }
   static void TearDownTestSuite() { delete session_; }
 
   static std::unique_ptr<StereoTracker> makeTracker(bool compensate = true,

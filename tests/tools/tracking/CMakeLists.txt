@@ -13,14 +13,14 @@ set_tests_properties(tracker_end_to_end_test PROPERTIES FIXTURES_REQUIRED test_d
 # Issue 8's clutter failures staged on purpose: an object touching the hand from the first
 # frame, a gate held on a wrong track (touch_cut.h, Tracker::tryRelease).
 chromocap_add_test(NAME tracker_clutter_test SOURCES tracker_clutter_test.cpp
-  LIBS chromocap::session LABELS tools)
+  LIBS chromocap::session chromocap_test_session LABELS tools)
 set_tests_properties(tracker_clutter_test PROPERTIES FIXTURES_REQUIRED test_database
   ENVIRONMENT "CHROMOCAP_TEST_DB=${TEST_DB};CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 
 # The demo's strip of hand tiles and its overlay video, on the same database.
 find_package(OpenCV REQUIRED COMPONENTS core videoio)
 chromocap_add_test(NAME demo_picture_test SOURCES demo_picture_test.cpp
-  LIBS chromocap::session chromocap::video ${OpenCV_LIBS} LABELS tools)
+  LIBS chromocap::session chromocap_test_session chromocap::video ${OpenCV_LIBS} LABELS tools)
 target_include_directories(demo_picture_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 set_tests_properties(demo_picture_test PROPERTIES FIXTURES_REQUIRED test_database
   ENVIRONMENT "CHROMOCAP_TEST_DB=${TEST_DB};CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

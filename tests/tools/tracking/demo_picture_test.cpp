@@ -1,6 +1,7 @@
 // The demo's pictures on the real pipeline (the CLI-built test database, the simulator, the
 // tracker): the strip of hand-cropped tiles has its size and shows the hand in every panel,
 // and the overlay video gets every frame.
+#include "test_session.h"
 #include "hand_tile.h"
 #include "sequence.h"
 #include "sequence_run.h"
@@ -22,14 +23,7 @@ namespace {
 
 class DemoPicture : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    eval::SessionOptions options;
-    const char* db = std::getenv("CHROMOCAP_TEST_DB");
-    options.database = db ? db : "";
-    auto opened = eval::openSession(options);
-    ASSERT_TRUE(opened) << opened.message();
-    session_ = std::move(opened.value()).release();
-  }
+  static void SetUpTestSuite() { testing::openTestSession(session_); }
   static void TearDownTestSuite() { delete session_; }
 
   eval::SequenceRun run(const char* name, int frames, const eval::RunOptions& options) {

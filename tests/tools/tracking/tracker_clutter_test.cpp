@@ -3,6 +3,7 @@
 // that touches the hand from the first frame, when no pose yet gates the crop
 // (core/src/tracker/touch_cut.h), and the gate's release, which replaces the track only by an
 // answer the database matches better (Tracker::tryRelease).
+#include "test_session.h"
 #include "metrics.h"
 #include "sequence.h"
 #include "session.h"
@@ -20,14 +21,7 @@ namespace {
 
 class TrackerClutter : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    eval::SessionOptions options;
-    const char* path = std::getenv("CHROMOCAP_TEST_DB");
-    options.database = path ? path : "";
-    auto opened = eval::openSession(options);
-    ASSERT_TRUE(opened) << opened.message();
-    session_ = std::move(opened.value()).release();
-  }
+  static void SetUpTestSuite() { testing::openTestSession(session_); }
   static void TearDownTestSuite() { delete session_; }
 
   // A tracker of the session's settings with `edit` applied, starting clean.
