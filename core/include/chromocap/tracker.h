@@ -262,7 +262,23 @@ class Tracker {
   Tracker(const TrackerConfig& config, const DatabaseView& database, const HandModel& model,
           const CameraIntrinsics& camera, const Clock* clock, std::unique_ptr<Pipeline> pipeline);
   std::uint64_t now() const;
+  // The confidence of a §4.2 lookup distance: exp(-distance in pixels / confidenceScalePx).
+  float confidenceOf(std::uint32_t distance) const;
+  // Drops the track (search region, expected area, IK history, gate, the counters on it): the
+  // next frame is searched whole with no history. Keeps the white balance.
+  void forgetTrackState();
   TrackedPose notFound(const Frame& frame, TrackStatus why);
+  // One classify-gate-crop pass over `region`, shared by findGlove() and trackedDistance().
+  struct CropStep {
+    int glovePixels = 0;  // classified, less the gate's and the touch cut's removals
+    bool gateApplied = false, gateLimited = false;
+    int gateCut = 0, touchCut = 0;
+    bool recoverySearched = false;
+    Crop crop;
+    ImageRegion hand;
+  };
+  bool classifyGateCrop(const Frame& frame, const ImageRegion& region, const LocatorResult& located,
+                        bool recover, bool cutUngated, CropStep& step, StageTimes& times);
   bool findGlove(const Frame& frame, std::uint64_t start);
   bool keepTrack() const;
   ImageRegion locateHand(const Frame& frame, const ImageRegion& search);

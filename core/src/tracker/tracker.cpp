@@ -111,18 +111,13 @@ LookupMethod Tracker::lookupMethod() const {
 }
 
 void Tracker::reset() {
-  p_->region.lost();
   p_->classify.restart();
-  p_->expectedPixels = 0;
-  if (p_->ik) p_->ik->forget();
-  if (p_->gate) p_->gate->forget();
-  lastConfidence_ = 0.0f;
-  weakFrames_ = 0;
-  gatedWeakFrames_ = 0;
-  releaseTrial_ = false;
+  forgetTrackState();
 }
 
-void Tracker::forgetTrack() {
+void Tracker::forgetTrack() { forgetTrackState(); }
+
+void Tracker::forgetTrackState() {
   p_->region.lost();
   p_->expectedPixels = 0;
   if (p_->ik) p_->ik->forget();
@@ -135,19 +130,14 @@ void Tracker::forgetTrack() {
 
 std::uint64_t Tracker::now() const { return clock_ ? clock_->nowNs() : 0; }
 
+float Tracker::confidenceOf(std::uint32_t distance) const {
+  return std::exp(-tinyDistanceToPixels(distance) / config_.confidenceScalePx);
+}
+
 TrackedPose Tracker::notFound(const Frame& frame, TrackStatus why) {
   diagnostics_.status = why;
-  if (why != TrackStatus::kFrameSize) {
-    // A loss starts the next frame clean: whole-frame search, no temporal history.
-    p_->region.lost();
-    p_->expectedPixels = 0;
-    if (p_->ik) p_->ik->forget();
-    if (p_->gate) p_->gate->forget();
-    lastConfidence_ = 0.0f;
-    weakFrames_ = 0;
-    gatedWeakFrames_ = 0;
-    releaseTrial_ = false;
-  }
+  // A loss starts the next frame clean: whole-frame search, no temporal history.
+  if (why != TrackStatus::kFrameSize) forgetTrackState();
   TrackedPose out;
   out.frame = frame.sequence;
   out.timestampNs = frame.timestampNs;
@@ -212,6 +202,36 @@ ImageRegion Tracker::locateHand(const Frame& frame, const ImageRegion& search) {
   return found > 0 ? p_->modeRegions[best] : ImageRegion{};
 }
 
+// Classifies `region` (with §5.3.1's recovery when `recover`: a W that lost the glove is
+// searched away even with nothing expected), removes what the last pose's prediction cannot
+// explain (§5.3.3's d, the gate), and crops the hand from the `located` window, cutting a
+// touching object when `cutUngated` and the gate stood aside. False: too few glove pixels
+// left, or no crop grows. Adds the classify, gate and crop times to `times`.
+bool Tracker::classifyGateCrop(const Frame& frame, const ImageRegion& region, const LocatorResult& located,
+                               bool recover, bool cutUngated, CropStep& step, StageTimes& times) {
+  const std::uint64_t t0 = now();
+  step.glovePixels = p_->classify.classify(frame.image, region, recover ? p_->expectedPixels : 0,
+                                           recover ? config_.minGlovePixels : 0, step.recoverySearched);
+  std::uint64_t t1 = now();
+  times.classify += t1 - t0;
+  if (p_->gate) {
+    const tracking::GateResult g = p_->gate->apply(p_->classify.editableIds(), region);
+    step.gateApplied = g.applied;
+    step.gateLimited = g.limited;
+    step.gateCut = g.cut;
+    step.glovePixels -= g.cut;
+    const std::uint64_t t2 = now();
+    times.gate += t2 - t1;
+    t1 = t2;
+  }
+  const bool found = step.glovePixels >= config_.minGlovePixels &&
+                     cropHand(region, located, cutUngated && !step.gateApplied, step.crop, step.hand,
+                              step.touchCut);
+  if (found) step.glovePixels -= step.touchCut;
+  times.crop += now() - t1;
+  return found;
+}
+
 // Region, localisation, classification and crop. A region that lost the glove is retried on
 // the whole frame at once, so a fast hand costs no frame.
 bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
@@ -235,35 +255,20 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
     const std::uint64_t t1 = now();
     times.locate += t1 - t;
     diagnostics_.region = region;
-    // minGlovePixels: a W that lost the glove is searched away even with nothing expected.
-    diagnostics_.glovePixels = p_->classify.classify(frame.image, region, p_->expectedPixels, config_.minGlovePixels,
-                                                     diagnostics_.recoverySearched);
-    std::uint64_t t2 = now();
-    times.classify += t2 - t1;
-    if (p_->gate) {  // §5.3.3's d: what the last pose cannot explain is not the glove
-      const tracking::GateResult g = p_->gate->apply(p_->classify.editableIds(), region);
-      diagnostics_.gateApplied = g.applied;
-      diagnostics_.gateLimited = g.limited;
-      diagnostics_.gateCut = g.cut;
-      diagnostics_.glovePixels -= g.cut;
-      const std::uint64_t t3 = now();
-      times.gate += t3 - t2;
-      t2 = t3;
-    }
-    Crop crop;
-    ImageRegion hand;
-    int removed = 0;
     // A touching object is cut by the lookup only where no prediction cut (touch_cut.h).
-    const bool cut = diagnostics_.fullFrame && !diagnostics_.gateApplied;
-    const bool found = diagnostics_.glovePixels >= config_.minGlovePixels &&
-                       cropHand(region, diagnostics_.located, cut, crop, hand, removed);
+    CropStep step;
+    const bool found = classifyGateCrop(frame, region, diagnostics_.located, true,
+                                        diagnostics_.fullFrame, step, times);
     t = now();
-    times.crop += t - t2;
+    diagnostics_.glovePixels = step.glovePixels;
+    diagnostics_.recoverySearched = step.recoverySearched;
+    diagnostics_.gateApplied = step.gateApplied;
+    diagnostics_.gateLimited = step.gateLimited;
+    diagnostics_.gateCut = step.gateCut;
     if (found) {
-      diagnostics_.crop = crop;
-      diagnostics_.hand = hand;
-      diagnostics_.touchCut = removed;
-      diagnostics_.glovePixels -= removed;
+      diagnostics_.crop = step.crop;
+      diagnostics_.hand = step.hand;
+      diagnostics_.touchCut = step.touchCut;
       return true;
     }
     if (diagnostics_.fullFrame) return false;
@@ -416,8 +421,7 @@ TrackedPose Tracker::track(const Frame& frame) {
         camera_.project(out.joints3[static_cast<std::size_t>(j)].cast<double>()).cast<float>();
   out.box = {crop.centreX - crop.halfSize, crop.centreY - crop.halfSize, 2.0f * crop.halfSize,
              2.0f * crop.halfSize};
-  const float bestPx = tinyDistanceToPixels(diagnostics_.neighbours[0].distance);
-  out.confidence = std::exp(-bestPx / config_.confidenceScalePx);
+  out.confidence = confidenceOf(diagnostics_.neighbours[0].distance);
   p_->region.found(crop);
   lastConfidence_ = out.confidence;
   weakFrames_ = out.confidence < config_.lostConfidence ? weakFrames_ + 1 : 0;

@@ -49,9 +49,7 @@ int Tracker::cutTouching(const ImageRegion& region, const LocatorResult& located
   tracking::TouchCut& touch = *p_->touchCut;
   const IdImageView ids = p_->classify.editableIds();
   float current = lookUpDistance(crop);
-  if (!std::isfinite(current) ||
-      std::exp(-tinyDistanceToPixels(static_cast<std::uint32_t>(current)) / config_.confidenceScalePx) >=
-          config_.keepTrackConfidence)
+  if (!std::isfinite(current) || confidenceOf(static_cast<std::uint32_t>(current)) >= config_.keepTrackConfidence)
     return 0;
   int removed = 0;
   for (int round = 0; round < config_.touchCut.rounds; ++round) {
@@ -97,20 +95,10 @@ float Tracker::trackedDistance(const Frame& frame) {
     const ImageRegion r = p_->locate->locate(frame.image, search, located);
     if (!r.empty()) region = r;
   }
-  bool searched = false;
-  int glove = p_->classify.classify(frame.image, region, 0, 0, searched);
-  bool gated = false;
-  if (p_->gate) {
-    const tracking::GateResult g = p_->gate->apply(p_->classify.editableIds(), region);
-    glove -= g.cut;
-    gated = g.applied;
-  }
-  if (glove < config_.minGlovePixels) return INFINITY;
-  Crop crop;
-  ImageRegion hand;
-  int removed = 0;
-  if (!cropHand(region, located, !gated, crop, hand, removed)) return INFINITY;
-  return lookUpDistance(crop);
+  CropStep step;
+  StageTimes unused;  // a trial's stages are not the frame's
+  if (!classifyGateCrop(frame, region, located, false, true, step, unused)) return INFINITY;
+  return lookUpDistance(step.crop);
 }
 
 // The lookup distance of the whole frame searched without the gate, as after a loss: the best

@@ -284,9 +284,12 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
   // The same with the rotation search before the IK (rotation_search.h), three rounds; then
   // with the rotation-patch score, the neighbours' rotations as candidates and the search
   // only when few palm patches are visible (searchBelowPatches 20: every frame searches).
-  spread.priorSpreadGain = TrackerConfig{}.priorSpreadGain;
-  spread.temporalBlendGain = TrackerConfig{}.temporalBlendGain;
-  spread.correspondences = TrackerConfig{}.correspondences;
+  // A named default, not TrackerConfig{} temporaries: GCC 12 at -O3 warns (-Werror) that the
+  // temporaries' locator.scales vector may be destroyed uninitialised.
+  const TrackerConfig defaults;
+  spread.priorSpreadGain = defaults.priorSpreadGain;
+  spread.temporalBlendGain = defaults.temporalBlendGain;
+  spread.correspondences = defaults.correspondences;
   RotationSearchConfig all{12.0f, 3, 2};
   all.score = RotationScore::kRotationPatches;
   all.neighbourCandidates = 4;
@@ -305,7 +308,7 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
     }
     EXPECT_EQ(testing::allocationCount() - searchBefore, 0);
   }
-  spread.rotationSearch = TrackerConfig{}.rotationSearch;
+  spread.rotationSearch = defaults.rotationSearch;
   ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
 }
 
