@@ -41,7 +41,7 @@ int run(int argc, char** argv) {
   std::string sequence = "all", framesOut, coloursOut;
   int frames = 60;
   std::uint64_t seed = 1;
-  bool noIk = false, noRegion = false, noLocate = false, wall = false;
+  bool noIk = false, noRegion = false, noLocate = false, wall = false, clutter = false;
   app.add_option("--db", options.database, "Pose database")->required();
   app.add_option("--sequence", sequence, "Simulated sequence, or all of them in turn");
   app.add_option("--frames", frames, "Frames per sequence")->check(CLI::PositiveNumber);
@@ -49,6 +49,9 @@ int run(int argc, char** argv) {
   app.add_flag("--no-ik", noIk, "Without IK, pose-assisted colour and white balance");
   app.add_flag("--no-region", noRegion, "Classify the whole frame every frame");
   app.add_flag("--no-locate", noLocate, "Without the §5.1 localisation");
+  app.add_flag("--clutter", clutter,
+               "Colourful background and glove-coloured distractors (Figure 5-3): the frames where the "
+               "touch cut and the gate's release trial run");
   app.add_flag("--wall", wall, "Time with the wall clock instead of the thread's CPU time");
   app.add_option("--write-frames", framesOut, "Also write the frames (for tracker_count)");
   app.add_option("--write-colours", coloursOut, "Also write the session's colour model (for tracker_count)");
@@ -84,7 +87,12 @@ int run(int argc, char** argv) {
       std::fprintf(stderr, "tracker_frame: --sequence: %s\n", seq.message().c_str());
       return 2;
     }
-    eval::SimulatedFrameSource source(s.model, s.garment, sim::SimulationConfig{}, std::move(seq.value()));
+    sim::SimulationConfig scene;
+    if (clutter) {
+      scene.background = sim::SimulationConfig::Background::Colourful;
+      scene.distractors = true;
+    }
+    eval::SimulatedFrameSource source(s.model, s.garment, scene, std::move(seq.value()));
     clips.push_back({name, images.size(), 0});
     Frame f;
     while (source.next(f, 0) == 0) images.push_back(source.current().image);
@@ -114,16 +122,17 @@ int run(int argc, char** argv) {
   }
   std::string seqs;
   for (const Clip& c : clips) seqs += (seqs.empty() ? "" : ", ") + c.name;
-  std::printf("%s, %zu entries, %s (%d frames each, seed %llu), %d of %zu frames found\n",
+  std::printf("%s, %zu entries, %s (%d frames each, seed %llu%s), %d of %zu frames found\n",
               options.database.c_str(), s.database.view().size(), seqs.c_str(), frames,
-              static_cast<unsigned long long>(seed), found, images.size());
-  std::printf("  %-14s %8s %8s %8s  (ms per frame, %s)\n", "stage", "median", "p90", "mean",
+              static_cast<unsigned long long>(seed), clutter ? ", colourful clutter" : "", found, images.size());
+  std::printf("  %-14s %8s %8s %8s %8s  (ms per frame, %s)\n", "stage", "median", "p90", "max", "mean",
               wall ? "wall clock" : "thread CPU time");
   for (std::size_t k = 0; k < kStageTimeFields.size(); ++k) {
     double sum = 0.0;
     for (double v : stage[k]) sum += v;
-    std::printf("  %-14s %8.3f %8.3f %8.3f\n", kStageTimeFields[k].name, percentile(stage[k], 0.5),
-                percentile(stage[k], 0.9), stage[k].empty() ? 0.0 : sum / static_cast<double>(stage[k].size()));
+    std::printf("  %-14s %8.3f %8.3f %8.3f %8.3f\n", kStageTimeFields[k].name, percentile(stage[k], 0.5),
+                percentile(stage[k], 0.9), percentile(stage[k], 1.0),
+                stage[k].empty() ? 0.0 : sum / static_cast<double>(stage[k].size()));
   }
   return 0;
 }

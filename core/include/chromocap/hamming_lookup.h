@@ -26,6 +26,8 @@
 namespace chromocap {
 
 inline constexpr std::size_t kDefaultRerank = 300;  // K of §4.2
+// A `below` that bounds nothing (every tinyDistance is smaller).
+inline constexpr std::uint32_t kNoDistanceBound = 0xFFFFFFFFu;
 
 // Exact tinyDistance nearest neighbours among a given candidate list: the re-rank of the
 // Hamming lookup, also used by the code trainer to find true neighbours (with every entry as a
@@ -39,9 +41,12 @@ class CandidateReranker {
   // The min(out.size(), kMaxNeighbours, candidates) nearest candidates to `query` by
   // tinyDistance, ties to the lower index, written to `out`; returns how many. queryField must
   // be computeDistanceField(query). Candidates beyond maxCandidates are ignored; indices must
-  // be < database size and distinct.
+  // be < database size and distinct. With `below`, only candidates whose distance is < below
+  // are written: the same answer filtered, found faster, since a candidate's exact distance is
+  // abandoned once it must reach `below` (a question "is anything nearer than d?").
   std::size_t rerank(const TinyImage& query, const TinyDistanceField& queryField,
-                     std::span<const std::uint32_t> candidates, std::span<Neighbour> out);
+                     std::span<const std::uint32_t> candidates, std::span<Neighbour> out,
+                     std::uint32_t below = kNoDistanceBound);
 
   // Candidates whose d(query -> candidate) the last call computed (the others were pruned by
   // the one-sided lower bound d(candidate -> query)).
@@ -69,8 +74,9 @@ class HammingLookup {
   ~HammingLookup();
 
   // Writes the min(out.size(), kMaxNeighbours, rerank, database size) nearest of the Hamming
-  // candidates to `out`, by tinyDistance ascending then index; returns how many.
-  std::size_t search(const TinyImage& query, std::span<Neighbour> out);
+  // candidates to `out`, by tinyDistance ascending then index; returns how many. With `below`,
+  // only those nearer than it (CandidateReranker::rerank).
+  std::size_t search(const TinyImage& query, std::span<Neighbour> out, std::uint32_t below = kNoDistanceBound);
 
   std::size_t rerank() const { return rerank_; }
   // The last search's Hamming candidates, by Hamming distance then index (for recall studies).

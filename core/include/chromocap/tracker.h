@@ -282,15 +282,16 @@ class Tracker {
   bool findGlove(const Frame& frame, std::uint64_t start);
   bool keepTrack() const;
   ImageRegion locateHand(const Frame& frame, const ImageRegion& search);
-  float candidateDistance(const Frame& frame, const LocatorResult& located, const ImageRegion& region, bool cut);
+  float candidateDistance(const Frame& frame, const LocatorResult& located, const ImageRegion& region, bool cut,
+                          float toBeat = INFINITY);
   bool cropAround(const ImageRegion& region, const LocatorResult& located, Crop& crop, ImageRegion& hand);
   // tracker_recovery.cpp: the crop with the touching-object cut, and the gate's release.
   bool cropHand(const ImageRegion& region, const LocatorResult& located, bool cut, Crop& crop,
                 ImageRegion& hand, int& removed);
   int cutTouching(const ImageRegion& region, const LocatorResult& located, Crop& crop, ImageRegion& hand);
-  float lookUpDistance(const Crop& crop);
+  float lookUpDistance(const Crop& crop, float toBeat = INFINITY);
   float trackedDistance(const Frame& frame);
-  float wholeFrameDistance(const Frame& frame);
+  float wholeFrameDistance(const Frame& frame, float toBeat);
   void tryRelease(const Frame& frame);
   HandPose refine(const Frame& frame, const HandPose& prior);
   void releaseGateIfWrong(float confidence);

@@ -25,7 +25,7 @@ CandidateReranker::~CandidateReranker() = default;
 
 std::size_t CandidateReranker::rerank(const TinyImage& query, const TinyDistanceField& queryField,
                                       std::span<const std::uint32_t> candidates,
-                                      std::span<Neighbour> out) {
+                                      std::span<Neighbour> out, std::uint32_t below) {
   Scratch& s = *scratch_;
   const std::size_t n = std::min(candidates.size(), bounds_.size());
   exactComputed_ = 0;
@@ -44,15 +44,19 @@ std::size_t CandidateReranker::rerank(const TinyImage& query, const TinyDistance
   });
   for (std::size_t c = 0; c < n; ++c) {
     const Neighbour& b = bounds_[c];
-    // Bounds ascend, so once one exceeds the k-th best no later candidate can enter.
+    // Bounds ascend, so once one exceeds the k-th best (or reaches `below`) no later candidate
+    // can enter.
+    if (b.distance >= below) break;
     if (selector_.full() && b.distance > selector_.worst().distance) break;
     if (!selector_.accepts(b.index, b.distance)) continue;
     codes::buildColourMasks(database_.tinyRecord(b.index), s.entryMasks);
     ++exactComputed_;
-    // When full, only a total <= the k-th best can enter: let the divergence give up beyond.
-    const std::uint32_t limit =
-        selector_.full() ? selector_.worst().distance - b.distance : 0xFFFFFFFFu - 1;
-    selector_.offer(b.index, b.distance + codes::divergenceBetweenMasks(s.queryRows, s.entryMasks, limit));
+    // When full, only a total <= the k-th best can enter, and never one >= below: let the
+    // divergence give up beyond (it then returns limit + 1).
+    std::uint32_t limit = selector_.full() ? selector_.worst().distance - b.distance : 0xFFFFFFFFu - 1;
+    limit = std::min(limit, below - 1 - b.distance);
+    const std::uint32_t total = b.distance + codes::divergenceBetweenMasks(s.queryRows, s.entryMasks, limit);
+    if (total < below) selector_.offer(b.index, total);
   }
   return selector_.sorted(out);
 }
@@ -87,7 +91,7 @@ HammingLookup::HammingLookup(const DatabaseView& database, std::size_t rerank)
 
 HammingLookup::~HammingLookup() = default;
 
-std::size_t HammingLookup::search(const TinyImage& query, std::span<Neighbour> out) {
+std::size_t HammingLookup::search(const TinyImage& query, std::span<Neighbour> out, std::uint32_t below) {
   candidateCount_ = 0;
   if (out.empty() || database_.size() == 0) return 0;
   computeDistanceField(query, *queryField_);
@@ -99,7 +103,8 @@ std::size_t HammingLookup::search(const TinyImage& query, std::span<Neighbour> o
                                 candidates_.data());
   for (std::size_t c = 0; c < candidateCount_; ++c) candidateIndices_[c] = candidates_[c].index;
   return reranker_.rerank(query, *queryField_,
-                          std::span<const std::uint32_t>(candidateIndices_.data(), candidateCount_), out);
+                          std::span<const std::uint32_t>(candidateIndices_.data(), candidateCount_), out,
+                          below);
 }
 
 }  // namespace chromocap

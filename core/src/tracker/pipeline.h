@@ -45,6 +45,15 @@ struct Tracker::Pipeline {
   std::size_t search(const TinyImage& query, std::span<Neighbour> out) {
     return hamming ? hamming->search(query, out) : bruteForce->search(query, out);
   }
+  // The nearest entry if its distance is < below, else none (returns 0 or 1). The trials that
+  // only ask "does this crop match better than that one" (touch cut, the §5.1 modes, the gate's
+  // release) pass the distance to beat: the Hamming re-rank then abandons every candidate that
+  // cannot beat it, which on a crop that matches poorly is most of them.
+  std::size_t nearestBelow(const TinyImage& query, Neighbour& out, std::uint32_t below) {
+    const std::span<Neighbour> one(&out, 1);
+    if (hamming) return hamming->search(query, one, below);
+    return bruteForce->search(query, one) == 1 && out.distance < below ? 1 : 0;
+  }
 };
 
 }  // namespace chromocap

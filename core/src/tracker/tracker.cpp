@@ -162,10 +162,10 @@ bool Tracker::cropAround(const ImageRegion& region, const LocatorResult& located
 }
 
 // How well the database matches what one §5.1 mode holds: the best lookup distance of its
-// crop (infinity when it holds no glove-sized crop), with a touching object cut when `cut`.
-// No white-balance recovery: an object that is not the glove must not move W.
+// crop (infinity when it holds no glove-sized crop, or none that matches better than `toBeat`),
+// with a touching object cut when `cut`. No white-balance recovery: an object that is not the glove must not move W.
 float Tracker::candidateDistance(const Frame& frame, const LocatorResult& located,
-                                 const ImageRegion& region, bool cut) {
+                                 const ImageRegion& region, bool cut, float toBeat) {
   bool searched = false;
   if (p_->classify.classify(frame.image, region, 0, 0, searched) < config_.minGlovePixels)
     return INFINITY;
@@ -173,7 +173,7 @@ float Tracker::candidateDistance(const Frame& frame, const LocatorResult& locate
   ImageRegion hand;
   int removed = 0;
   if (!cropHand(region, located, cut, crop, hand, removed)) return INFINITY;
-  return lookUpDistance(crop);
+  return lookUpDistance(crop, toBeat);
 }
 
 // §5.1 in `search`; a whole-frame search weighs its first modes by the lookup
@@ -190,7 +190,7 @@ ImageRegion Tracker::locateHand(const Frame& frame, const ImageRegion& search) {
     const bool cut = !(p_->gate && p_->gate->armed());  // as findGlove will crop the chosen one
     float bestDistance = INFINITY;
     for (std::size_t m = 0; m < static_cast<std::size_t>(found); ++m) {
-      const float d = candidateDistance(frame, p_->modes[m], p_->modeRegions[m], cut);
+      const float d = candidateDistance(frame, p_->modes[m], p_->modeRegions[m], cut, bestDistance);
       if (d < bestDistance) {
         bestDistance = d;
         best = m;

@@ -12,12 +12,19 @@
 
 namespace chromocap {
 
-// The best lookup distance of `crop` over the current ids (infinity when nothing matches).
-// Writes diagnostics_.query and the first neighbour; track() looks up again afterwards.
-float Tracker::lookUpDistance(const Crop& crop) {
+// The best lookup distance of `crop` over the current ids: exact when it is below `toBeat`,
+// infinity otherwise (nothing matches, or nothing matches better than toBeat; a caller that
+// only keeps a distance lower than toBeat decides the same either way, and the bounded search
+// is several times faster on a poorly matching crop: Pipeline::nearestBelow). Writes
+// diagnostics_.query and the first neighbour; track() looks up again afterwards.
+float Tracker::lookUpDistance(const Crop& crop, float toBeat) {
   normaliseToTiny(p_->classify.ids(), crop, diagnostics_.query);
-  const std::size_t k = p_->search(diagnostics_.query, std::span<Neighbour>(diagnostics_.neighbours.data(), 1));
-  return k == 0 ? INFINITY : diagnostics_.neighbours[0].distance;
+  // Distances are integers: d < toBeat exactly when d < ceil(toBeat).
+  const std::uint32_t below = toBeat >= static_cast<float>(kNoDistanceBound)
+                                  ? kNoDistanceBound
+                                  : static_cast<std::uint32_t>(std::ceil(toBeat));
+  const std::size_t k = p_->nearestBelow(diagnostics_.query, diagnostics_.neighbours[0], below);
+  return k == 0 ? INFINITY : static_cast<float>(diagnostics_.neighbours[0].distance);
 }
 
 // The crop stage: grown from the §5.1 window (cropAround), the ids outside the hand's box
@@ -64,7 +71,7 @@ int Tracker::cutTouching(const ImageRegion& region, const LocatorResult& located
       ImageRegion h;
       if (cropAround(region, located, c, h)) {
         p_->classify.keepOnly(h);
-        const float d = lookUpDistance(c);
+        const float d = lookUpDistance(c, best);
         if (d < best) {
           best = d;
           chosen = i;
@@ -102,17 +109,18 @@ float Tracker::trackedDistance(const Frame& frame) {
 }
 
 // The lookup distance of the whole frame searched without the gate, as after a loss: the best
-// of §5.1's first modes (locatorCandidates), each with its touching objects cut.
-float Tracker::wholeFrameDistance(const Frame& frame) {
+// of §5.1's first modes (locatorCandidates), each with its touching objects cut; infinity
+// unless it beats `toBeat` (the tracked crop's distance, all tryRelease compares it with).
+float Tracker::wholeFrameDistance(const Frame& frame, float toBeat) {
   const ImageRegion whole = ImageRegion::whole(camera_.width, camera_.height);
-  if (!p_->locate) return candidateDistance(frame, LocatorResult{}, whole, true);
+  if (!p_->locate) return candidateDistance(frame, LocatorResult{}, whole, true, toBeat);
   const auto n = static_cast<std::size_t>(config_.locatorCandidates);
   const int found = p_->locate->locateModes(frame.image, whole, std::span(p_->modes).first(n),
                                             std::span(p_->modeRegions).first(n));
-  float best = INFINITY;
+  float best = toBeat;  // only an answer below what the caller compares it with matters
   for (std::size_t m = 0; m < static_cast<std::size_t>(found); ++m)
-    best = std::min(best, candidateDistance(frame, p_->modes[m], p_->modeRegions[m], true));
-  return best;
+    best = std::min(best, candidateDistance(frame, p_->modes[m], p_->modeRegions[m], true, best));
+  return best < toBeat ? best : INFINITY;
 }
 
 // The gate can only be as right as the pose it was predicted from. A track held on an object
@@ -145,7 +153,7 @@ void Tracker::tryRelease(const Frame& frame) {
   releaseTrial_ = false;
   diagnostics_.releaseTried = true;
   const float tracked = trackedDistance(frame);
-  const float whole = wholeFrameDistance(frame);
+  const float whole = wholeFrameDistance(frame, tracked);
   if (!(whole < tracked)) return;
   p_->region.lost();
   if (p_->gate) p_->gate->forget();

@@ -85,6 +85,34 @@ TEST_F(HammingLookupTest, RerankingEveryEntryEqualsBruteForce) {
   }
 }
 
+// The tracker's trials ask "is any entry nearer than d?" (Pipeline::nearestBelow). A bound
+// must give the unbounded answer with the entries at or beyond it dropped: bounds between,
+// at and around the true distances, for k = 1 and k = 10.
+TEST_F(HammingLookupTest, ABoundDropsExactlyTheNeighboursAtOrBeyondIt) {
+  auto lookup = HammingLookup::create(*db_.view, 60);
+  ASSERT_TRUE(lookup.isOk()) << lookup.message();
+  int boundedSomething = 0;
+  for (std::size_t k : {std::size_t{1}, kBlendNeighbours}) {
+    for (std::uint32_t q = 0; q < 20; ++q) {
+      const TinyImage t = query(q * 11 + 3);
+      std::array<Neighbour, kMaxNeighbours> all{};
+      const std::size_t n = (*lookup)->search(t, std::span<Neighbour>(all.data(), k));
+      ASSERT_EQ(n, k);
+      const std::uint32_t first = all[0].distance, last = all[n - 1].distance;
+      for (std::uint32_t below : {0u, first, first + 1, (first + last) / 2, last, last + 1, kNoDistanceBound}) {
+        std::array<Neighbour, kMaxNeighbours> bounded{};
+        const std::size_t m = (*lookup)->search(t, std::span<Neighbour>(bounded.data(), k), below);
+        std::size_t expected = 0;
+        while (expected < n && all[expected].distance < below) ++expected;
+        ASSERT_EQ(m, expected) << "k " << k << " query " << q << " below " << below;
+        for (std::size_t i = 0; i < m; ++i) EXPECT_EQ(bounded[i], all[i]) << "k " << k << " query " << q;
+        boundedSomething += m < n;
+      }
+    }
+  }
+  EXPECT_GT(boundedSomething, 0);
+}
+
 TEST_F(HammingLookupTest, ExactEntryIsFoundAtDistanceZero) {
   auto lookup = HammingLookup::create(*db_.view);
   ASSERT_TRUE(lookup.isOk());
