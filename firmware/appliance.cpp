@@ -147,6 +147,7 @@ Result<std::unique_ptr<eval::Session>> openSessionFor(const ApplianceConfig& con
   options.tracker.neighbours = config.neighbours;
   options.tracker.lookup = config.lookup;
   options.tracker.rerank = config.rerank;
+  options.tracker.staticCamera.enabled = config.staticCamera;
   return eval::openSession(options);
 }
 
@@ -160,6 +161,7 @@ Result<std::unique_ptr<eval::LiveSession>> openLiveSessionFor(const ApplianceCon
   o.session.tracker.neighbours = config.neighbours;
   o.session.tracker.lookup = config.lookup;
   o.session.tracker.rerank = config.rerank;
+  o.session.tracker.staticCamera.enabled = config.staticCamera;
   o.database2 = config.database2;
   o.garment2 = config.garment2;
   o.secondSource = !config.source2.empty();

@@ -44,7 +44,8 @@ bool sameSessionSettings(const ApplianceConfig& a, const ApplianceConfig& b) {
   const auto sim = [](const std::string& s) { return s.rfind("sim:", 0) == 0; };
   return a.database == b.database && a.garment == b.garment && a.database2 == b.database2 &&
          a.garment2 == b.garment2 && a.source2.empty() == b.source2.empty() && sim(a.source) == sim(b.source) && a.colours == b.colours &&
-         a.profile == b.profile && a.scaleHand == b.scaleHand && a.neighbours == b.neighbours && a.lookup == b.lookup && a.rerank == b.rerank;
+         a.profile == b.profile && a.scaleHand == b.scaleHand && a.neighbours == b.neighbours && a.lookup == b.lookup && a.rerank == b.rerank &&
+         a.staticCamera == b.staticCamera;
 }
 
 bool parseLookupMethod(std::string_view text, LookupMethod& out) {
@@ -108,6 +109,9 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
     } else if (key == "rerank") {
       if (!parseInt(value, 1, static_cast<int>(kHammingMaxK), config.rerank))
         return Status::error(where + "rerank: '" + value + "' is not within 1.." + std::to_string(kHammingMaxK));
+    } else if (key == "static_camera") {
+      if (!parseBool(value, config.staticCamera))
+        return Status::error(where + "static_camera: '" + value + "' is not true or false");
     } else if (key == "record") {
       config.record = value;
     } else if (key == "record2") {
@@ -131,7 +135,7 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
     } else {
       return Status::error(where + "unknown key '" + std::string(key) +
                            "' (known: database, garment, database2, garment2, colours, profile, scale_hand, source, source2, sink, sequence, frames, "
-                           "neighbours, lookup, rerank, strip, overlay, record, record2, record_max_mb, record_keep, record_codec, "
+                           "neighbours, lookup, rerank, static_camera, strip, overlay, record, record2, record_max_mb, record_keep, record_codec, "
                            "pace, stats)");
     }
   }

@@ -37,6 +37,9 @@ struct ApplianceConfig {
   // K of §4.2: Hamming candidates re-ranked exactly. 100 already finds the exact NN for every
   // held-out query at 100k entries (docs/figures/ch4/chapter4.md), at about 60% of K = 300's time.
   int rerank = static_cast<int>(kDefaultRerank);
+  // Background subtraction for a static camera (TrackerConfig::staticCamera): on for the desk
+  // appliance on its stand with glove-coloured things in view; off for a camera that moves.
+  bool staticCamera = false;
   std::string strip;                    // synthetic mode: PNG strip of truth vs estimate
   bool stripFrames = false;             // strip of whole frames instead of hand crops
   std::string overlay;                  // synthetic mode: video (.mp4/.avi) of every frame with the estimate

@@ -20,7 +20,7 @@ TEST(ApplianceConfig, ParsesEveryKeyAndKeepsWhatTheTextDoesNotSet) {
       "sink = hid:\n"
       "sink = can:can0?base=0x300   # a second output\n"
       "frames = 0\nneighbours = 12\nsequence = alphabet\nlookup = brute-force\nrerank = 100\n"
-      "profile = /etc/chromocap/desk.profile\nscale_hand = yes\nrecord_codec = raw\n",
+      "profile = /etc/chromocap/desk.profile\nscale_hand = yes\nrecord_codec = raw\nstatic_camera = true\n",
       "test.conf", c);
   ASSERT_TRUE(s) << s.message();
   EXPECT_EQ(c.database, "/var/lib/chromocap/hand.chromodb");
@@ -35,6 +35,7 @@ TEST(ApplianceConfig, ParsesEveryKeyAndKeepsWhatTheTextDoesNotSet) {
   EXPECT_EQ(c.profile, "/etc/chromocap/desk.profile");
   EXPECT_TRUE(c.scaleHand);
   EXPECT_TRUE(c.recordRaw);
+  EXPECT_TRUE(c.staticCamera);
 }
 
 // A profile or hand-scaling change on SIGHUP needs a new session (a new hand model, camera and
@@ -46,6 +47,9 @@ TEST(ApplianceConfig, AProfileOrHandScalingChangeNeedsANewSession) {
   EXPECT_FALSE(sameSessionSettings(a, b));
   b = a;
   b.scaleHand = true;
+  EXPECT_FALSE(sameSessionSettings(a, b));
+  b = a;
+  b.staticCamera = true;  // a tracker setting: a new tracker
   EXPECT_FALSE(sameSessionSettings(a, b));
   b = a;
   b.sinks.push_back("json:-");  // outputs change without a new session
@@ -96,7 +100,8 @@ TEST(ApplianceConfig, ErrorsNameTheFileTheLineAndTheKey) {
                         Case{"\n\nsource\n", "test.conf:3: expected 'key = value'"},
                         Case{"sink =   \n", "test.conf:1: sink: empty value"},
                         Case{"record_codec = lz4\n", "test.conf:1: record_codec: 'lz4' is not deflate or raw"},
-                        Case{"scale_hand = maybe\n", "test.conf:1: scale_hand: 'maybe' is not true or false"}}) {
+                        Case{"scale_hand = maybe\n", "test.conf:1: scale_hand: 'maybe' is not true or false"},
+                        Case{"static_camera = 2\n", "test.conf:1: static_camera: '2' is not true or false"}}) {
     ApplianceConfig config;
     const Status s = parseApplianceConfig(c.text, "test.conf", config);
     ASSERT_FALSE(s) << c.text;

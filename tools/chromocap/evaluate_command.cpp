@@ -310,6 +310,9 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--touch-cut-candidates", args->session.tracker.touchCut.candidates,
                   "On an ungated whole-frame search, the crop's same-colour components tried for removal\n"
                   "as an object touching the hand (touch_cut.h; 0: off)")->capture_default_str();
+  cmd->add_flag("--static-camera", args->session.tracker.staticCamera.enabled,
+                "Background subtraction for a static camera (§5.1; background_stage.h): the learnt scene is\n"
+                "never glove, so a still glove-coloured object is not tracked (the desk appliance)");
   cmd->add_flag("--breakdown", args->breakdown,
                 "Split each sequence's joint error into global rotation and finger angles, per finger\n"
                 "and per finger DOF, for the tracked pose and for the prior q_p (before IK)");

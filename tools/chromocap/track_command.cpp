@@ -284,6 +284,9 @@ void addTrackCommand(CLI::App& app, int& exitCode) {
                     "sim:<sequence> (the mode's: medley, alphabet ...; crossing, yoke ... for two hands; reach,\n"
                     "jumping-jacks, medley for the body), folder:<dir>, video:<file>, recording:<file>,\n"
                     "v4l2:/dev/videoN, libcamera:<id>")->required();
+  track->add_flag("--static-camera", args->session.tracker.staticCamera.enabled,
+                  "Background subtraction for a camera that does not move (§5.1; a still glove-coloured\n"
+                  "object is then not glove)");
   track->add_option("--db2", args->database2, "The second glove's database (db build --hand right): two hands");
   track->add_option("--garment2", args->garment2, "The second glove's garment (default: deploy/garments/glove20-right.garment)");
   track->add_option("--source2", args->input2,

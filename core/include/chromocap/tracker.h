@@ -20,6 +20,7 @@
 // track() allocates nothing: every buffer is sized by create() for the camera's resolution.
 #pragma once
 
+#include "chromocap/background_model.h"
 #include "chromocap/camera.h"
 #include "chromocap/colour_classifier.h"
 #include "chromocap/database.h"
@@ -86,6 +87,25 @@ struct RotationSearchConfig {
   // prior's rendering (the IK then lacks rotation constraints; rotation_search.h).
   int searchBelowPatches = 0;
   bool enabled() const { return stepDeg > 0.0f || neighbourCandidates > 0; }
+};
+
+// §5.1 (last paragraph): background subtraction for a static camera
+// (core/src/tracker/background_stage.h). Turn it on when the camera does not move — the desk
+// appliance on its stand, a fixed webcam — and the scene holds objects of the glove's colours
+// (Figure 5-3); never on a hand-held or moving camera, where the whole scene is foreground and
+// the stage only costs time. Off by default.
+struct StaticCameraConfig {
+  bool enabled = false;
+  // The per-pixel model; learnUpdates > 1 so that a pixel is background only once the model
+  // has seen it without the hand in that many updates in a row.
+  BackgroundModelConfig model{5, 3.0f, 64, 256, 4};
+  // Each frame learns every updateRowStride-th row, rotating: the cost of the update over the
+  // frame divided by it, the model's time constant multiplied by it.
+  int updateRowStride = 2;
+  // The freeze: the hand's box grown by freezeGrowth of its longer side on each side.
+  float freezeGrowth = 0.125f;
+  // After a loss the last freeze holds this many frames, then the whole frame learns again.
+  int holdFrames = 30;
 };
 
 struct TrackerConfig {
@@ -157,6 +177,7 @@ struct TrackerConfig {
   TouchCutParams touchCut;
   // Best-match distance (pixels of the tiny image) at which confidence falls to 1/e.
   float confidenceScalePx = 2.0f;
+  StaticCameraConfig staticCamera;  // off by default
 
   Status validate() const;  // names the offending field
 };
@@ -164,7 +185,7 @@ struct TrackerConfig {
 // Wall time of each stage of the last frame, nanoseconds (zero without a Clock).
 struct StageTimes {
   std::uint64_t locate = 0, classify = 0, crop = 0, normalise = 0, lookup = 0, blend = 0,
-                predict = 0, refine = 0, ik = 0, whiteBalance = 0, gate = 0, total = 0;
+                predict = 0, refine = 0, ik = 0, whiteBalance = 0, gate = 0, background = 0, total = 0;
 };
 // Every field of StageTimes with its name, for tables and logs.
 struct StageTimeField {
@@ -172,13 +193,14 @@ struct StageTimeField {
   std::uint64_t StageTimes::*field;
 };
 // gate: the silhouette gate's cut before the crop and its prediction after the pose.
-inline constexpr std::array<StageTimeField, 12> kStageTimeFields = {{
+// background: the static camera's model update (its masks are in locate and classify).
+inline constexpr std::array<StageTimeField, 13> kStageTimeFields = {{
     {"locate", &StageTimes::locate}, {"classify", &StageTimes::classify},
     {"crop", &StageTimes::crop}, {"tiny", &StageTimes::normalise},
     {"lookup", &StageTimes::lookup}, {"blend", &StageTimes::blend},
     {"predict", &StageTimes::predict}, {"refine", &StageTimes::refine}, {"ik", &StageTimes::ik},
     {"white balance", &StageTimes::whiteBalance}, {"gate", &StageTimes::gate},
-    {"total", &StageTimes::total}}};
+    {"background", &StageTimes::background}, {"total", &StageTimes::total}}};
 
 // Why a frame gave no pose. kFrameSize is a set-up fault (the tracker was built for another
 // resolution than the source delivers) and deserves an error message; kNoGlove is a normal
@@ -264,6 +286,7 @@ class Tracker {
   std::uint64_t now() const;
   TrackedPose notFound(const Frame& frame, TrackStatus why);
   bool findGlove(const Frame& frame, std::uint64_t start);
+  void learnBackground(const Frame& frame, const ImageRegion& hand);
   bool keepTrack() const;
   ImageRegion locateHand(const Frame& frame, const ImageRegion& search);
   float candidateDistance(const Frame& frame, const LocatorResult& located, const ImageRegion& region, bool cut);

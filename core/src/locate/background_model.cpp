@@ -37,6 +37,7 @@ Status validateBackgroundModelConfig(const BackgroundModelConfig& c) {
   if (c.initialVariance < 1 || c.initialVariance > 4095) {
     return fieldError("initialVariance", "in 1..4095 px^2", c.initialVariance);
   }
+  if (c.learnUpdates < 1 || c.learnUpdates > 255) return fieldError("learnUpdates", "in 1..255", c.learnUpdates);
   return Status::ok();
 }
 
@@ -55,34 +56,49 @@ Result<BackgroundModel> BackgroundModel::create(const BackgroundModelConfig& con
   const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   m.mean_.assign(3 * pixels, 0);
   m.variance_.assign(pixels, static_cast<std::uint16_t>(config.initialVariance << kVarianceQ));
+  m.age_.assign(pixels, 0);
   return m;
 }
 
-int BackgroundModel::update(const RgbImageView& frame, const ImageRegion& freeze) {
-  if (frame.width != width_ || frame.height != height_) return kErrInvalid;
-  const ImageRegion frozen = freeze.clippedTo(width_, height_);
+void BackgroundModel::forget() {
+  std::fill(age_.begin(), age_.end(), std::uint8_t{0});
+  initialised_ = false;
+}
+
+// One pixel: the first sight (or a disagreement before it is known) starts it afresh; else
+// the running averages of mean and variance.
+void BackgroundModel::learn(const std::uint8_t* rgb, std::size_t at) {
+  std::uint16_t* mean = mean_.data() + 3 * at;
+  std::uint8_t& age = age_[at];
+  if (age == 0 || (age < config_.learnUpdates && isForeground(rgb, at))) {
+    for (int c = 0; c < 3; ++c) mean[c] = static_cast<std::uint16_t>(rgb[c] << 8);
+    variance_[at] = static_cast<std::uint16_t>(config_.initialVariance << kVarianceQ);
+    age = 1;
+    return;
+  }
   const int k = config_.learningShift;
-  for (int y = 0; y < height_; ++y) {
+  const std::int32_t d = static_cast<std::int32_t>(distanceQ4(rgb, mean));
+  std::int32_t v = variance_[at];
+  v += (d - v) >> k;  // C++20: >> of a negative value is arithmetic
+  variance_[at] = static_cast<std::uint16_t>(v);
+  for (int c = 0; c < 3; ++c) {
+    std::int32_t m = mean[c];
+    m += ((static_cast<std::int32_t>(rgb[c]) << 8) - m) >> k;
+    mean[c] = static_cast<std::uint16_t>(m);
+  }
+  if (age < config_.learnUpdates) ++age;
+}
+
+int BackgroundModel::update(const RgbImageView& frame, const ImageRegion& freeze, int firstRow, int rowStride) {
+  if (frame.width != width_ || frame.height != height_ || rowStride < 1) return kErrInvalid;
+  const ImageRegion frozen = freeze.clippedTo(width_, height_);
+  for (int y = std::max(firstRow, 0); y < height_; y += rowStride) {
     const std::uint8_t* row = frame.row(y);
     const bool rowFrozen = !frozen.empty() && y >= frozen.y0 && y < frozen.y1;
+    const std::size_t rowAt = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_);
     for (int x = 0; x < width_; ++x) {
       if (rowFrozen && x >= frozen.x0 && x < frozen.x1) continue;
-      const std::size_t at = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
-      std::uint16_t* mean = mean_.data() + 3 * at;
-      const std::uint8_t* rgb = row + 3 * x;
-      if (!initialised_) {
-        for (int c = 0; c < 3; ++c) mean[c] = static_cast<std::uint16_t>(rgb[c] << 8);
-        continue;
-      }
-      const std::int32_t d = static_cast<std::int32_t>(distanceQ4(rgb, mean));
-      std::int32_t v = variance_[at];
-      v += (d - v) >> k;  // C++20: >> of a negative value is arithmetic
-      variance_[at] = static_cast<std::uint16_t>(v);
-      for (int c = 0; c < 3; ++c) {
-        std::int32_t m = mean[c];
-        m += ((static_cast<std::int32_t>(rgb[c]) << 8) - m) >> k;
-        mean[c] = static_cast<std::uint16_t>(m);
-      }
+      learn(row + 3 * x, rowAt + static_cast<std::size_t>(x));
     }
   }
   initialised_ = true;
@@ -106,7 +122,7 @@ int BackgroundModel::foreground(const RgbImageView& frame, const ImageRegion& re
     std::uint8_t* out = mask.row(y);
     for (int x = r.x0; x < r.x1; ++x) {
       const std::size_t at = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
-      out[x] = !initialised_ || isForeground(row + 3 * x, at) ? 1 : 0;
+      out[x] = age_[at] < config_.learnUpdates || isForeground(row + 3 * x, at) ? 1 : 0;
     }
   }
   return 0;

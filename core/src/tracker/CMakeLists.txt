@@ -5,6 +5,7 @@ target_sources(chromocap_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/search_region.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/locate_stage.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/classify_stage.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/background_stage.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/silhouette_gate.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/touch_cut.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tracker_recovery.cpp

@@ -1,5 +1,7 @@
 #include "tracker/classify_stage.h"
 
+#include "tracker/background_stage.h"
+
 #include <algorithm>
 
 namespace chromocap::tracking {
@@ -64,6 +66,10 @@ int ClassifyStage::classify(const RgbImageView& image, const ImageRegion& region
   written_ = region;
   RegionClassifyOptions options;
   options.denoise = config_.denoise;
+  if (background_) {
+    background_->mask(image, region);
+    options.foreground = background_->foreground();
+  }
   recoverySearched = false;
   if (!config_.adaptWhiteBalance) {
     return classifier_.classifyRegion(image, region, whiteBalance_.whiteBalanceQ12(), options, out)

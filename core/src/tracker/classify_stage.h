@@ -17,6 +17,8 @@
 
 namespace chromocap::tracking {
 
+class BackgroundStage;
+
 struct ClassifyStageConfig {
   float threshold = kDefaultColourThreshold;
   bool denoise = true;
@@ -39,6 +41,11 @@ class ClassifyStage {
   // the region's refined colour map (region-sized, may be empty). No-op without adaptation.
   void updateWhiteBalance(const RgbImageView& image, const ImageRegion& region,
                           ConstIdImageView posePatches, ConstIdImageView refinedColours);
+
+  // A static camera's background (background_stage.h): every later classify() masks its region
+  // with the foreground first, so a pixel of the learnt scene is background whatever its colour.
+  // The stage must outlive this one (both live in the tracker's pipeline); nullptr: no mask.
+  void useBackground(BackgroundStage* background) { background_ = background; }
 
   void setWhiteBalance(const Mat3f& w);
   const Mat3f& whiteBalance() const { return whiteBalance_.whiteBalance(); }
@@ -67,6 +74,7 @@ class ClassifyStage {
   ClassifyStageConfig config_;
   Image<std::uint8_t> ids_;
   ImageRegion written_;  // the part of ids_ that may hold glove ids
+  BackgroundStage* background_ = nullptr;
 };
 
 }  // namespace chromocap::tracking

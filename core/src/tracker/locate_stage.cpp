@@ -1,5 +1,7 @@
 #include "tracker/locate_stage.h"
 
+#include "tracker/background_stage.h"
+
 #include <algorithm>
 
 namespace chromocap::tracking {
@@ -19,17 +21,23 @@ ImageRegion LocateStage::regionAround(const LocatorResult& located, const ImageR
           std::min(r.y1, search.y1)};
 }
 
+ConstIdImageView LocateStage::foreground(const RgbImageView& frame, const ImageRegion& search) {
+  if (!background_) return {};
+  background_->mask(frame, search);
+  return background_->foreground();
+}
+
 ImageRegion LocateStage::locate(const RgbImageView& frame, const ImageRegion& search,
                                 LocatorResult& out) {
   out = {};
-  if (locator_.locate(frame, search, out) != 0 || !out.found) return {};
+  if (locator_.locate(frame, search, out, foreground(frame, search)) != 0 || !out.found) return {};
   return regionAround(out, search);
 }
 
 int LocateStage::locateModes(const RgbImageView& frame, const ImageRegion& search,
                              std::span<LocatorResult> modes, std::span<ImageRegion> regions) {
   modes[0] = {};
-  const int found = locator_.locateModes(frame, search, modes);
+  const int found = locator_.locateModes(frame, search, modes, foreground(frame, search));
   for (int m = 0; m < found; ++m)
     regions[static_cast<std::size_t>(m)] = regionAround(modes[static_cast<std::size_t>(m)], search);
   return std::max(found, 0);

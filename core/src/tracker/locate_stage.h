@@ -10,6 +10,8 @@
 
 namespace chromocap::tracking {
 
+class BackgroundStage;
+
 class LocateStage {
  public:
   static Result<LocateStage> create(const HistogramLocatorConfig& config, float margin,
@@ -22,13 +24,20 @@ class LocateStage {
   // around each; returns how many were found (0 leaves modes[0] with the not-found answer).
   int locateModes(const RgbImageView& frame, const ImageRegion& search,
                   std::span<LocatorResult> modes, std::span<ImageRegion> regions);
+  // A static camera's background (background_stage.h): every later search masks `search` with
+  // the foreground first, so the learnt scene counts as non-colourful (§5.1, last paragraph).
+  // The stage must outlive this one; nullptr: no mask.
+  void useBackground(BackgroundStage* background) { background_ = background; }
 
  private:
   LocateStage(HistogramLocator locator, float margin) : locator_(std::move(locator)), margin_(margin) {}
   ImageRegion regionAround(const LocatorResult& located, const ImageRegion& search) const;
 
+  ConstIdImageView foreground(const RgbImageView& frame, const ImageRegion& search);
+
   HistogramLocator locator_;
   float margin_;
+  BackgroundStage* background_ = nullptr;
 };
 
 }  // namespace chromocap::tracking

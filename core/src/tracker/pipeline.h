@@ -4,6 +4,7 @@
 #pragma once
 
 #include "chromocap/tracker.h"
+#include "tracker/background_stage.h"
 #include "tracker/blend_stage.h"
 #include "tracker/classify_stage.h"
 #include "tracker/ik_stage.h"
@@ -41,6 +42,9 @@ struct Tracker::Pipeline {
   std::array<ImageRegion, kMaxLocatorCandidates> modeRegions{};
   // With TrackerConfig::touchCut.candidates > 0: an ungated crop's touching objects (touch_cut.h).
   std::optional<tracking::TouchCut> touchCut{};
+  // With TrackerConfig::staticCamera: the scene without the hand, masking locate, classify and
+  // refine (attached at creation) and learning after findGlove (background_stage.h).
+  std::optional<tracking::BackgroundStage> background{};
 
   std::size_t search(const TinyImage& query, std::span<Neighbour> out) {
     return hamming ? hamming->search(query, out) : bruteForce->search(query, out);

@@ -32,6 +32,7 @@ int RefineStage::refine(const RgbImageView& frame, const ImageRegion& region,
   in.whiteBalance = w;
   in.predicted = predicted;
   in.cropScale = std::max(cropSide, 1.0f);
+  in.foreground = foreground_;
   const PoseAssistedOutput out{subView(colours_.view(), region), subView(patches_.view(), region)};
   return classifier_.classify(in, out).classified;
 }

@@ -26,6 +26,10 @@ class RefineStage {
   int refine(const RgbImageView& frame, const ImageRegion& region, const WhiteBalanceQ12& w,
              ConstIdImageView predicted, float cropSide);
 
+  // A static camera's foreground mask (frame-sized, background_stage.h), read inside each later
+  // refine()'s region: the classify stage has masked that region this frame. Empty: no mask.
+  void useForeground(ConstIdImageView foreground) { foreground_ = foreground; }
+
   // Frame-sized, background outside the last region.
   ConstIdImageView patches() const { return patches_.view(); }
   // The last region's refined colours (region-sized).
@@ -39,6 +43,7 @@ class RefineStage {
   Image<std::uint8_t> colours_;
   Image<std::uint8_t> patches_;
   ImageRegion written_;
+  ConstIdImageView foreground_{};
 };
 
 }  // namespace chromocap::tracking

@@ -85,6 +85,15 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
     if (config.rotationSearch.enabled())
       p->rotation.emplace(model, camera, garment, config.rotationSearch);
   }
+  if (config.staticCamera.enabled) {
+    Result<tracking::BackgroundStage> b =
+        tracking::BackgroundStage::create(config.staticCamera, camera.width, camera.height);
+    if (!b) return b.status();
+    p->background.emplace(std::move(b.value()));
+    p->classify.useBackground(&*p->background);
+    if (p->locate) p->locate->useBackground(&*p->background);
+    if (p->refine) p->refine->useForeground(p->background->foreground());
+  }
   return std::unique_ptr<Tracker>(new Tracker(config, database, model, camera, clock, std::move(p)));
 }
 
@@ -113,6 +122,7 @@ LookupMethod Tracker::lookupMethod() const {
 void Tracker::reset() {
   p_->region.lost();
   p_->classify.restart();
+  if (p_->background) p_->background->forget();  // a new session may see another scene
   p_->expectedPixels = 0;
   if (p_->ik) p_->ik->forget();
   if (p_->gate) p_->gate->forget();
@@ -264,11 +274,23 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
       diagnostics_.hand = hand;
       diagnostics_.touchCut = removed;
       diagnostics_.glovePixels -= removed;
+      learnBackground(frame, hand);
       return true;
     }
-    if (diagnostics_.fullFrame) return false;
+    if (diagnostics_.fullFrame) {
+      learnBackground(frame, {});
+      return false;
+    }
     search = whole;
   }
+}
+
+// A static camera's model learns the frame outside the hand's box (background_stage.h).
+void Tracker::learnBackground(const Frame& frame, const ImageRegion& hand) {
+  if (!p_->background) return;
+  const std::uint64_t t = now();
+  p_->background->learn(frame.image, hand);
+  diagnostics_.times.background += now() - t;
 }
 
 // A periodic whole-frame search found the most colourful window away from a hand that is

@@ -56,6 +56,14 @@ Status TrackerConfig::validate() const {
   if (!(gateReleaseConfidence >= 0.0f && gateReleaseConfidence <= 1.0f))
     return Status::error("tracker.gate_release_confidence: must be 0..1");
   if (gateReleaseFrames < 1) return Status::error("tracker.gate_release_frames: must be at least 1");
+  if (Status s = validateBackgroundModelConfig(staticCamera.model); !s)
+    return Status::error("tracker.static_camera.model: " + s.message());
+  if (staticCamera.updateRowStride < 1 || staticCamera.updateRowStride > 16)
+    return Status::error("tracker.static_camera.update_row_stride: " + std::to_string(staticCamera.updateRowStride) +
+                         " is outside 1..16");
+  if (!(staticCamera.freezeGrowth >= 0.0f && staticCamera.freezeGrowth <= 2.0f))
+    return Status::error("tracker.static_camera.freeze_growth: must be 0..2");
+  if (staticCamera.holdFrames < 0) return Status::error("tracker.static_camera.hold_frames: must be >= 0");
   if (Status s = validateMeanShiftParams(crop); !s) return s;
   if (Status s = validateSilhouetteGateParams(silhouetteGate); !s) return s;
   if (Status s = validateTouchCutParams(touchCut); !s) return s;

@@ -111,6 +111,54 @@ TEST(BackgroundModel, ForegroundWritesOnlyTheRegion) {
   EXPECT_EQ(mask.at(9, 20), 9);
 }
 
+// learnUpdates: a pixel is background only after that many agreeing updates in a row; one that
+// changes before (a blob moving through the unfrozen scene) starts again and stays foreground.
+TEST(BackgroundModel, APixelIsUnknownUntilSeenAgreeingLearnUpdatesTimes) {
+  BackgroundModelConfig c;
+  c.learnUpdates = 4;
+  auto model = BackgroundModel::create(c, kW, kH);
+  ASSERT_TRUE(model);
+  SplitMix rng(3);
+  const RgbImage scene = testing::plainFrame(kW, kH);
+  const ImageRegion whole = ImageRegion::whole(kW, kH);
+  Image<std::uint8_t> mask(kW, kH);
+  for (int i = 0; i < 3; ++i) {
+    RgbImage noisy = scene;
+    testing::addNoise(noisy, rng, 3);
+    ASSERT_EQ(model->update(noisy.view()), 0);
+    ASSERT_EQ(model->foreground(noisy.view(), whole, mask.view()), 0);
+    EXPECT_EQ(countMask(mask, {}).outsideForeground, kW * kH) << "update " << i + 1;
+    EXPECT_FALSE(model->known(5, 5));
+  }
+  // A blob appears on the fourth update: the scene is known, the blob's pixels start again.
+  const ImageRegion blob{100, 80, 160, 140};
+  const RgbImage withBlob = sceneWithBlob(scene, blob, rng);
+  ASSERT_EQ(model->update(withBlob.view()), 0);
+  ASSERT_EQ(model->foreground(withBlob.view(), whole, mask.view()), 0);
+  const Counts c1 = countMask(mask, blob);
+  EXPECT_EQ(c1.insideForeground, c1.inside);
+  EXPECT_LT(c1.outsideForeground, c1.outside / 100);
+  EXPECT_TRUE(model->known(5, 5));
+  EXPECT_FALSE(model->known(130, 110));
+  // Gone again: its pixels are unknown (foreground) although the scene is back.
+  ASSERT_EQ(model->update(scene.view()), 0);
+  ASSERT_EQ(model->foreground(scene.view(), whole, mask.view()), 0);
+  EXPECT_EQ(countMask(mask, blob).insideForeground, blob.width() * blob.height());
+  model->forget();
+  EXPECT_FALSE(model->initialised());
+  EXPECT_FALSE(model->known(5, 5));
+}
+
+// The subsampled update: only rows firstRow + k rowStride learn.
+TEST(BackgroundModel, ARowStrideUpdatesOnlyItsRows) {
+  auto model = BackgroundModel::create(BackgroundModelConfig{}, kW, kH);
+  ASSERT_TRUE(model);
+  const RgbImage scene = testing::plainFrame(kW, kH);
+  ASSERT_EQ(model->update(scene.view(), {}, 1, 3), 0);
+  for (int y = 0; y < 7; ++y) EXPECT_EQ(model->known(10, y), y % 3 == 1) << y;
+  EXPECT_EQ(model->update(scene.view(), {}, 0, 0), kErrInvalid);
+}
+
 TEST(BackgroundModel, RefusesBadConfigsAndFrames) {
   BackgroundModelConfig c;
   c.learningShift = 16;
@@ -123,6 +171,9 @@ TEST(BackgroundModel, RefusesBadConfigsAndFrames) {
   c = {};
   c.minVariance = 0;
   EXPECT_NE(validateBackgroundModelConfig(c).message().find("minVariance"), std::string::npos);
+  c = {};
+  c.learnUpdates = 0;
+  EXPECT_NE(validateBackgroundModelConfig(c).message().find("learnUpdates must be in 1..255"), std::string::npos);
   EXPECT_FALSE(BackgroundModel::create(BackgroundModelConfig{}, 0, 10));
   auto model = BackgroundModel::create(BackgroundModelConfig{}, kW, kH);
   ASSERT_TRUE(model);
