@@ -42,6 +42,7 @@ int run(int argc, char** argv) {
   int frames = 60;
   std::uint64_t seed = 1;
   bool noIk = false, noRegion = false, noLocate = false, wall = false;
+  StaticCameraConfig& background = options.tracker.staticCamera;
   app.add_option("--db", options.database, "Pose database")->required();
   app.add_option("--sequence", sequence, "Simulated sequence, or all of them in turn");
   app.add_option("--frames", frames, "Frames per sequence")->check(CLI::PositiveNumber);
@@ -49,6 +50,9 @@ int run(int argc, char** argv) {
   app.add_flag("--no-ik", noIk, "Without IK, pose-assisted colour and white balance");
   app.add_flag("--no-region", noRegion, "Classify the whole frame every frame");
   app.add_flag("--no-locate", noLocate, "Without the §5.1 localisation");
+  app.add_flag("--static-camera", background.enabled, "With the static camera's background subtraction (§5.1)");
+  app.add_option("--background-row-stride", background.updateRowStride,
+                 "With --static-camera: the model learns every Nth row a frame")->capture_default_str();
   app.add_flag("--wall", wall, "Time with the wall clock instead of the thread's CPU time");
   app.add_option("--write-frames", framesOut, "Also write the frames (for tracker_count)");
   app.add_option("--write-colours", coloursOut, "Also write the session's colour model (for tracker_count)");
