@@ -146,6 +146,39 @@ TEST_F(TrackerEndToEnd, ColourfulClutterDoesNotCaptureTheCrop) {
   }
 }
 
+// A static camera (TrackerConfig::staticCamera, background_stage.h): the background model
+// learns the scene outside the hand's box, so the still distractors are not glove once it has
+// seen them, and on the plain desk the hand is never subtracted (the desk numbers stay).
+// Every sequence meets the clutter target with the stage here, jiggle too (9.7 mm against the
+// desk's 6.7; 18.3 mm without the stage, so ColourfulClutterDoesNotCaptureTheCrop leaves it
+// out; docs/RESULTS.md, "session 9: background subtraction").
+TEST_F(TrackerEndToEnd, AStaticCameraKeepsStillClutterOutOfTheHand) {
+  eval::Session& s = *session_;
+  TrackerConfig config = s.tracker->config();
+  config.staticCamera.enabled = true;
+  auto tracker = Tracker::create(config, s.database.view(), s.model, s.colours, s.garment, s.tracker->camera());
+  ASSERT_TRUE(tracker) << tracker.message();
+  if (s.whiteBalance) tracker.value()->setWhiteBalance(*s.whiteBalance);
+  sim::SimulationConfig clutter;
+  clutter.background = sim::BackgroundKind::Colourful;
+  clutter.distractors = true;
+  for (const char* name : {"rigid", "open-close", "jiggle", "alphabet", "medley"}) {
+    const eval::SequenceRun desk = runSequence(s, name, sim::SimulationConfig{});
+    const eval::SequenceRun deskOn = runSequence(s, *tracker.value(), name, sim::SimulationConfig{});
+    const eval::SequenceRun run = runSequence(s, *tracker.value(), name, clutter);
+    std::printf("%s: desk %.1f mm %.1f px (static camera %.1f mm), colourful + distractors with the static "
+                "camera %.1f mm %.1f px, box %.3f, a distractor against the glove in %d of %d frames\n",
+                name, desk.metrics.jointErrorMm, desk.metrics.keypointErrorPx, deskOn.metrics.jointErrorMm,
+                run.metrics.jointErrorMm, run.metrics.keypointErrorPx, boxHoldsHand(run), run.metrics.contactFrames,
+                run.metrics.frames);
+    EXPECT_LE(deskOn.metrics.jointErrorMm, 1.05 * desk.metrics.jointErrorMm + 0.5) << name;
+    EXPECT_EQ(run.metrics.found, run.metrics.frames) << name;
+    EXPECT_GE(boxHoldsHand(run), 0.99) << name;
+    EXPECT_LE(run.metrics.jointErrorMm, 1.5 * desk.metrics.jointErrorMm) << name;
+    EXPECT_LE(run.metrics.keypointErrorPx, 1.5 * desk.metrics.keypointErrorPx + 0.5) << name;
+  }
+}
+
 // The scene of simulation seed 5 (`chromocap evaluate --seed 5 --background colourful
 // --distractors`): §5.1 rates the striped mousepad above the small glove, so its first mode is
 // the mousepad. The whole-frame search weighs the locator's first modes by the lookup and keeps
@@ -306,6 +339,21 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
     EXPECT_EQ(testing::allocationCount() - searchBefore, 0);
   }
   spread.rotationSearch = TrackerConfig{}.rotationSearch;
+  // The same with the static camera's background subtraction (background_stage.h):
+  // the model's update, its masks and the hold after the loss at frame 8.
+  spread.staticCamera.enabled = true;
+  ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
+  for (int i = 0; i < 3; ++i) {
+    f.image = frames[static_cast<std::size_t>(i)].view();
+    s.tracker->track(f);
+  }
+  const long backgroundBefore = testing::allocationCount();
+  for (std::size_t i = 3; i < frames.size(); ++i) {
+    f.image = frames[i].view();
+    s.tracker->track(f);
+  }
+  EXPECT_EQ(testing::allocationCount() - backgroundBefore, 0);
+  spread.staticCamera = TrackerConfig{}.staticCamera;
   ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
 }
 
