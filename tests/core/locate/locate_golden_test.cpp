@@ -82,7 +82,9 @@ TEST(LocateGolden, ResultsAreBitIdenticalEverywhere) {
     hash.addResult(region);
   }
   EXPECT_GE(found, 6);
-  EXPECT_EQ(hash.value(), 0x3cad6d212149925aull) << std::hex << "0x" << hash.value();
+  // Session 9: a pixel frozen in the model's first update is now initialised from its own value
+  // when first learnt (before, from a mean of 0), and is foreground until then.
+  EXPECT_EQ(hash.value(), 0xc2926eaa0c6374aaull) << std::hex << "0x" << hash.value();
 }
 
 TEST(LocateFramePath, DoesNotAllocate) {
