@@ -11,7 +11,7 @@
 // core-only driver that counts instructions per frame under qemu-user (bench/CMakeLists.txt).
 //
 //   tracker_frame --db hand.chromodb [--sequence all|NAME] [--frames 60] [--seed 1] [--no-ik]
-//                 [--no-region] [--no-locate] [--wall] [--write-frames F] [--write-colours F]
+//                 [--no-region] [--no-locate] [--shape-weight W] [--wall] [--write-frames F] [--write-colours F]
 #include "assets.h"
 #include "frame_file.h"
 #include "session.h"
@@ -49,6 +49,8 @@ int run(int argc, char** argv) {
   app.add_flag("--no-ik", noIk, "Without IK, pose-assisted colour and white balance");
   app.add_flag("--no-region", noRegion, "Classify the whole frame every frame");
   app.add_flag("--no-locate", noLocate, "Without the §5.1 localisation");
+  app.add_option("--shape-weight", options.tracker.correspondences.shapeWeight,
+                 "§4.3 patch shape weight (ik_correspondences.h; 0: centroids only)");
   app.add_flag("--wall", wall, "Time with the wall clock instead of the thread's CPU time");
   app.add_option("--write-frames", framesOut, "Also write the frames (for tracker_count)");
   app.add_option("--write-colours", coloursOut, "Also write the session's colour model (for tracker_count)");

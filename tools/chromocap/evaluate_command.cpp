@@ -281,6 +281,10 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--area-ratio-power", args->session.tracker.correspondences.areaRatioPower,
                   "§4.3 a patch constraint's weight times (smaller / larger of its observed and\n"
                   "predicted pixel counts) to this power (ik_correspondences.h; 0: off)")->capture_default_str();
+  cmd->add_option("--shape-weight", args->session.tracker.correspondences.shapeWeight,
+                  "§4.3 patch shape: this share of an elongated patch's weight moves from its\n"
+                  "centroid to four constraints at its pixel ellipse's axis ends (ik_patch_shape.h;\n"
+                  "0: off, 1: ends only)")->capture_default_str();
   cmd->add_option("--rotation-search-deg", args->session.tracker.rotationSearch.stepDeg,
                   "§4.3 the prior's rotation chosen before the IK among turns of this many degrees\n"
                   "about each camera axis, by matching their renderings with the classified colours\n"

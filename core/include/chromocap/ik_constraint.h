@@ -20,14 +20,21 @@ struct IkConstraint {
   Vec2f offset = Vec2f::Zero();     // added to `observed` to give the target, pixels
   float weight = 1.0f;              // in (0, 1]; scales R^-1 (more pixels, firmer centroid)
   std::uint8_t patch = 0;           // 1..kPatchCount, for diagnostics
+  // 0: the patch's centroid; 1..4: an end of its ellipse's axes (CorrespondenceConfig::
+  // shapeWeight): 1 and 2 the major axis (+, -), 3 and 4 the minor one. `observed` and
+  // `predicted` are then that end's, not the centroid's.
+  std::uint8_t point = 0;
   Vec2f predicted = Vec2f::Zero();  // the patch's centroid in the predicted render, pixels
 
   Vec2f target() const { return observed + offset; }
 };
 
-// At most one constraint per patch, so a fixed array holds every frame's set.
+// At most five constraints per patch (its centroid and its four axis ends), so a fixed array
+// holds every frame's set.
+inline constexpr int kMaxIkConstraints = 5 * kPatchCount;
+
 struct IkConstraintSet {
-  std::array<IkConstraint, kPatchCount> items{};
+  std::array<IkConstraint, kMaxIkConstraints> items{};
   int count = 0;
 
   std::span<const IkConstraint> view() const {

@@ -11,13 +11,19 @@
 // no vertex of a patch passes the depth test (a patch a few pixels wide whose vertices all
 // fall on its silhouette), the nearest vertex of its visible triangles is used instead.
 // Nearest is measured in the image, between the vertex's projection and the predicted centroid.
+// With `shapeWeight` above 0 a patch can also give four constraints at the ends of its pixel
+// ellipse's axes, paired the same way (the vertex nearest the predicted end).
 #pragma once
 
 #include "chromocap/camera.h"
 #include "chromocap/ik_constraint.h"
+#include "chromocap/ik_patch_shape.h"
 #include "chromocap/image.h"
 #include "chromocap/mesh.h"
 #include "chromocap/status.h"
+#include "chromocap/types.h"
+
+#include <array>
 
 #include <cstdint>
 #include <vector>
@@ -38,6 +44,17 @@ struct CorrespondenceConfig {
   // different parts of the patch: the weight above is multiplied by (smaller / larger of the
   // two pixel counts) to this power, so such a pair pulls weakly instead of fully. 0: off.
   float areaRatioPower = 0.0f;
+  // Patch shape (docs/IK.md "Patch shape"): s in [0, 1]. Above 0, a patch with at least
+  // `shapeMinPixels` in both maps, whose two pixel counts are within `shapeMinAreaRatio` of
+  // each other and whose two ellipses are both elongated (roundness() at most
+  // `shapeMaxRoundness`), adds four constraints at its ellipse's axis ends (ik_patch_shape.h),
+  // each paired like the centroid with the patch's visible vertex nearest the predicted end
+  // (and its offset kept likewise). They carry s/4 of the patch's weight each and the
+  // centroid keeps 1 - s (none at s = 1), so a patch's total pull is unchanged. 0: off.
+  float shapeWeight = 0.0f;
+  int shapeMinPixels = 40;
+  float shapeMinAreaRatio = 0.6f;
+  float shapeMaxRoundness = 0.5f;
   Status validate() const;         // names the offending field
 };
 
@@ -63,8 +80,8 @@ class CorrespondenceBuilder {
                                               const CorrespondenceConfig& config = {});
 
   // All maps are full camera frames; only pixels inside `region` (clipped to the frame) are
-  // read, in both maps. Centroids are in frame pixels. At most one constraint per patch, in
-  // patch order. Allocation-free.
+  // read, in both maps. Centroids are in frame pixels. In patch order, per patch its centroid
+  // and then (shapeWeight) its four axis ends. Allocation-free.
   CorrespondenceStatus build(const PredictedRender& predicted, ConstIdImageView observed,
                              const ImageRegion& region, IkConstraintSet& out);
 
@@ -77,6 +94,14 @@ class CorrespondenceBuilder {
   void markVisibleTriangles(ImageView<const std::int32_t> triangles, const ImageRegion& region);
   // Projects vertex v once per build and records whether it passes the depth test.
   bool vertexVisible(const PredictedRender& predicted, const ImageRegion& region, std::uint32_t v);
+  using ActiveMask = std::array<bool, kPatchCount + 1>;
+  using PointCounts = std::array<int, kPatchCount + 1>;
+  using PatchPoints = std::array<std::array<Vec2f, 5>, kPatchCount + 1>;
+  // Patch shape: per qualifying patch, points[p] = 5 and want / seenAt [p][1..4] = the
+  // predicted and observed axis ends.
+  void addShapePoints(ConstIdImageView observed, ConstIdImageView predicted,
+                      const ImageRegion& region, const ActiveMask& active, PointCounts& points,
+                      PatchPoints& want, PatchPoints& seenAt);
 
   const Mesh* mesh_;
   CameraIntrinsics camera_;
@@ -88,6 +113,7 @@ class CorrespondenceBuilder {
   std::vector<std::uint32_t> vertexStamp_;    // == stamp_: pixel_ and depthOk_ are this build's
   std::vector<Vec2f> pixel_;
   std::vector<std::uint8_t> depthOk_;
+  std::array<PatchEllipse, kPatchCount> seenShape_{}, renderedShape_{};
 };
 
 }  // namespace chromocap

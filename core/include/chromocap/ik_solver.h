@@ -40,7 +40,7 @@ struct IkProblem {
   HandPose prior = HandModel::neutralPose();    // q_p
   std::optional<HandPose> previous;             // q_h
   std::optional<HandPose> start;                // where Gauss-Newton starts; none: at q_p
-  std::span<const IkConstraint> constraints;    // any number (CorrespondenceBuilder: <= 20)
+  std::span<const IkConstraint> constraints;    // any number (CorrespondenceBuilder: <= kMaxIkConstraints)
   // Q^-1 for this problem (e.g. ik_prior_spread.h: widened where the blended neighbours
   // disagree); none: the solver's, from its IkCovariances. Must outlive solve().
   const PoseCovariance* priorInformation = nullptr;

@@ -11,7 +11,7 @@
 //   blend       Eq. 4.1, placed in the camera from the crop -> the prior q_p
 //   predict     rasterize q_p (§5.3.2)
 //   refine      §5.3.3 pose-assisted classification -> colour and patch maps
-//   ik          §4.3 / §5.3.4 centroid correspondences, Gauss-Newton with prior Q and
+//   ik          §4.3 / §5.3.4 centroid (and patch-shape) correspondences, Gauss-Newton with prior Q and
 //               temporal P terms -> q*
 //   white bal.  §5.3.5 W for the next frame from q*'s rasterization
 // Each stage lives in its own file under core/src/tracker/ with its scratch sized at creation;
@@ -115,7 +115,10 @@ struct TrackerConfig {
   // third (docs/RESULTS.md), for one more render and solve. 1: one solve.
   int ikRounds = 2;
   PoseAssistedConfig poseAssisted;
-  CorrespondenceConfig correspondences;
+  // The patch shape on (shapeWeight 1: an elongated patch pulls through its ellipse's four axis
+  // ends instead of its centroid): over the 17 runs of docs/RESULTS.md (issue 8, session 9)
+  // the mean 12.12 -> 11.75 mm, no run worse by more than 0.2 mm. `--shape-weight 0`: off.
+  CorrespondenceConfig correspondences{.shapeWeight = 1.0f};
   IkSolverConfig ik;
   IkCovariances ikCovariances = defaultIkCovariances();
   // §4.3 Q per frame: Q + priorSpreadGain x the k neighbours' spread about their blend (the

@@ -2,6 +2,7 @@
 #include "chromocap/ik_correspondences.h"
 
 #include "chromocap/rasterizer.h"
+#include "chromocap/ik_patch_shape.h"
 
 #include <algorithm>
 #include <array>
@@ -45,6 +46,13 @@ Status CorrespondenceConfig::validate() const {
     return Status::error("ik.depth_tolerance_mm: must be zero or positive");
   if (!(areaRatioPower >= 0.0f && areaRatioPower <= 8.0f))
     return Status::error("ik.area_ratio_power: must be 0..8");
+  if (!(shapeWeight >= 0.0f && shapeWeight <= 1.0f))
+    return Status::error("ik.shape_weight: must be 0..1");
+  if (shapeMinPixels < 3) return Status::error("ik.shape_min_pixels: must be at least 3");
+  if (!(shapeMinAreaRatio >= 0.0f && shapeMinAreaRatio <= 1.0f))
+    return Status::error("ik.shape_min_area_ratio: must be 0..1");
+  if (!(shapeMaxRoundness >= 0.0f && shapeMaxRoundness <= 1.0f))
+    return Status::error("ik.shape_max_roundness: must be 0..1");
   return Status::ok();
 }
 
@@ -125,6 +133,35 @@ bool CorrespondenceBuilder::vertexVisible(const PredictedRender& predicted,
   return ok;
 }
 
+void CorrespondenceBuilder::addShapePoints(ConstIdImageView observed, ConstIdImageView predicted,
+                                           const ImageRegion& region, const ActiveMask& active,
+                                           PointCounts& points, PatchPoints& want,
+                                           PatchPoints& seenAt) {
+  computePatchEllipses(observed, region, seenShape_);
+  computePatchEllipses(predicted, region, renderedShape_);
+  const auto minPixels = static_cast<std::uint32_t>(config_.shapeMinPixels);
+  for (int p = 1; p <= kPatchCount; ++p) {
+    const auto pi = static_cast<std::size_t>(p);
+    const PatchEllipse& o = seenShape_[pi - 1];
+    const PatchEllipse& e = renderedShape_[pi - 1];
+    if (!active[pi] || std::min(o.count, e.count) < minPixels) continue;
+    const float areaRatio = static_cast<float>(std::min(o.count, e.count)) /
+                            static_cast<float>(std::max(o.count, e.count));
+    // A near-round ellipse has no axis to speak of; areas far apart are different parts of the
+    // patch (a sliver against the whole), whose axes say nothing about each other.
+    if (areaRatio < config_.shapeMinAreaRatio || o.roundness() > config_.shapeMaxRoundness ||
+        e.roundness() > config_.shapeMaxRoundness)
+      continue;
+    const std::array<Vec2f, 4> predictedEnds = axisEnds(e, e);
+    const std::array<Vec2f, 4> observedEnds = axisEnds(o, e);
+    for (std::size_t k = 0; k < 4; ++k) {
+      want[pi][k + 1] = predictedEnds[k];
+      seenAt[pi][k + 1] = observedEnds[k];
+    }
+    points[pi] = 5;
+  }
+}
+
 CorrespondenceStatus CorrespondenceBuilder::build(const PredictedRender& predicted,
                                                   ConstIdImageView observed,
                                                   const ImageRegion& region, IkConstraintSet& out) {
@@ -151,38 +188,62 @@ CorrespondenceStatus CorrespondenceBuilder::build(const PredictedRender& predict
   }
   if (!any) return CorrespondenceStatus::kOk;
 
+  // Per patch the points whose nearest visible vertex is wanted: its predicted centroid, and
+  // (patch shape) the predicted ellipse's axis ends with the observed ones they pair with.
+  std::array<std::array<Vec2f, 5>, kPatchCount + 1> want{}, seenAt{};
+  std::array<int, kPatchCount + 1> points{};
+  for (int p = 1; p <= kPatchCount; ++p) {
+    const auto pi = static_cast<std::size_t>(p);
+    points[pi] = active[pi] ? 1 : 0;
+    want[pi][0] = rendered.centroid[pi - 1];
+    seenAt[pi][0] = seen.centroid[pi - 1];
+  }
+  if (config_.shapeWeight > 0.0f) addShapePoints(observed, predicted.patchIds, r, active, points, want, seenAt);
+
   nextStamp();
   markVisibleTriangles(predicted.triangles, r);
-  std::array<Best, kPatchCount + 1> strict{}, loose{};
+  std::array<std::array<Best, 5>, kPatchCount + 1> strict{}, loose{};
   for (std::size_t k = 0; k < visibleCount_; ++k) {
     const auto t = static_cast<std::size_t>(visible_[k]);
     const std::uint8_t patch = mesh_->trianglePatch[t];
     if (patch > kPatchCount || !active[patch]) continue;
-    const Vec2f& target = rendered.centroid[static_cast<std::size_t>(patch - 1)];
     for (const std::uint32_t v : mesh_->triangles[t]) {
       const bool depthOk = vertexVisible(predicted, r, v);
-      const float d = (pixel_[v] - target).squaredNorm();
-      if (!std::isfinite(d)) continue;
-      loose[patch].offer(static_cast<std::int32_t>(v), d);
-      if (depthOk) strict[patch].offer(static_cast<std::int32_t>(v), d);
+      for (int j = 0; j < points[patch]; ++j) {
+        const auto ji = static_cast<std::size_t>(j);
+        const float d = (pixel_[v] - want[patch][ji]).squaredNorm();
+        if (!std::isfinite(d)) continue;
+        loose[patch][ji].offer(static_cast<std::int32_t>(v), d);
+        if (depthOk) strict[patch][ji].offer(static_cast<std::int32_t>(v), d);
+      }
     }
   }
   for (int p = 1; p <= kPatchCount; ++p) {
     const auto pi = static_cast<std::size_t>(p);
-    const std::int32_t v = strict[pi].vertex >= 0 ? strict[pi].vertex : loose[pi].vertex;
-    if (!active[pi] || v < 0) continue;
+    if (!active[pi]) continue;
     const auto i = static_cast<std::size_t>(p - 1);
     const auto m = static_cast<float>(std::min(seen.count[i], rendered.count[i]));
     const auto larger = static_cast<float>(std::max(seen.count[i], rendered.count[i]));
-    IkConstraint& c = out.items[static_cast<std::size_t>(out.count++)];
-    c.vertex = v;
-    c.observed = seen.centroid[i];
-    c.predicted = rendered.centroid[i];
-    c.offset = config_.keepVertexOffset ? Vec2f(pixel_[static_cast<std::size_t>(v)] - c.predicted)
-                                        : Vec2f::Zero();
-    c.weight = m / (m + config_.halfWeightPixels);
-    if (config_.areaRatioPower > 0.0f) c.weight *= std::pow(m / larger, config_.areaRatioPower);
-    c.patch = static_cast<std::uint8_t>(p);
+    float weight = m / (m + config_.halfWeightPixels);
+    if (config_.areaRatioPower > 0.0f) weight *= std::pow(m / larger, config_.areaRatioPower);
+    for (int j = 0; j < points[pi]; ++j) {
+      const auto ji = static_cast<std::size_t>(j);
+      const std::int32_t v = strict[pi][ji].vertex >= 0 ? strict[pi][ji].vertex : loose[pi][ji].vertex;
+      // The patch's share of its weight for this point: all of it without shape points.
+      const float share = points[pi] == 1 ? 1.0f
+                          : j == 0        ? 1.0f - config_.shapeWeight
+                                          : 0.25f * config_.shapeWeight;
+      if (v < 0 || !(share > 0.0f)) continue;
+      IkConstraint& c = out.items[static_cast<std::size_t>(out.count++)];
+      c.vertex = v;
+      c.observed = seenAt[pi][ji];
+      c.predicted = want[pi][ji];
+      c.offset = config_.keepVertexOffset ? Vec2f(pixel_[static_cast<std::size_t>(v)] - c.predicted)
+                                          : Vec2f::Zero();
+      c.weight = weight * share;
+      c.patch = static_cast<std::uint8_t>(p);
+      c.point = static_cast<std::uint8_t>(j);
+    }
   }
   return CorrespondenceStatus::kOk;
 }

@@ -1,5 +1,5 @@
 # tests/core/ik: §4.3 inverse kinematics.
-foreach(name ik_kinematics ik_solver ik_correspondences ik_covariances ik_prior_spread)
+foreach(name ik_kinematics ik_solver ik_correspondences ik_covariances ik_prior_spread ik_patch_shape)
   chromocap_add_test(NAME ${name}_test SOURCES ${name}_test.cpp LIBS chromocap::core LABELS core)
   target_compile_options(${name}_test PRIVATE -ffp-contract=off)
 endforeach()

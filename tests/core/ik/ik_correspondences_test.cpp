@@ -2,7 +2,9 @@
 // region rules, and the pose they pull toward the truth.
 #include "chromocap/ik_correspondences.h"
 
+#include "chromocap/ik_patch_shape.h"
 #include "chromocap/ik_solver.h"
+#include "chromocap/pose_math.h"
 #include "ik_render_scene.h"
 #include "ik_test_scene.h"
 
@@ -255,6 +257,105 @@ TEST_F(IkCorrespondences, ASliverOfAPatchPullsWithItsAreaRatio) {
     }
   }
   EXPECT_TRUE(sawSliver);
+}
+
+// Patch shape: an elongated patch's weight is split between its centroid (1 - s) and its four
+// axis ends (s / 4 each), the ends are the two maps' ellipses paired end for end, and each end
+// is paired with the visible vertex of its patch nearest the predicted end.
+TEST_F(IkCorrespondences, ShapePointsSplitAPatchsWeightOverItsAxisEnds) {
+  renderScene(41);
+  IkConstraintSet off, on;
+  ASSERT_EQ(builder().build(predicted_.predicted(), observed_.ids.view(), whole(), off), CorrespondenceStatus::kOk);
+  CorrespondenceConfig config;
+  config.shapeWeight = 0.5f;
+  ASSERT_EQ(builder(config).build(predicted_.predicted(), observed_.ids.view(), whole(), on), CorrespondenceStatus::kOk);
+  std::array<PatchEllipse, kPatchCount> seen{}, rendered{};
+  computePatchEllipses(observed_.ids.view(), whole(), seen);
+  computePatchEllipses(predicted_.ids.view(), whole(), rendered);
+  std::array<float, kPatchCount + 1> offWeight{}, onWeight{};
+  std::array<int, kPatchCount + 1> ends{};
+  for (const IkConstraint& c : off.view()) offWeight[c.patch] = c.weight;
+  for (const IkConstraint& c : on.view()) {
+    onWeight[c.patch] += c.weight;
+    const Vec2d px = camera_.project(predicted_.posed.vertices[static_cast<std::size_t>(c.vertex)].cast<double>());
+    EXPECT_LT((c.offset - (px.cast<float>() - c.predicted)).norm(), 1e-3f);
+    if (c.point == 0) continue;
+    ++ends[c.patch];
+    const auto i = static_cast<std::size_t>(c.patch - 1);
+    const std::size_t k = c.point - 1u;
+    EXPECT_LT((c.observed - axisEnds(seen[i], rendered[i])[k]).norm(), 1e-3f);
+    EXPECT_LT((c.predicted - axisEnds(rendered[i], rendered[i])[k]).norm(), 1e-3f);
+    EXPECT_LE(std::max(seen[i].roundness(), rendered[i].roundness()), config.shapeMaxRoundness);
+    EXPECT_GE(std::min(seen[i].count, rendered[i].count), 40u);
+  }
+  int shaped = 0;
+  for (int p = 1; p <= kPatchCount; ++p) {
+    const auto pi = static_cast<std::size_t>(p);
+    EXPECT_NEAR(onWeight[pi], offWeight[pi], 1e-5f) << "patch " << p;  // the same total pull
+    EXPECT_TRUE(ends[pi] == 0 || ends[pi] == 4) << "patch " << p;
+    shaped += ends[pi] == 4 ? 1 : 0;
+  }
+  EXPECT_GE(shaped, 5);  // the palm side shows several elongated patches
+  EXPECT_EQ(on.count, off.count + 4 * shaped);
+  // At s = 1 the ends carry the whole weight and the shaped patches lose their centroid.
+  config.shapeWeight = 1.0f;
+  IkConstraintSet ends1;
+  ASSERT_EQ(builder(config).build(predicted_.predicted(), observed_.ids.view(), whole(), ends1), CorrespondenceStatus::kOk);
+  EXPECT_EQ(ends1.count, off.count + 3 * shaped);
+  config.shapeWeight = 1.5f;
+  Result<CorrespondenceBuilder> bad = CorrespondenceBuilder::create(model_.mesh(), camera_, config);
+  ASSERT_FALSE(bad.isOk());
+  EXPECT_NE(bad.message().find("ik.shape_weight"), std::string::npos);
+}
+
+// A prior off the truth in rotation only (15° about a random axis; fingers and wrist position
+// right), default covariances: three rounds of render, correspond, solve, with centroids alone
+// and with the patches' shape at the tracker's weight (s = 1: the elongated patches pull
+// through their axis ends). The ends see the turn of a patch that its centroid does not.
+// Measured on x86-64 (12 scenes): rotation 15° -> 4.42° with centroids, 4.18° with the shape
+// (0.95x), joint error 5.70 -> 5.43 mm (0.95x); the bounds (0.98x) leave a margin for other
+// architectures' renders (docs/IK.md, "Known issue"). A small gain: the prior's pull dominates.
+TEST_F(IkCorrespondences, ShapeConstraintsRecoverARotatedPriorBetterThanCentroids) {
+  Result<IkSolver> solver = IkSolver::create(model_, camera_, defaultIkCovariances());
+  ASSERT_TRUE(solver.isOk()) << solver.message();
+  constexpr int kScenes = 12;
+  std::array<double, 2> rotationDeg{}, jointMm{};
+  for (int scene = 0; scene < kScenes; ++scene) {
+    std::mt19937 rng(300u + static_cast<std::uint32_t>(scene));
+    truth_ = iktest::frontalPose(model_, rng);
+    prior_ = truth_;
+    std::normal_distribution<float> n(0.0f, 1.0f);
+    const Vec3f axis = Vec3f(n(rng), n(rng), n(rng)).normalized();
+    setPoseRotation(prior_, Eigen::Quaternionf(Eigen::AngleAxisf(15.0f * iktest::kDeg, axis)) *
+                                poseRotation(truth_));
+    observed_.render(rasterizer_, model_, camera_, truth_);
+    for (std::size_t withShape = 0; withShape < 2; ++withShape) {
+      CorrespondenceConfig config;
+      config.shapeWeight = withShape ? 1.0f : 0.0f;
+      CorrespondenceBuilder b = builder(config);
+      HandPose q = prior_;
+      for (int round = 0; round < 3; ++round) {
+        predicted_.render(rasterizer_, model_, camera_, q);
+        IkConstraintSet set;
+        ASSERT_EQ(b.build(predicted_.predicted(), observed_.ids.view(), whole(), set),
+                  CorrespondenceStatus::kOk);
+        IkProblem p;
+        p.prior = prior_;
+        p.start = q;
+        p.constraints = set.view();
+        const IkResult r = solver->solve(p);
+        ASSERT_EQ(r.status, IkStatus::kOk);
+        q = r.pose;
+      }
+      rotationDeg[withShape] += poseRotation(q).angularDistance(poseRotation(truth_)) / iktest::kDeg;
+      jointMm[withShape] += iktest::jointErrorMm(model_, q, truth_);
+    }
+  }
+  std::printf("prior 15 deg off: centroids %.2f deg, %.2f mm; with shape (s = 1) %.2f deg, %.2f mm\n",
+              rotationDeg[0] / kScenes, jointMm[0] / kScenes, rotationDeg[1] / kScenes,
+              jointMm[1] / kScenes);
+  EXPECT_LT(rotationDeg[1], 0.98 * rotationDeg[0]);
+  EXPECT_LT(jointMm[1], 0.98 * jointMm[0]);
 }
 
 }  // namespace

@@ -23,17 +23,21 @@ TEST(IkNoAllocation, CorrespondencesAndSolveAllocateNothing) {
   const HandPose prior = iktest::perturb(m, truth, rng);
   observed.render(rasterizer, m, cam, truth);
   predicted.render(rasterizer, m, cam, prior);
+  CorrespondenceConfig shape;  // the patch shape on: its ellipses and axis ends too
+  shape.shapeWeight = 1.0f;
   Result<CorrespondenceBuilder> builder = CorrespondenceBuilder::create(m.mesh(), cam);
+  Result<CorrespondenceBuilder> shaped = CorrespondenceBuilder::create(m.mesh(), cam, shape);
   Result<IkSolver> solver = IkSolver::create(m, cam, defaultIkCovariances());
-  ASSERT_TRUE(builder.isOk() && solver.isOk());
+  ASSERT_TRUE(builder.isOk() && shaped.isOk() && solver.isOk());
   const ImageRegion region = ImageRegion::whole(cam.width, cam.height);
   IkConstraintSet set;
   IkProblem p;
   p.prior = prior;
   p.previous = truth;
   const long before = testing::allocationCount();
-  for (int frame = 0; frame < 3; ++frame) {
-    ASSERT_EQ(builder->build(predicted.predicted(), observed.ids.view(), region, set),
+  for (int frame = 0; frame < 4; ++frame) {
+    CorrespondenceBuilder& b = frame % 2 == 0 ? builder.value() : shaped.value();
+    ASSERT_EQ(b.build(predicted.predicted(), observed.ids.view(), region, set),
               CorrespondenceStatus::kOk);
     p.constraints = set.view();
     const IkResult r = solver->solve(p);
