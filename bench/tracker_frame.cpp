@@ -52,7 +52,19 @@ int run(int argc, char** argv) {
   app.add_flag("--wall", wall, "Time with the wall clock instead of the thread's CPU time");
   app.add_option("--write-frames", framesOut, "Also write the frames (for tracker_count)");
   app.add_option("--write-colours", coloursOut, "Also write the session's colour model (for tracker_count)");
+  std::vector<std::string> hypotheses;
+  app.add_option("--hypotheses", hypotheses,
+                 "Also fit these priors and keep the best-explaining answer (cluster, previous;\n"
+                 "hypothesis_stage.h), on top of the defaults")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"cluster", "previous"}));
+  app.add_option("--hypotheses-below", options.tracker.hypotheses.fitBelow,
+                 "... only when the blend's answer agrees with fewer than this fraction of the glove pixels");
   CLI11_PARSE(app, argc, argv);
+  for (const std::string& h : hypotheses) {
+    options.tracker.hypotheses.otherCluster |= h == "cluster";
+    options.tracker.hypotheses.previous |= h == "previous";
+  }
   if (noIk) options.tracker.stages.ik = options.tracker.stages.whiteBalance = false;
   options.tracker.stages.region = !noRegion;
   options.tracker.stages.localise = !noLocate;

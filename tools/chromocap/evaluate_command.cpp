@@ -18,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <string>
 #include <vector>
 
 namespace chromocap::cli {
@@ -301,6 +302,28 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--rotation-search-below-patches", args->session.tracker.rotationSearch.searchBelowPatches,
                   "Run the rotation search only when fewer than this many palm-bone patches are\n"
                   "visible in the prior's rendering (0: every frame)")->capture_default_str();
+  cmd->add_option_function<std::vector<std::string>>(
+         "--hypotheses",
+         [args](const std::vector<std::string>& names) {
+           HypothesisConfig& h = args->session.tracker.hypotheses;
+           for (const std::string& n : names) {
+             h.otherCluster |= n == "cluster";
+             h.previous |= n == "previous";
+             h.rotationSearch |= n == "search";
+           }
+         },
+         "§4.3 the IK also from these priors, the final pose whose rendering agrees best with the\n"
+         "classified colours kept (hypothesis_stage.h; comma-separated): cluster (the neighbours'\n"
+         "other rotation group), previous (the last frame's pose), search (the rotation search's\n"
+         "answer; needs --rotation-search-deg or --rotation-search-neighbours)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"cluster", "previous", "search"}));
+  cmd->add_option("--hypothesis-margin", args->session.tracker.hypotheses.margin,
+                  "A hypothesis replaces the lookup's blend only when its agreement beats the\n"
+                  "blend's by more than this fraction of the region's glove pixels")->capture_default_str();
+  cmd->add_option("--hypotheses-below", args->session.tracker.hypotheses.fitBelow,
+                  "Fit the other hypotheses only when the blend's answer agrees with fewer than this\n"
+                  "fraction of the region's glove pixels (1: every frame)")->capture_default_str();
   cmd->add_option("--gate-max-growth", args->session.tracker.silhouetteGate.maxGrowth,
                   "The silhouette gate keeps at most this x the predicted area (silhouette_gate.h;\n"
                   "100: no cap)")->capture_default_str();

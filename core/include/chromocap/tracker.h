@@ -88,6 +88,23 @@ struct RotationSearchConfig {
   bool enabled() const { return stepDeg > 0.0f || neighbourCandidates > 0; }
 };
 
+// §4.3 / §5.3.4 from more than one prior: besides the lookup's blend (a), the IK runs from
+// each hypothesis switched on here and the final pose whose rendering agrees best with the
+// classified colours is kept (core/src/tracker/hypothesis_stage.h). Off unless enabled().
+struct HypothesisConfig {
+  bool otherCluster = false;    // (b) the blend of the neighbours' other rotation group
+  bool previous = false;        // (c) the previous frame's final pose, moved with the crop
+  bool rotationSearch = false;  // (d) the rotation search's answer (needs rotationSearch.enabled())
+  float clusterDeg = 30.0f;     // (b): a neighbour this far from the best one's rotation starts a group
+  // A hypothesis replaces (a) only when its agreement beats (a)'s by more than this fraction
+  // of the classified glove pixels in the hand's region.
+  float margin = 0.05f;
+  // The others are fitted only when (a)'s final pose agrees with fewer than this fraction of
+  // those pixels (1: every frame): an answer that explains the image costs one fit.
+  float fitBelow = 1.0f;
+  bool enabled() const { return otherCluster || previous || rotationSearch; }
+};
+
 struct TrackerConfig {
   TrackerStages stages;
   LookupMethod lookup = LookupMethod::Auto;
@@ -127,6 +144,7 @@ struct TrackerConfig {
   // 0: Eq. 4.1 alone. The first frame after a loss has no q_h and uses Eq. 4.1.
   float temporalBlendGain = 0.0f;
   RotationSearchConfig rotationSearch;
+  HypothesisConfig hypotheses;
   WhiteBalanceTrackerConfig whiteBalance;
   // While tracking, the search region's half side is (1 + regionMargin) times the previous
   // crop's, at least regionMinHalfSize pixels; the whole frame is searched again on loss and
@@ -206,6 +224,10 @@ struct TrackerDiagnostics {
   IkConstraintSet constraints;    // §4.3 IK constraints of the last solve
   IkResult ik;                    // the last solve (when the stage ran)
   HandPose prior = HandPose::Zero();  // q_p: the blended, placed estimate before IK
+  // With TrackerConfig::hypotheses: whose fit is the answer (0 the blend, 1 the other rotation
+  // group, 2 the previous pose, 3 the rotation search; hypothesis_stage.h) and how many ran.
+  int hypothesis = 0;
+  int hypothesesFitted = 0;
   bool cropFound = false;
   Crop crop;
   TinyImage query;

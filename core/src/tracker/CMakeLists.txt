@@ -13,5 +13,6 @@ target_sources(chromocap_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/pose_render.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/refine_stage.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/rotation_search.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/hypothesis_stage.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ik_stage.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/multi_hand_tracker.cpp)

@@ -6,6 +6,7 @@
 #include "chromocap/tracker.h"
 #include "tracker/blend_stage.h"
 #include "tracker/classify_stage.h"
+#include "tracker/hypothesis_stage.h"
 #include "tracker/ik_stage.h"
 #include "tracker/locate_stage.h"
 #include "tracker/pose_render.h"
@@ -35,6 +36,7 @@ struct Tracker::Pipeline {
   std::optional<tracking::RefineStage> refine;  // with IK
   std::optional<tracking::IkStage> ik;
   std::optional<tracking::RotationSearch> rotation;  // with IK and rotationSearch.enabled()
+  std::optional<tracking::HypothesisStage> hypotheses;  // with IK and hypotheses.enabled()
   int expectedPixels = 0;  // the last final pose's rendered area (0 after a loss)
   // A whole-frame search's §5.1 modes and their regions (Tracker::locateHand).
   std::array<LocatorResult, kMaxLocatorCandidates> modes{};

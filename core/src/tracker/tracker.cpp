@@ -46,7 +46,7 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
                              {config.regionMargin, config.regionMinHalfSize, config.fullSearchInterval}),
       std::nullopt, std::move(classify.value()), std::nullopt, nullptr, nullptr,
       tracking::BlendStage(config.ikCovariances, on.temporal ? config.temporalBlendGain : 0.0f), std::nullopt,
-      std::nullopt, std::nullopt, std::nullopt, 0});
+      std::nullopt, std::nullopt, std::nullopt, std::nullopt, 0});
   if (on.silhouetteGate) p->gate.emplace(camera.width, camera.height, config.silhouetteGate);
   if (config.touchCut.candidates > 0) p->touchCut.emplace(camera.width, camera.height, config.touchCut);
   if (on.localise) {
@@ -84,6 +84,7 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
     p->ik.emplace(std::move(ik.value()));
     if (config.rotationSearch.enabled())
       p->rotation.emplace(model, camera, garment, config.rotationSearch);
+    if (config.hypotheses.enabled()) p->hypotheses.emplace(model, camera, garment, config.hypotheses);
   }
   return std::unique_ptr<Tracker>(new Tracker(config, database, model, camera, clock, std::move(p)));
 }
@@ -282,7 +283,8 @@ bool Tracker::keepTrack() const {
 }
 
 // §5.3.3-§5.3.5 after the lookup: rasterize the prior, re-classify with it, IK, and W for the
-// next frame from the final pose. Returns the final pose.
+// next frame from the final pose. With TrackerConfig::hypotheses the IK runs from each of a few
+// priors and the best-explaining answer is kept (hypothesis_stage.h). Returns the final pose.
 HandPose Tracker::refine(const Frame& frame, const HandPose& lookedUp) {
   StageTimes& times = diagnostics_.times;
   // Only the hand's box: a glove-coloured object elsewhere in the classified region would
@@ -290,45 +292,93 @@ HandPose Tracker::refine(const Frame& frame, const HandPose& lookedUp) {
   diagnostics_.refined = tracking::handRegion(diagnostics_.hand, diagnostics_.region);
   const ImageRegion& region = diagnostics_.refined;
   std::uint64_t t = now();
-  // The rotation that explains the classified colours best becomes the IK's prior.
-  const HandPose& prior = p_->rotation ? p_->rotation->search(lookedUp, p_->ik->previous(),
-                                                              p_->classify.ids(), region)
-                                       : lookedUp;
-  HandPose q = prior;
-  // The refine stage's colours are this frame's only if it ran: when the prior renders nothing
-  // in the region it does not, and its buffer still holds the last frame's region.
+  // The rotation that explains the classified colours best becomes the IK's prior, or, with
+  // hypotheses.rotationSearch, one hypothesis beside the lookup's.
+  const HandPose& searched = p_->rotation ? p_->rotation->search(lookedUp, p_->ik->previous(),
+                                                                 p_->classify.ids(), region)
+                                          : lookedUp;
+  const HandPose& prior = p_->hypotheses && config_.hypotheses.rotationSearch ? lookedUp : searched;
+  // One hypothesis h fitted: h rendered, the refine stage's colours from it, the IK with h as
+  // q_p and start, the later rounds from the answer. The times add up over the hypotheses.
+  // The refine stage's colours are the last fit's only if it ran: when h renders nothing in the
+  // region it does not, and its buffer still holds an earlier region.
   bool refined = false;
-  if (p_->ik) {
-    const int rendered = p_->render->render(prior, region);
+  auto fit = [&](const HandPose& h) {
+    HandPose q = h;
+    const int rendered = p_->render->render(h, region);
     const std::uint64_t t1 = now();
-    times.predict = t1 - t;
-    if (rendered > 0) {
-      p_->refine->refine(frame.image, region, p_->classify.whiteBalanceQ12(),
-                         p_->render->patchIds(), 2.0f * diagnostics_.crop.halfSize);
-      refined = true;
-      const std::uint64_t t2 = now();
-      times.refine = t2 - t1;
-      const IkResult& ik = p_->ik->solve(p_->render->predicted(), p_->refine->patches(), region, prior);
-      diagnostics_.ik = ik;
+    times.predict += t1 - t;
+    t = t1;
+    refined = rendered > 0;
+    if (!refined) return q;
+    p_->refine->refine(frame.image, region, p_->classify.whiteBalanceQ12(), p_->render->patchIds(),
+                       2.0f * diagnostics_.crop.halfSize);
+    const std::uint64_t t2 = now();
+    times.refine += t2 - t1;
+    const IkResult& ik = p_->ik->solve(p_->render->predicted(), p_->refine->patches(), region, h);
+    diagnostics_.ik = ik;
+    diagnostics_.constraints = p_->ik->constraints();
+    if (ik.status == IkStatus::kOk) q = ik.pose;
+    // §5.3.4 step 4 again: the correspondences of the first solve pair each observed
+    // centroid with the prior's rendering; rendered at the answer they pair better, and a
+    // solve from there (same prior, same observed patches) corrects what the first left.
+    for (int round = 1; round < config_.ikRounds && ik.status == IkStatus::kOk; ++round) {
+      if (p_->render->render(q, region) == 0) break;
+      const IkResult& again = p_->ik->solve(p_->render->predicted(), p_->refine->patches(), region, h, q);
+      if (again.status != IkStatus::kOk) break;
+      q = again.pose;
+      diagnostics_.ik = again;
       diagnostics_.constraints = p_->ik->constraints();
-      if (ik.status == IkStatus::kOk) q = ik.pose;
-      // §5.3.4 step 4 again: the correspondences of the first solve pair each observed
-      // centroid with the prior's rendering; rendered at the answer they pair better, and a
-      // solve from there (same prior, same observed patches) corrects what the first left.
-      for (int round = 1; round < config_.ikRounds && ik.status == IkStatus::kOk; ++round) {
-        if (p_->render->render(q, region) == 0) break;
-        const IkResult& again = p_->ik->solve(p_->render->predicted(), p_->refine->patches(), region, prior, q);
-        if (again.status != IkStatus::kOk) break;
-        q = again.pose;
-        diagnostics_.ik = again;
-        diagnostics_.constraints = p_->ik->constraints();
-      }
-      p_->ik->remember(q);
-      t = now();
-      times.ik = t - t2;
-    } else {
-      t = t1;
     }
+    t = now();
+    times.ik += t - t2;
+    return q;
+  };
+  HandPose q = prior;
+  diagnostics_.hypothesis = 0;
+  diagnostics_.hypothesesFitted = 0;
+  if (p_->ik) {
+    q = fit(prior);
+    // The other hypotheses when (a)'s answer explains the image too little (fitBelow); the
+    // winner's buffers and diagnostics must be those of the frame's answer, so a winner that
+    // was not the last fit, (a) included, is fitted again (deterministic: the same pose).
+    int alternatives = 0;
+    if (p_->hypotheses) {
+      const std::span<const Neighbour> used(diagnostics_.neighbours.data(),
+                                            config_.stages.blend ? static_cast<std::size_t>(diagnostics_.neighbourCount) : 1);
+      alternatives = p_->hypotheses->prepare(database_, used, diagnostics_.crop, database_.metadata().referenceDepthMm,
+                                             model_.handLengthMm() / database_.metadata().handLengthMm,
+                                             p_->ik->previous(), prior, searched);
+    }
+    if (alternatives > 0 && refined) {
+      int glove = 0;
+      p_->render->render(q, region, tracking::RenderMaps::kPatchIds);
+      const int kept = p_->hypotheses->agreement(p_->render->patchIds(), p_->classify.ids(), region, glove);
+      times.ik += now() - t;  // the scores' renders count as the IK's
+      t = now();
+      if (p_->hypotheses->worthTrying(kept, glove)) {
+        int best = -1, bestScore = kept;
+        std::array<HandPose, tracking::kMaxHypotheses> fitted;
+        for (int i = 0; i < alternatives; ++i) {
+          const auto k = static_cast<std::size_t>(i);
+          fitted[k] = fit(p_->hypotheses->hypothesis(i));
+          p_->render->render(fitted[k], region, tracking::RenderMaps::kPatchIds);
+          const int score = p_->hypotheses->agreement(p_->render->patchIds(), p_->classify.ids(), region, glove);
+          if (p_->hypotheses->replaces(score, kept, glove) && score > bestScore) bestScore = score, best = i;
+          times.ik += now() - t;
+          t = now();
+        }
+        if (best >= 0) {
+          diagnostics_.hypothesis = static_cast<int>(p_->hypotheses->source(best));
+          q = best == alternatives - 1 ? fitted[static_cast<std::size_t>(best)] : fit(p_->hypotheses->hypothesis(best));
+        } else {
+          q = fit(prior);
+        }
+        diagnostics_.hypothesesFitted = alternatives + 1;
+      }
+    }
+    if (p_->hypotheses) p_->hypotheses->remember(diagnostics_.crop);
+    if (refined) p_->ik->remember(q);
   }
   // q's patch ids serve both §5.3.5 (W from them) and the gate (the next frame's prediction).
   if (config_.stages.whiteBalance || p_->gate) {

@@ -42,6 +42,15 @@ Status TrackerConfig::validate() const {
   if (rotationSearch.downscale < 1 || rotationSearch.downscale > 8)
     return Status::error("tracker.rotation_search.downscale: " +
                          std::to_string(rotationSearch.downscale) + " is outside 1..8");
+  if (hypotheses.rotationSearch && !rotationSearch.enabled())
+    return Status::error("tracker.hypotheses.rotation_search: needs the rotation search on "
+                         "(tracker.rotation_search.step_deg or neighbour_candidates)");
+  if (!(hypotheses.clusterDeg > 0.0f && hypotheses.clusterDeg <= 180.0f))
+    return Status::error("tracker.hypotheses.cluster_deg: must be in (0, 180]");
+  if (!(hypotheses.margin >= 0.0f && hypotheses.margin <= 1.0f))
+    return Status::error("tracker.hypotheses.margin: must be 0..1");
+  if (!(hypotheses.fitBelow >= 0.0f && hypotheses.fitBelow <= 1.0f))
+    return Status::error("tracker.hypotheses.fit_below: must be 0..1");
   if (!(confidenceScalePx > 0.0f))
     return Status::error("tracker.confidence_scale_px: must be positive");
   if (!(regionMargin >= 0.0f && regionMargin <= 10.0f))

@@ -15,3 +15,6 @@ target_include_directories(blend_stage_test PRIVATE ${PROJECT_SOURCE_DIR}/core/s
 chromocap_add_test(NAME touch_cut_test SOURCES touch_cut_test.cpp
   LIBS chromocap::core chromocap_allocation_counter LABELS core)
 target_include_directories(touch_cut_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+chromocap_add_test(NAME hypothesis_stage_test SOURCES hypothesis_stage_test.cpp
+  LIBS chromocap::core chromocap_allocation_counter LABELS core)
+target_include_directories(hypothesis_stage_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)

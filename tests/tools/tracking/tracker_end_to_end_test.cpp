@@ -305,7 +305,30 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
     }
     EXPECT_EQ(testing::allocationCount() - searchBefore, 0);
   }
+  // The same with every hypothesis of hypothesis_stage.h fitted each frame (the neighbours'
+  // other rotation group, q_h at this crop, the rotation search's answer) and no margin, so
+  // that winners other than the blend are fitted again too.
+  spread.rotationSearch = RotationSearchConfig{12.0f, 2, 2};
+  spread.hypotheses.otherCluster = true;
+  spread.hypotheses.previous = true;
+  spread.hypotheses.rotationSearch = true;
+  spread.hypotheses.margin = 0.0f;
+  ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
+  for (int i = 0; i < 3; ++i) {
+    f.image = frames[static_cast<std::size_t>(i)].view();
+    s.tracker->track(f);
+  }
+  const long hypothesesBefore = testing::allocationCount();
+  int switched = 0;
+  for (std::size_t i = 3; i < frames.size(); ++i) {
+    f.image = frames[i].view();
+    s.tracker->track(f);
+    switched += s.tracker->diagnostics().hypothesis != 0;
+  }
+  EXPECT_EQ(testing::allocationCount() - hypothesesBefore, 0);
+  EXPECT_GT(switched, 0);  // the re-fit of a winner ran, and allocated nothing either
   spread.rotationSearch = TrackerConfig{}.rotationSearch;
+  spread.hypotheses = TrackerConfig{}.hypotheses;
   ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
 }
 

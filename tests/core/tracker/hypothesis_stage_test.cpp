@@ -1,0 +1,205 @@
+// HypothesisStage (hypothesis_stage.h): the final pose that explains the classified colours
+// replaces the lookup's by more than the margin, the right blend is kept, the neighbours'
+// second rotation group is found, q_h moves with the crop, and nothing allocates.
+#include "tracker/hypothesis_stage.h"
+
+#include "../database/database_test_support.h"
+
+#include "chromocap/pose_math.h"
+#include "tracker/pose_render.h"
+
+#include <gtest/gtest.h>
+
+#include "allocation_counter.h"
+
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+namespace chromocap::tracking {
+namespace {
+
+constexpr float kDeg = std::numbers::pi_v<float> / 180.0f;
+constexpr ImageRegion kRegion{160, 80, 480, 400};
+
+// A hand 450 mm away, fingers between open and a loose fist, turned up to 40° about a random
+// axis; its rendering's colours stand for the classified frame.
+struct Scene {
+  HandModel model = HandModel::create();
+  CameraIntrinsics camera;
+  Garment garment = defaultGlove();
+  Image<std::uint8_t> colours{camera.width, camera.height};
+  PoseRender render{model, camera};
+
+  HandPose truth(std::mt19937& rng) const {
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    HandPose q = HandModel::neutralPose();
+    q[dof::kTx] = -20.0f + 40.0f * u(rng);
+    q[dof::kTy] = -20.0f + 40.0f * u(rng);
+    q[dof::kTz] = 450.0f;
+    for (int i = dof::kFirstFinger; i < kDofCount; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const float a = 0.1f + 0.5f * u(rng);
+      q[i] = (1.0f - a) * model.lowerLimits()[k] + a * model.upperLimits()[k];
+    }
+    const Vec3f axis = Vec3f(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f).normalized();
+    setPoseRotation(q, Eigen::Quaternionf(Eigen::AngleAxisf(40.0f * kDeg * u(rng), axis)) * poseRotation(q));
+    return model.clampToLimits(q);
+  }
+  void observe(const HandPose& q) {
+    PosedMesh posed;
+    model.pose(q, posed);
+    Rasterizer r(camera.width, camera.height);
+    ASSERT_EQ(r.render(model.mesh(), posed, camera, {colours.view(), {}, {}}), RenderStatus::kOk);
+    for (int y = 0; y < camera.height; ++y)
+      for (int x = 0; x < camera.width; ++x) {
+        std::uint8_t& id = colours.at(x, y);
+        if (id != kBackground) id = garment.patchColour[static_cast<std::size_t>(id - 1)];
+      }
+  }
+  // q turned by `deg` about a random axis through its posed mesh's centroid (where the crop
+  // puts the hand), as a wrong prior's rotation is.
+  HandPose turned(const HandPose& q, float deg, std::mt19937& rng) const {
+    std::normal_distribution<float> n(0.0f, 1.0f);
+    PosedMesh posed;
+    model.pose(q, posed);
+    Vec3f c = Vec3f::Zero();
+    for (const Vec3f& v : posed.vertices) c += v;
+    c /= static_cast<float>(posed.vertices.size());
+    const Eigen::Quaternionf turn(Eigen::AngleAxisf(deg * kDeg, Vec3f(n(rng), n(rng), n(rng)).normalized()));
+    HandPose p = q;
+    setPoseRotation(p, turn * poseRotation(q));
+    p.segment<3>(dof::kTx) = c + turn * (q.segment<3>(dof::kTx) - c);
+    return p;
+  }
+  int score(const HypothesisStage& stage, const HandPose& q, int& glove) {
+    render.render(q, kRegion, RenderMaps::kPatchIds);
+    return stage.agreement(render.patchIds(), colours.view(), kRegion, glove);
+  }
+};
+
+TEST(HypothesisStage, TheRightHypothesisReplacesABlendTurned30Degrees) {
+  Scene s;
+  const HypothesisStage stage(s.model, s.camera, s.garment, HypothesisConfig{});
+  std::mt19937 rng(3);
+  for (int i = 0; i < 6; ++i) {
+    const HandPose truth = s.truth(rng);
+    s.observe(truth);
+    const HandPose wrong = s.turned(truth, 30.0f, rng);
+    const HandPose right = s.turned(truth, 3.0f, rng);  // a fit is never exact
+    int glove = 0;
+    const int kept = s.score(stage, wrong, glove);
+    const int candidate = s.score(stage, right, glove);
+    std::printf("scene %d: blend 30 deg off %d, hypothesis 3 deg off %d, of %d glove pixels\n", i, kept,
+                candidate, glove);
+    EXPECT_GT(glove, 1000);
+    EXPECT_TRUE(stage.replaces(candidate, kept, glove)) << "scene " << i;
+  }
+}
+
+TEST(HypothesisStage, KeepsABlendThatIsRight) {
+  Scene s;
+  const HypothesisStage stage(s.model, s.camera, s.garment, HypothesisConfig{});
+  std::mt19937 rng(5);
+  for (int i = 0; i < 6; ++i) {
+    const HandPose truth = s.truth(rng);
+    s.observe(truth);
+    int glove = 0;
+    const int kept = s.score(stage, s.turned(truth, 0.5f, rng), glove);
+    // A hypothesis 30° off loses; the exact truth scores higher than the blend 0.5° off but
+    // within the margin, so the blend is kept (no switch on a fit's noise).
+    EXPECT_FALSE(stage.replaces(s.score(stage, s.turned(truth, 30.0f, rng), glove), kept, glove)) << "scene " << i;
+    const int exact = s.score(stage, truth, glove);
+    std::printf("scene %d: exact %d, 0.5 deg off %d, of %d glove pixels\n", i, exact, kept, glove);
+    EXPECT_GE(exact, kept) << "scene " << i;
+    EXPECT_FALSE(stage.replaces(exact, kept, glove)) << "scene " << i << ": " << exact << " vs " << kept;
+    // With no margin the exact truth replaces it.
+    HypothesisConfig noMargin;
+    noMargin.margin = 0.0f;
+    EXPECT_EQ(HypothesisStage(s.model, s.camera, s.garment, noMargin).replaces(exact, kept, glove), exact > kept);
+  }
+}
+
+// Rendered against background only, a pose covering more pixels scores lower: every glove
+// pixel over background is a disagreement, and background on both sides counts nothing.
+TEST(HypothesisStage, AgreementCountsAgreeingMinusDisagreeingPixels) {
+  Scene s;
+  const HypothesisStage stage(s.model, s.camera, s.garment, HypothesisConfig{});
+  s.colours.fill(kBackground);
+  int glove = -1;
+  HandPose q = HandModel::neutralPose();
+  q[dof::kTz] = 450.0f;
+  const int rendered = s.render.render(q, kRegion, RenderMaps::kPatchIds);
+  EXPECT_EQ(stage.agreement(s.render.patchIds(), s.colours.view(), kRegion, glove), -rendered);
+  EXPECT_EQ(glove, 0);
+  s.observe(q);
+  EXPECT_EQ(stage.agreement(s.render.patchIds(), s.colours.view(), kRegion, glove), rendered);
+  EXPECT_EQ(glove, rendered);
+}
+
+// Five neighbours in two rotation groups 40° apart, interleaved in rank: the group the best
+// one is not in is found, best first; neighbours within 10° of each other do not split.
+TEST(HypothesisStage, FindsTheNeighboursOtherRotationGroup) {
+  std::mt19937 rng(29);
+  Scene s;
+  const HandPose base = s.truth(rng);
+  const HandPose other = s.turned(base, 40.0f, rng);
+  DatabaseWriter w(testing::testMetadata());
+  const std::array<int, 5> group{0, 1, 0, 1, 1};
+  for (std::uint32_t i = 0; i < 5; ++i) {
+    DatabaseEntry e = testing::syntheticEntry(i);
+    e.pose = s.turned(group[i] == 0 ? base : other, 4.0f, rng);
+    e.pose.segment<3>(dof::kTx).setZero();
+    ASSERT_TRUE(w.add(e).isOk());
+  }
+  const testing::OpenedDatabase db = testing::openBytes(testing::serialised(w));
+  ASSERT_TRUE(db.view.isOk()) << db.view.message();
+  const std::array<Neighbour, 5> neighbours{{{0, 10}, {1, 11}, {2, 12}, {3, 13}, {4, 14}}};
+  std::array<Neighbour, kMaxNeighbours> out{};
+  const long before = testing::allocationCount();
+  const std::size_t n = otherRotationGroup(db.view.value(), neighbours, 20.0f * kDeg, out);
+  EXPECT_EQ(testing::allocationCount() - before, 0);
+  ASSERT_EQ(n, 3u);
+  EXPECT_EQ(out[0].index, 1u);
+  EXPECT_EQ(out[1].index, 3u);
+  EXPECT_EQ(out[2].index, 4u);
+  EXPECT_EQ(otherRotationGroup(db.view.value(), neighbours, 60.0f * kDeg, out), 0u);
+  EXPECT_EQ(otherRotationGroup(db.view.value(), std::span(neighbours).first(1), 20.0f * kDeg, out), 0u);
+}
+
+// prepare(): the sources in order, q_h moved as the crop moved, the search's answer only when
+// it is not the blend itself, and no allocation.
+TEST(HypothesisStage, PreparesThePreviousPoseAtThisCropAndTheSearchsAnswer) {
+  Scene s;
+  HypothesisConfig config;
+  config.previous = true;
+  config.rotationSearch = true;
+  HypothesisStage stage(s.model, s.camera, s.garment, config);
+  std::mt19937 rng(31);
+  const HandPose previous = s.truth(rng);
+  const HandPose blended = s.turned(previous, 10.0f, rng);
+  const HandPose searched = s.turned(blended, 5.0f, rng);
+  const testing::OpenedDatabase db = testing::openBytes(testing::serialised(testing::syntheticWriter(2)));
+  ASSERT_TRUE(db.view.isOk()) << db.view.message();
+  const DatabaseView& none = db.view.value();  // unused without config.otherCluster
+  stage.remember(Crop{300.0f, 200.0f, 60.0f});
+  const Crop crop{312.0f, 195.0f, 62.0f};
+  const long before = testing::allocationCount();
+  ASSERT_EQ(stage.prepare(none, {}, crop, 500.0f, 1.0f, previous, blended, searched), 2);
+  EXPECT_EQ(testing::allocationCount() - before, 0);
+  EXPECT_EQ(stage.source(0), HypothesisSource::kPrevious);
+  EXPECT_EQ(stage.source(1), HypothesisSource::kRotationSearch);
+  EXPECT_EQ(stage.hypothesis(1), searched);
+  const HandPose& moved = stage.hypothesis(0);
+  EXPECT_EQ(moved.segment<23>(3), previous.segment<23>(3));  // rotation and fingers are q_h's
+  const Vec2d from = s.camera.project(previous.segment<3>(dof::kTx).cast<double>());
+  const Vec2d to = s.camera.project(moved.segment<3>(dof::kTx).cast<double>());
+  EXPECT_NEAR(to.x() - from.x(), 12.0, 1e-3);
+  EXPECT_NEAR(to.y() - from.y(), -5.0, 1e-3);
+  EXPECT_NEAR(moved[dof::kTz], previous[dof::kTz], 1e-3f);
+  // No q_h (after a loss), and a search that kept the blend: nothing but (a).
+  EXPECT_EQ(stage.prepare(none, {}, crop, 500.0f, 1.0f, std::nullopt, blended, blended), 0);
+}
+
+}  // namespace
+}  // namespace chromocap::tracking
