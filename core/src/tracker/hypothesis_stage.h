@@ -35,7 +35,8 @@
 //
 // Off by default: measured on the 20k database (docs/RESULTS.md, issue 8 "session 9") it
 // makes no run clearly worse and the mean of the 17 runs falls 12.12 -> 10.71 mm with (b) and
-// (c), but it doubles the frame cost (4.2 -> 8.3 ms on the Release 100k bench).
+// (c), but it doubles the frame cost (4.1 -> 9.0 ms on the Release 100k bench; 5.4 ms with
+// fitBelow 0.8).
 #pragma once
 
 #include "chromocap/camera.h"
