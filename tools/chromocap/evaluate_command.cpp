@@ -281,6 +281,9 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--area-ratio-power", args->session.tracker.correspondences.areaRatioPower,
                   "§4.3 a patch constraint's weight times (smaller / larger of its observed and\n"
                   "predicted pixel counts) to this power (ik_correspondences.h; 0: off)")->capture_default_str();
+  cmd->add_option("--silhouette-weight", args->session.tracker.silhouette.weight,
+                  "§4.3 outline constraints beside the patch centroids, each of this weight: the\n"
+                  "predicted outline pulled onto the observed glove mask's (ik_silhouette.h; 0: off)")->capture_default_str();
   cmd->add_option("--rotation-search-deg", args->session.tracker.rotationSearch.stepDeg,
                   "§4.3 the prior's rotation chosen before the IK among turns of this many degrees\n"
                   "about each camera axis, by matching their renderings with the classified colours\n"

@@ -21,6 +21,9 @@ struct IkConstraint {
   float weight = 1.0f;              // in (0, 1]; scales R^-1 (more pixels, firmer centroid)
   std::uint8_t patch = 0;           // 1..kPatchCount, for diagnostics
   Vec2f predicted = Vec2f::Zero();  // the patch's centroid in the predicted render, pixels
+  // Zero: the residual is the 2-D gap to target(). A unit vector: only the gap along it counts
+  // (a point-to-line constraint; ik_silhouette.h's outline points, free to slide along it).
+  Vec2f normal = Vec2f::Zero();
 
   Vec2f target() const { return observed + offset; }
 };

@@ -26,6 +26,7 @@
 #include "chromocap/garment.h"
 #include "chromocap/histogram_locator.h"
 #include "chromocap/ik_correspondences.h"
+#include "chromocap/ik_silhouette.h"
 #include "chromocap/ik_covariances.h"
 #include "chromocap/ik_solver.h"
 #include "chromocap/pose_assisted_classifier.h"
@@ -116,6 +117,8 @@ struct TrackerConfig {
   int ikRounds = 2;
   PoseAssistedConfig poseAssisted;
   CorrespondenceConfig correspondences;
+  // Outline constraints beside the centroids' (ik_silhouette.h; weight 0: off).
+  SilhouetteConfig silhouette;
   IkSolverConfig ik;
   IkCovariances ikCovariances = defaultIkCovariances();
   // §4.3 Q per frame: Q + priorSpreadGain x the k neighbours' spread about their blend (the

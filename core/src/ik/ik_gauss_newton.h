@@ -38,6 +38,13 @@ inline bool hasBadVertex(std::span<const IkConstraint> constraints, int vertexCo
   return false;
 }
 
+// A constraint with a normal counts only the residual along it: r -> n n^T r, J -> n n^T J.
+inline bool alongNormal(const IkConstraint& c, Vec2d& n) {
+  if (c.normal.x() == 0.0f && c.normal.y() == 0.0f) return false;
+  n = c.normal.cast<double>();
+  return true;
+}
+
 // One camera's constraints. `point(vertex)` is the posed vertex in that camera's frame (mm);
 // a vertex behind the near plane has no projection and adds nothing.
 template <class PointFn>
@@ -46,7 +53,8 @@ void addConstraintCosts(std::span<const IkConstraint> constraints, const CameraI
   for (const IkConstraint& c : constraints) {
     const Vec3d p = point(c.vertex);
     if (p.z() < kNearPlaneMm) continue;
-    const Vec2d r = c.target().cast<double>() - camera.project(p);
+    Vec2d r = c.target().cast<double>() - camera.project(p);
+    if (Vec2d n; alongNormal(c, n)) r = n * n.dot(r);
     e.cost += c.weight * r.dot(information * r);
     e.squaredPx += r.squaredNorm();
     ++e.used;
@@ -62,8 +70,12 @@ void addConstraintNormals(std::span<const IkConstraint> constraints, const Camer
   for (const IkConstraint& c : constraints) {
     const Vec3d p = point(c.vertex);
     if (p.z() < kNearPlaneMm) continue;
-    const PixelJacobian j = jacobian(c.vertex, p);
-    const Vec2d r = c.target().cast<double>() - camera.project(p);
+    PixelJacobian j = jacobian(c.vertex, p);
+    Vec2d r = c.target().cast<double>() - camera.project(p);
+    if (Vec2d n; alongNormal(c, n)) {
+      r = n * n.dot(r);
+      j = n * (n.transpose() * j);
+    }
     const Eigen::Matrix<double, kDofCount, 2> jw =
         j.transpose() * (static_cast<double>(c.weight) * information);
     h.noalias() += jw * j;

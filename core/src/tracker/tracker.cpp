@@ -79,7 +79,7 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
     p->refine.emplace(std::move(r.value()));
     Result<tracking::IkStage> ik = tracking::IkStage::create(
         model, camera, config.correspondences, config.ik, config.ikCovariances, on.temporal,
-        config.priorSpreadGain);
+        config.priorSpreadGain, config.silhouette);
     if (!ik) return ik.status();
     p->ik.emplace(std::move(ik.value()));
     if (config.rotationSearch.enabled())

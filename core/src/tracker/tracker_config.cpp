@@ -21,6 +21,7 @@ Status TrackerConfig::validate() const {
                          " is outside 1.." + std::to_string(kMaxLocatorCandidates));
   if (ikRounds < 1 || ikRounds > 4)
     return Status::error("tracker.ik_rounds: " + std::to_string(ikRounds) + " is outside 1..4");
+  if (Status s = silhouette.validate(); !s) return Status::error("tracker." + s.message());
   if (!(priorSpreadGain >= 0.0f && priorSpreadGain <= 100.0f))
     return Status::error("tracker.prior_spread_gain: must be 0..100");
   if (!(temporalBlendGain >= 0.0f && temporalBlendGain <= 100.0f))

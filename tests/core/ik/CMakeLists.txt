@@ -24,3 +24,6 @@ if(CMAKE_CROSSCOMPILING)
 endif()
 chromocap_add_test(NAME ik_no_alloc_test SOURCES ik_no_alloc_test.cpp
   LIBS chromocap::core chromocap_allocation_counter LABELS core)
+chromocap_add_test(NAME ik_silhouette_test SOURCES ik_silhouette_test.cpp
+  LIBS chromocap::core chromocap_allocation_counter LABELS core)
+target_compile_options(ik_silhouette_test PRIVATE -ffp-contract=off)

@@ -1,0 +1,158 @@
+// Silhouette constraints for the §4.3 IK: outline samples of the predicted render paired with
+// the observed glove mask's outline along their normals (ik_silhouette.h).
+//
+// Each constraint is point-to-line (IkConstraint::normal = n): only the gap along the normal
+// counts, so the outline may slide along itself as the hand turns. A 2-D point target instead
+// held every sample's place along the outline and, on rendered fists 15 deg off, left twice
+// the rotation error of the centroids alone (3.0 -> 6.9 deg; point-to-line: 2.1 deg,
+// ik_silhouette_test).
+#include "chromocap/ik_silhouette.h"
+
+#include "chromocap/rasterizer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace chromocap {
+namespace {
+
+template <typename T>
+bool fitsCamera(const ImageView<T>& v, const CameraIntrinsics& c) {
+  return !v.empty() && v.width == c.width && v.height == c.height;
+}
+
+// The region less its border band, where the mask ends because the region does.
+ImageRegion inner(const ImageRegion& r) {
+  const int b = SilhouetteBuilder::kBorderPx;
+  return {r.x0 + b, r.y0 + b, r.x1 - b, r.y1 - b};
+}
+
+bool onOutline(ConstIdImageView ids, int x, int y) {
+  return ids.at(x, y) != 0 &&
+         (ids.at(x - 1, y) == 0 || ids.at(x + 1, y) == 0 || ids.at(x, y - 1) == 0 || ids.at(x, y + 1) == 0);
+}
+
+// Away from the predicted glove pixels of the 5x5 window: -sum over glove pixels of (d - b).
+// Zero (a window the mask fills symmetrically, e.g. a one-pixel line) gives false.
+bool outwardNormal(ConstIdImageView ids, int x, int y, Vec2f& n) {
+  int sx = 0, sy = 0;
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx)
+      if (ids.at(x + dx, y + dy) != 0) sx -= dx, sy -= dy;
+  if (sx == 0 && sy == 0) return false;
+  n = Vec2f(static_cast<float>(sx), static_cast<float>(sy)).normalized();
+  return true;
+}
+
+// The observed mask at b + s n, rounded to a pixel; outside `r`: none (-1).
+int maskAt(ConstIdImageView observed, const ImageRegion& r, const Vec2f& b, const Vec2f& n, int s) {
+  const int x = static_cast<int>(std::lround(b.x() + static_cast<float>(s) * n.x()));
+  const int y = static_cast<int>(std::lround(b.y() + static_cast<float>(s) * n.y()));
+  if (!r.contains(x, y)) return -1;
+  return observed.at(x, y) != 0 ? 1 : 0;
+}
+
+// The observed outline along the normal: a glove pixel at s followed outward by two background
+// pixels, all inside r. The smallest |s| up to `range` (ties: outward first); none: false.
+bool observedOutline(ConstIdImageView observed, const ImageRegion& r, const Vec2f& b, const Vec2f& n,
+                     int range, int& found) {
+  for (int k = 0; k <= 2 * range; ++k) {
+    const int s = (k % 2 == 1) ? (k + 1) / 2 : -(k / 2);
+    if (maskAt(observed, r, b, n, s) == 1 && maskAt(observed, r, b, n, s + 1) == 0 &&
+        maskAt(observed, r, b, n, s + 2) == 0) {
+      found = s;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+Status SilhouetteConfig::validate() const {
+  if (!(weight >= 0.0f && weight <= 1.0f)) return Status::error("silhouette.weight: must be 0..1");
+  if (points < 1 || points > kMaxSilhouettePoints)
+    return Status::error("silhouette.points: " + std::to_string(points) + " is outside 1.." +
+                         std::to_string(kMaxSilhouettePoints));
+  if (!(maxDistancePx >= 1.0f && maxDistancePx <= 64.0f))
+    return Status::error("silhouette.max_distance_px: must be 1..64");
+  if (!(depthToleranceMm >= 0.0f))
+    return Status::error("silhouette.depth_tolerance_mm: must be zero or positive");
+  return Status::ok();
+}
+
+Result<SilhouetteBuilder> SilhouetteBuilder::create(const Mesh& mesh, const CameraIntrinsics& camera,
+                                                    const SilhouetteConfig& config) {
+  if (Status s = config.validate(); !s) return s;
+  if (camera.width <= 0 || camera.height <= 0)
+    return Status::error("camera: width and height must be positive");
+  if (mesh.triangles.size() != mesh.trianglePatch.size() || mesh.vertices.empty())
+    return Status::error("mesh: empty, or triangle and patch counts differ");
+  return SilhouetteBuilder(mesh, camera, config);
+}
+
+int SilhouetteBuilder::build(const PredictedRender& predicted, ConstIdImageView observed,
+                             const ImageRegion& region, std::span<IkConstraint> out) const {
+  if (!fitsCamera(predicted.patchIds, camera_) || !fitsCamera(predicted.triangles, camera_) ||
+      !fitsCamera(predicted.depth, camera_) || !fitsCamera(observed, camera_) ||
+      predicted.posed == nullptr || predicted.posed->vertices.size() != mesh_->vertices.size())
+    return 0;
+  const ImageRegion r = region.clippedTo(camera_.width, camera_.height);
+  const ImageRegion in = inner(r);
+  const int capacity = std::min(config_.points, static_cast<int>(out.size()));
+  if (in.empty() || capacity <= 0) return 0;
+  const ConstIdImageView ids = predicted.patchIds;
+
+  int outline = 0;
+  for (int y = in.y0; y < in.y1; ++y)
+    for (int x = in.x0; x < in.x1; ++x) outline += onOutline(ids, x, y) ? 1 : 0;
+  if (outline == 0) return 0;
+  // Every stride-th outline pixel, from the middle of the first stride: `capacity` samples
+  // spread over the outline (fewer when the outline is shorter).
+  const int stride = std::max(1, outline / capacity);
+  const int range = static_cast<int>(config_.maxDistancePx);
+  const auto triangleCount = static_cast<std::int32_t>(mesh_->triangles.size());
+  int k = 0, count = 0;
+  for (int y = in.y0; y < in.y1 && count < capacity; ++y) {
+    for (int x = in.x0; x < in.x1 && count < capacity; ++x) {
+      if (!onOutline(ids, x, y)) continue;
+      if ((k++ % stride) != stride / 2) continue;
+      Vec2f n;
+      if (!outwardNormal(ids, x, y, n)) continue;
+      const Vec2f b(static_cast<float>(x), static_cast<float>(y));
+      int s = 0;
+      if (!observedOutline(observed, r, b, n, range, s)) continue;
+      const std::int32_t t = predicted.triangles.at(x, y);
+      if (t < 0 || t >= triangleCount) continue;
+      // The owning triangle's visible vertex nearest b.
+      std::int32_t best = -1;
+      float bestDistance = std::numeric_limits<float>::infinity();
+      Vec2f bestPixel = Vec2f::Zero();
+      for (const std::uint32_t v : mesh_->triangles[static_cast<std::size_t>(t)]) {
+        const Vec3f& p = predicted.posed->vertices[v];
+        if (p.z() < kNearPlaneMm) continue;
+        const Vec2f px = camera_.project(p.cast<double>()).cast<float>();
+        const int vx = static_cast<int>(std::lround(px.x())), vy = static_cast<int>(std::lround(px.y()));
+        if (!r.contains(vx, vy)) continue;
+        const float depth = predicted.depth.at(vx, vy);
+        if (!(depth > 0.0f && p.z() <= depth + config_.depthToleranceMm)) continue;
+        const float d = (px - b).squaredNorm();
+        if (d < bestDistance) best = static_cast<std::int32_t>(v), bestDistance = d, bestPixel = px;
+      }
+      if (best < 0) continue;
+      IkConstraint& c = out[static_cast<std::size_t>(count++)];
+      c.vertex = best;
+      c.predicted = b;
+      c.observed = b + static_cast<float>(s) * n;
+      c.offset = bestPixel - b;
+      c.weight = config_.weight;
+      c.patch = mesh_->trianglePatch[static_cast<std::size_t>(t)];
+      c.normal = n;
+    }
+  }
+  return count;
+}
+
+}  // namespace chromocap
