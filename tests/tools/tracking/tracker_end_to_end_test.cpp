@@ -306,6 +306,21 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
     EXPECT_EQ(testing::allocationCount() - searchBefore, 0);
   }
   spread.rotationSearch = TrackerConfig{}.rotationSearch;
+  // The same with the silhouette constraints beside the centroids (ik_silhouette.h).
+  spread.silhouette.weight = 0.3f;
+  spread.silhouette.points = kMaxSilhouettePoints;
+  ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
+  for (int i = 0; i < 3; ++i) {
+    f.image = frames[static_cast<std::size_t>(i)].view();
+    s.tracker->track(f);
+  }
+  const long outlineBefore = testing::allocationCount();
+  for (std::size_t i = 3; i < frames.size(); ++i) {
+    f.image = frames[i].view();
+    s.tracker->track(f);
+  }
+  EXPECT_EQ(testing::allocationCount() - outlineBefore, 0);
+  spread.silhouette = TrackerConfig{}.silhouette;
   ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
 }
 
