@@ -49,6 +49,8 @@ int run(int argc, char** argv) {
   app.add_flag("--no-ik", noIk, "Without IK, pose-assisted colour and white balance");
   app.add_flag("--no-region", noRegion, "Classify the whole frame every frame");
   app.add_flag("--no-locate", noLocate, "Without the §5.1 localisation");
+  app.add_option("--silhouette-weight", options.tracker.silhouette.weight,
+                 "With the IK's silhouette constraints of this weight (ik_silhouette.h; 0: off)");
   app.add_flag("--wall", wall, "Time with the wall clock instead of the thread's CPU time");
   app.add_option("--write-frames", framesOut, "Also write the frames (for tracker_count)");
   app.add_option("--write-colours", coloursOut, "Also write the session's colour model (for tracker_count)");
