@@ -22,6 +22,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <map>
 #include <vector>
 
 namespace chromocap {
@@ -51,6 +52,11 @@ int run(int argc, char** argv) {
   app.add_flag("--no-locate", noLocate, "Without the §5.1 localisation");
   app.add_option("--silhouette-weight", options.tracker.silhouette.weight,
                  "With the IK's silhouette constraints of this weight (ik_silhouette.h; 0: off)");
+  app.add_option("--silhouette-sampling", options.tracker.silhouette.sampling, "scan or rays (ik_silhouette.h)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, chromocap::SilhouetteSampling>{
+          {"scan", chromocap::SilhouetteSampling::kScanOrder}, {"rays", chromocap::SilhouetteSampling::kRays}}));
+  app.add_option("--silhouette-points", options.tracker.silhouette.points, "Outline samples per solve");
+  app.add_option("--silhouette-smooth-cap", options.tracker.silhouette.smoothCap, "1: Tukey cap");
   app.add_flag("--wall", wall, "Time with the wall clock instead of the thread's CPU time");
   app.add_option("--write-frames", framesOut, "Also write the frames (for tracker_count)");
   app.add_option("--write-colours", coloursOut, "Also write the session's colour model (for tracker_count)");

@@ -284,6 +284,16 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--silhouette-weight", args->session.tracker.silhouette.weight,
                   "§4.3 outline constraints beside the patch centroids, each of this weight: the\n"
                   "predicted outline pulled onto the observed glove mask's (ik_silhouette.h; 0: off)")->capture_default_str();
+  cmd->add_option("--silhouette-sampling", args->session.tracker.silhouette.sampling,
+                  "Where the outline samples are taken: scan (every k-th outline pixel in scan\n"
+                  "order) or rays (each ray's outermost crossing, fixed angles from the predicted\n"
+                  "mask's centroid; ik_silhouette.h)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, SilhouetteSampling>{
+          {"scan", SilhouetteSampling::kScanOrder}, {"rays", SilhouetteSampling::kRays}}));
+  cmd->add_option("--silhouette-points", args->session.tracker.silhouette.points,
+                  "Outline samples per solve")->capture_default_str();
+  cmd->add_option("--silhouette-smooth-cap", args->session.tracker.silhouette.smoothCap,
+                  "1: a sample's weight falls smoothly to 0 at the cap (Tukey); 0: a hard cap")->capture_default_str();
   cmd->add_option("--rotation-search-deg", args->session.tracker.rotationSearch.stepDeg,
                   "§4.3 the prior's rotation chosen before the IK among turns of this many degrees\n"
                   "about each camera axis, by matching their renderings with the classified colours\n"

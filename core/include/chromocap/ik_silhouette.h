@@ -31,11 +31,21 @@ namespace chromocap {
 
 inline constexpr int kMaxSilhouettePoints = 128;
 
+// Where the outline samples are taken. kScanOrder: every k-th outline pixel in scan order
+// (the set shifts whenever the outline's pixel count changes, so it is re-drawn every frame).
+// kRays: the outermost outline crossing of each of `points` rays at fixed image angles from
+// the predicted mask's centroid; each sample moves with the outline, frame to frame.
+enum class SilhouetteSampling { kScanOrder, kRays };
+
 struct SilhouetteConfig {
   float weight = 0.0f;          // each constraint's weight, 0..1; 0: the term is off
   int points = 64;              // outline samples per build, 1..kMaxSilhouettePoints
   float maxDistancePx = 8.0f;   // the robust cap: farther outlines give no constraint, 1..64
   float depthToleranceMm = 2.0f;  // the vertex's depth test, as CorrespondenceConfig's
+  SilhouetteSampling sampling = SilhouetteSampling::kScanOrder;
+  // true: a constraint at gap s has weight * (1 - (s / maxDistancePx)^2)^2 (Tukey's biweight),
+  // falling smoothly to 0 at the cap; false: weight up to the cap, 0 beyond.
+  bool smoothCap = false;
   bool enabled() const { return weight > 0.0f; }
   Status validate() const;      // names the offending field
 };
@@ -59,6 +69,11 @@ class SilhouetteBuilder {
  private:
   SilhouetteBuilder(const Mesh& mesh, const CameraIntrinsics& camera, const SilhouetteConfig& config)
       : mesh_(&mesh), camera_(camera), config_(config) {}
+
+  // The constraint at outline pixel b with outward normal n; false: none (no observed outline
+  // within the cap, or no visible vertex).
+  bool makeConstraint(const PredictedRender& predicted, ConstIdImageView observed,
+                      const ImageRegion& r, const Vec2f& b, const Vec2f& n, IkConstraint& c) const;
 
   const Mesh* mesh_;
   CameraIntrinsics camera_;

@@ -93,6 +93,47 @@ Result<SilhouetteBuilder> SilhouetteBuilder::create(const Mesh& mesh, const Came
   return SilhouetteBuilder(mesh, camera, config);
 }
 
+bool SilhouetteBuilder::makeConstraint(const PredictedRender& predicted, ConstIdImageView observed,
+                                       const ImageRegion& r, const Vec2f& b, const Vec2f& n,
+                                       IkConstraint& c) const {
+  const int range = static_cast<int>(config_.maxDistancePx);
+  int s = 0;
+  if (!observedOutline(observed, r, b, n, range, s)) return false;
+  const int x = static_cast<int>(b.x()), y = static_cast<int>(b.y());
+  const std::int32_t t = predicted.triangles.at(x, y);
+  if (t < 0 || t >= static_cast<std::int32_t>(mesh_->triangles.size())) return false;
+  // The owning triangle's visible vertex nearest b.
+  std::int32_t best = -1;
+  float bestDistance = std::numeric_limits<float>::infinity();
+  Vec2f bestPixel = Vec2f::Zero();
+  for (const std::uint32_t v : mesh_->triangles[static_cast<std::size_t>(t)]) {
+    const Vec3f& p = predicted.posed->vertices[v];
+    if (p.z() < kNearPlaneMm) continue;
+    const Vec2f px = camera_.project(p.cast<double>()).cast<float>();
+    const int vx = static_cast<int>(std::lround(px.x())), vy = static_cast<int>(std::lround(px.y()));
+    if (!r.contains(vx, vy)) continue;
+    const float depth = predicted.depth.at(vx, vy);
+    if (!(depth > 0.0f && p.z() <= depth + config_.depthToleranceMm)) continue;
+    const float d = (px - b).squaredNorm();
+    if (d < bestDistance) best = static_cast<std::int32_t>(v), bestDistance = d, bestPixel = px;
+  }
+  if (best < 0) return false;
+  float w = config_.weight;
+  if (config_.smoothCap) {
+    const float u = static_cast<float>(s) / config_.maxDistancePx;
+    w *= (1.0f - u * u) * (1.0f - u * u);
+    if (!(w > 0.0f)) return false;
+  }
+  c.vertex = best;
+  c.predicted = b;
+  c.observed = b + static_cast<float>(s) * n;
+  c.offset = bestPixel - b;
+  c.weight = w;
+  c.patch = mesh_->trianglePatch[static_cast<std::size_t>(t)];
+  c.normal = n;
+  return true;
+}
+
 int SilhouetteBuilder::build(const PredictedRender& predicted, ConstIdImageView observed,
                              const ImageRegion& region, std::span<IkConstraint> out) const {
   if (!fitsCamera(predicted.patchIds, camera_) || !fitsCamera(predicted.triangles, camera_) ||
@@ -105,6 +146,49 @@ int SilhouetteBuilder::build(const PredictedRender& predicted, ConstIdImageView 
   if (in.empty() || capacity <= 0) return 0;
   const ConstIdImageView ids = predicted.patchIds;
 
+  int count = 0;
+  const auto emit = [&](int x, int y) {
+    if (count >= capacity) return;
+    Vec2f n;
+    if (!outwardNormal(ids, x, y, n)) return;
+    const Vec2f b(static_cast<float>(x), static_cast<float>(y));
+    IkConstraint c;
+    if (makeConstraint(predicted, observed, r, b, n, c)) out[static_cast<std::size_t>(count++)] = c;
+  };
+
+  if (config_.sampling == SilhouetteSampling::kRays) {
+    // The predicted mask's centroid, then per ray the outermost glove pixel followed by a
+    // background one, both inside the inner region (a mask the region cuts gives none there).
+    double sx = 0.0, sy = 0.0;
+    int area = 0;
+    for (int y = in.y0; y < in.y1; ++y)
+      for (int x = in.x0; x < in.x1; ++x)
+        if (ids.at(x, y) != 0) sx += x, sy += y, ++area;
+    if (area == 0) return 0;
+    const Vec2f c(static_cast<float>(sx / area), static_cast<float>(sy / area));
+    const int reach = in.width() + in.height();
+    for (int i = 0; i < config_.points && count < capacity; ++i) {
+      const double a = 2.0 * 3.14159265358979323846 * (i + 0.5) / config_.points;
+      const Vec2f d(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)));
+      int bx = -1, by = -1, lx = -1, ly = -1;
+      bool glove = false;
+      for (int t = 0; t <= reach; ++t) {
+        const int x = static_cast<int>(std::lround(c.x() + static_cast<float>(t) * d.x()));
+        const int y = static_cast<int>(std::lround(c.y() + static_cast<float>(t) * d.y()));
+        if (!in.contains(x, y)) {
+          if (glove) bx = -1;  // the region, not the glove, ends the mask on this ray
+          break;
+        }
+        const bool g = ids.at(x, y) != 0;
+        if (glove && !g) bx = lx, by = ly;  // an exit; the last one is the outermost
+        if (g) lx = x, ly = y;
+        glove = g;
+      }
+      if (bx >= 0) emit(bx, by);
+    }
+    return count;
+  }
+
   int outline = 0;
   for (int y = in.y0; y < in.y1; ++y)
     for (int x = in.x0; x < in.x1; ++x) outline += onOutline(ids, x, y) ? 1 : 0;
@@ -112,44 +196,12 @@ int SilhouetteBuilder::build(const PredictedRender& predicted, ConstIdImageView 
   // Every stride-th outline pixel, from the middle of the first stride: `capacity` samples
   // spread over the outline (fewer when the outline is shorter).
   const int stride = std::max(1, outline / capacity);
-  const int range = static_cast<int>(config_.maxDistancePx);
-  const auto triangleCount = static_cast<std::int32_t>(mesh_->triangles.size());
-  int k = 0, count = 0;
+  int k = 0;
   for (int y = in.y0; y < in.y1 && count < capacity; ++y) {
     for (int x = in.x0; x < in.x1 && count < capacity; ++x) {
       if (!onOutline(ids, x, y)) continue;
       if ((k++ % stride) != stride / 2) continue;
-      Vec2f n;
-      if (!outwardNormal(ids, x, y, n)) continue;
-      const Vec2f b(static_cast<float>(x), static_cast<float>(y));
-      int s = 0;
-      if (!observedOutline(observed, r, b, n, range, s)) continue;
-      const std::int32_t t = predicted.triangles.at(x, y);
-      if (t < 0 || t >= triangleCount) continue;
-      // The owning triangle's visible vertex nearest b.
-      std::int32_t best = -1;
-      float bestDistance = std::numeric_limits<float>::infinity();
-      Vec2f bestPixel = Vec2f::Zero();
-      for (const std::uint32_t v : mesh_->triangles[static_cast<std::size_t>(t)]) {
-        const Vec3f& p = predicted.posed->vertices[v];
-        if (p.z() < kNearPlaneMm) continue;
-        const Vec2f px = camera_.project(p.cast<double>()).cast<float>();
-        const int vx = static_cast<int>(std::lround(px.x())), vy = static_cast<int>(std::lround(px.y()));
-        if (!r.contains(vx, vy)) continue;
-        const float depth = predicted.depth.at(vx, vy);
-        if (!(depth > 0.0f && p.z() <= depth + config_.depthToleranceMm)) continue;
-        const float d = (px - b).squaredNorm();
-        if (d < bestDistance) best = static_cast<std::int32_t>(v), bestDistance = d, bestPixel = px;
-      }
-      if (best < 0) continue;
-      IkConstraint& c = out[static_cast<std::size_t>(count++)];
-      c.vertex = best;
-      c.predicted = b;
-      c.observed = b + static_cast<float>(s) * n;
-      c.offset = bestPixel - b;
-      c.weight = config_.weight;
-      c.patch = mesh_->trianglePatch[static_cast<std::size_t>(t)];
-      c.normal = n;
+      emit(x, y);
     }
   }
   return count;
