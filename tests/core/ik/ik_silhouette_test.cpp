@@ -152,9 +152,12 @@ TEST_F(IkSilhouette, ConstraintsSitOnThePredictedOutlineAndPointAtTheObservedOne
 
 // Loose fists, the prior the truth turned 15° about a random axis: three rounds of the
 // tracker's loop with the outline beside the centroids end nearer the true rotation.
+// Both samplings: scan order with the hard cap, and rays with the smooth cap.
 TEST_F(IkSilhouette, RecoversARotatedPriorBetterThanCentroidsAlone) {
+  for (const bool rays : {false, true}) {
   SilhouetteConfig config;
   config.weight = 0.5f;
+  if (rays) config.sampling = SilhouetteSampling::kRays, config.smoothCap = true;
   const SilhouetteBuilder outline = silhouette(config);
   std::mt19937 rng(11);
   double before = 0.0, centroidsOnly = 0.0, withOutline = 0.0, jointCentroids = 0.0, jointOutline = 0.0;
@@ -174,12 +177,13 @@ TEST_F(IkSilhouette, RecoversARotatedPriorBetterThanCentroidsAlone) {
     jointCentroids += iktest::jointErrorMm(model_, a, truth);
     jointOutline += iktest::jointErrorMm(model_, b, truth);
   }
-  std::printf("mean rotation error %.2f deg -> centroids %.2f, + outline %.2f; joints %.2f -> %.2f mm\n",
-              before / kScenes, centroidsOnly / kScenes, withOutline / kScenes, jointCentroids / kScenes,
+  std::printf("%s: mean rotation error %.2f deg -> centroids %.2f, + outline %.2f; joints %.2f -> %.2f mm\n",
+              rays ? "rays, smooth cap" : "scan, hard cap", before / kScenes, centroidsOnly / kScenes, withOutline / kScenes, jointCentroids / kScenes,
               jointOutline / kScenes);
-  // x86-64: 3.04 -> 2.12 deg (0.70x), joints 3.48 -> 2.23 mm.
+  // x86-64: 3.04 -> 2.12 deg (0.70x), joints 3.48 -> 2.23 mm; rays: 2.09 deg, 2.35 mm.
   EXPECT_LT(withOutline, 0.85 * centroidsOnly);
   EXPECT_LT(jointOutline, 0.9 * jointCentroids);
+  }
 }
 
 // A glove-coloured object glued to the hand's outline (a band along one side, in an id the
@@ -187,8 +191,10 @@ TEST_F(IkSilhouette, RecoversARotatedPriorBetterThanCentroidsAlone) {
 // hand moves by no more than the cap, and a band wider than the cap pulls only where its ends
 // meet the outline (x86-64: 4 px band 2.3-3.5 px, 30 px band 0-1.6 px).
 TEST_F(IkSilhouette, AnObjectGluedToTheOutlinePullsNoMoreThanTheCap) {
+  for (const bool rays : {false, true}) {
   SilhouetteConfig config;
   config.weight = 1.0f;
+  if (rays) config.sampling = SilhouetteSampling::kRays, config.smoothCap = true;
   const SilhouetteBuilder outline = silhouette(config);
   std::mt19937 rng(5);
   for (int scene = 0; scene < 4; ++scene) {
@@ -227,7 +233,7 @@ TEST_F(IkSilhouette, AnObjectGluedToTheOutlinePullsNoMoreThanTheCap) {
         const Vec2d a = camera_.project(joints[j].cast<double>()), b = camera_.project(clearJoints[j].cast<double>());
         worst = std::max(worst, static_cast<float>((a - b).norm()));
       }
-      std::printf("scene %d, band %d px: joints move up to %.2f px\n", scene, band, worst);
+      std::printf("%s scene %d, band %d px: joints move up to %.2f px\n", rays ? "rays" : "scan", scene, band, worst);
       if (band < config.maxDistancePx) {
         EXPECT_LE(worst, config.maxDistancePx) << "scene " << scene;
       } else {
@@ -235,6 +241,7 @@ TEST_F(IkSilhouette, AnObjectGluedToTheOutlinePullsNoMoreThanTheCap) {
       }
     }
   }
+}
 }
 
 TEST_F(IkSilhouette, OutsideTheRegionNothingIsRead) {
@@ -278,15 +285,18 @@ TEST_F(IkSilhouette, BuildAllocatesNothing) {
   const HandPose truth = fist(rng);
   observed_.render(rasterizer_, model_, camera_, truth);
   predicted_.render(rasterizer_, model_, camera_, turned(truth, 10.0f, rng));
-  SilhouetteConfig config;
-  config.weight = 0.5f;
-  const SilhouetteBuilder b = silhouette(config);
-  std::array<IkConstraint, kMaxSilhouettePoints> out{};
-  const long before = testing::allocationCount();
-  int n = 0;
-  for (int i = 0; i < 3; ++i) n += b.build(predicted_.predicted(), observed_.ids.view(), whole(), out);
-  EXPECT_EQ(testing::allocationCount(), before);
-  EXPECT_GT(n, 0);
+  for (const bool rays : {false, true}) {
+    SilhouetteConfig config;
+    config.weight = 0.5f;
+    if (rays) config.sampling = SilhouetteSampling::kRays, config.smoothCap = true;
+    const SilhouetteBuilder b = silhouette(config);
+    std::array<IkConstraint, kMaxSilhouettePoints> out{};
+    const long before = testing::allocationCount();
+    int n = 0;
+    for (int i = 0; i < 3; ++i) n += b.build(predicted_.predicted(), observed_.ids.view(), whole(), out);
+    EXPECT_EQ(testing::allocationCount(), before) << (rays ? "rays" : "scan");
+    EXPECT_GT(n, 0) << (rays ? "rays" : "scan");
+  }
 }
 
 }  // namespace
