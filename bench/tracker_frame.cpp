@@ -22,6 +22,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <map>
 #include <vector>
 
 namespace chromocap {
@@ -58,6 +59,13 @@ int run(int argc, char** argv) {
                  "With --static-camera: the model learns every Nth row a frame")->capture_default_str();
   app.add_option("--shape-weight", options.tracker.correspondences.shapeWeight,
                  "§4.3 patch shape weight (ik_correspondences.h; 0: centroids only)");
+  app.add_option("--silhouette-weight", options.tracker.silhouette.weight,
+                 "With the IK's silhouette constraints of this weight (ik_silhouette.h; 0: off)");
+  app.add_option("--silhouette-sampling", options.tracker.silhouette.sampling, "scan or rays (ik_silhouette.h)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, chromocap::SilhouetteSampling>{
+          {"scan", chromocap::SilhouetteSampling::kScanOrder}, {"rays", chromocap::SilhouetteSampling::kRays}}));
+  app.add_option("--silhouette-points", options.tracker.silhouette.points, "Outline samples per solve");
+  app.add_option("--silhouette-smooth-cap", options.tracker.silhouette.smoothCap, "1: Tukey cap");
   app.add_flag("--wall", wall, "Time with the wall clock instead of the thread's CPU time");
   app.add_option("--write-frames", framesOut, "Also write the frames (for tracker_count)");
   app.add_option("--write-colours", coloursOut, "Also write the session's colour model (for tracker_count)");

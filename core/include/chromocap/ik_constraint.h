@@ -25,6 +25,9 @@ struct IkConstraint {
   // `predicted` are then that end's, not the centroid's.
   std::uint8_t point = 0;
   Vec2f predicted = Vec2f::Zero();  // the patch's centroid in the predicted render, pixels
+  // Zero: the residual is the 2-D gap to target(). A unit vector: only the gap along it counts
+  // (a point-to-line constraint; ik_silhouette.h's outline points, free to slide along it).
+  Vec2f normal = Vec2f::Zero();
 
   Vec2f target() const { return observed + offset; }
 };

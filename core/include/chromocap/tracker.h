@@ -27,6 +27,7 @@
 #include "chromocap/garment.h"
 #include "chromocap/histogram_locator.h"
 #include "chromocap/ik_correspondences.h"
+#include "chromocap/ik_silhouette.h"
 #include "chromocap/ik_covariances.h"
 #include "chromocap/ik_solver.h"
 #include "chromocap/pose_assisted_classifier.h"
@@ -152,10 +153,16 @@ struct TrackerConfig {
   // third (docs/RESULTS.md), for one more render and solve. 1: one solve.
   int ikRounds = 2;
   PoseAssistedConfig poseAssisted;
-  // The patch shape on (shapeWeight 1: an elongated patch pulls through its ellipse's four axis
-  // ends instead of its centroid): over the 17 runs of docs/RESULTS.md (issue 8, session 9)
-  // the mean 12.12 -> 11.75 mm, no run worse by more than 0.2 mm. `--shape-weight 0`: off.
-  CorrespondenceConfig correspondences{.shapeWeight = 1.0f};
+  // §4.3's patch centroids. The patch shape (shapeWeight, ik_patch_shape.h) is an option, off:
+  // over the 17 runs of docs/RESULTS.md (issue 8, session 9) it gains 0.37 mm for 0.43 ms a
+  // frame; the silhouette below gains 1.7 mm for about the same, and both together do not fit
+  // the 4 ms frame budget.
+  CorrespondenceConfig correspondences;
+  // Outline constraints beside the centroids' (ik_silhouette.h), on: 32 rays from the
+  // predicted mask's centroid, Tukey's smooth cap, weight 0.6 (docs/RESULTS.md, issue 8,
+  // session 9: the mean of the 17 runs 12.12 -> 10.39 mm, every run better, jitter within the
+  // target; 3.8 ms median a frame). `--silhouette-weight 0`: off.
+  SilhouetteConfig silhouette{.weight = 0.6f, .points = 32, .sampling = SilhouetteSampling::kRays, .smoothCap = true};
   IkSolverConfig ik;
   IkCovariances ikCovariances = defaultIkCovariances();
   // §4.3 Q per frame: Q + priorSpreadGain x the k neighbours' spread about their blend (the

@@ -382,6 +382,22 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
   spread.rotationSearch = defaults.rotationSearch;
   spread.hypotheses = defaults.hypotheses;
   ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
+  // The same with the silhouette's other sampling at its most points (the default runs 32 rays).
+  spread.silhouette.sampling = SilhouetteSampling::kScanOrder;
+  spread.silhouette.points = kMaxSilhouettePoints;
+  ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
+  for (int i = 0; i < 3; ++i) {
+    f.image = frames[static_cast<std::size_t>(i)].view();
+    s.tracker->track(f);
+  }
+  const long outlineBefore = testing::allocationCount();
+  for (std::size_t i = 3; i < frames.size(); ++i) {
+    f.image = frames[i].view();
+    s.tracker->track(f);
+  }
+  EXPECT_EQ(testing::allocationCount() - outlineBefore, 0);
+  spread.silhouette = defaults.silhouette;
+  ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
 }
 
 TEST_F(TrackerEndToEnd, RefusesADatabaseBuiltForAnotherGarment) {
