@@ -155,14 +155,14 @@ struct TrackerConfig {
   PoseAssistedConfig poseAssisted;
   // §4.3's patch centroids. The patch shape (shapeWeight, ik_patch_shape.h) is an option, off:
   // over the 17 runs of docs/RESULTS.md (issue 8, session 9) it gains 0.37 mm for 0.43 ms a
-  // frame; the silhouette below gains 1.7 mm for about the same, and both together do not fit
+  // frame; the silhouette below gains 2.3 mm for about the same, and both together do not fit
   // the 4 ms frame budget.
   CorrespondenceConfig correspondences;
-  // Outline constraints beside the centroids' (ik_silhouette.h), on: 32 rays from the
-  // predicted mask's centroid, Tukey's smooth cap, weight 0.6 (docs/RESULTS.md, issue 8,
-  // session 9: the mean of the 17 runs 12.12 -> 10.39 mm, every run better, jitter within the
-  // target; 3.8 ms median a frame). `--silhouette-weight 0`: off.
-  SilhouetteConfig silhouette{.weight = 0.6f, .points = 32, .sampling = SilhouetteSampling::kRays, .smoothCap = true};
+  // Outline constraints beside the centroids' (ik_silhouette.h), on: 64 rays from the
+  // predicted mask's centroid, Tukey's smooth cap, weight 0.45 (docs/RESULTS.md, issue 8,
+  // session 9: the mean of the 17 runs 12.12 -> 9.80 mm, every run better, jitter within the
+  // target; +0.44 ms a frame). `--silhouette-weight 0`: off.
+  SilhouetteConfig silhouette{.weight = 0.45f, .points = 64, .sampling = SilhouetteSampling::kRays, .smoothCap = true};
   IkSolverConfig ik;
   IkCovariances ikCovariances = defaultIkCovariances();
   // §4.3 Q per frame: Q + priorSpreadGain x the k neighbours' spread about their blend (the

@@ -382,7 +382,7 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
   spread.rotationSearch = defaults.rotationSearch;
   spread.hypotheses = defaults.hypotheses;
   ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
-  // The same with the silhouette's other sampling at its most points (the default runs 32 rays).
+  // The same with the silhouette's other sampling at its most points (the default runs 64 rays).
   spread.silhouette.sampling = SilhouetteSampling::kScanOrder;
   spread.silhouette.points = kMaxSilhouettePoints;
   ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
