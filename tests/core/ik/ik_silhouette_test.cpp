@@ -6,6 +6,7 @@
 #include "chromocap/ik_solver.h"
 #include "chromocap/pose_math.h"
 #include "allocation_counter.h"
+#include "rendered_pose.h"
 #include "ik_render_scene.h"
 #include "ik_test_scene.h"
 
@@ -56,17 +57,7 @@ class IkSilhouette : public ::testing::Test {
   // q turned by `deg` about a random axis through its posed mesh's centroid (the crop puts the
   // hand where it is seen; what the prior gets wrong is the turn).
   HandPose turned(const HandPose& q, float deg, std::mt19937& rng) const {
-    std::normal_distribution<float> n(0.0f, 1.0f);
-    PosedMesh posed;
-    model_.pose(q, posed);
-    Vec3f c = Vec3f::Zero();
-    for (const Vec3f& v : posed.vertices) c += v;
-    c /= static_cast<float>(posed.vertices.size());
-    const Eigen::Quaternionf turn(Eigen::AngleAxisf(deg * kDeg, Vec3f(n(rng), n(rng), n(rng)).normalized()));
-    HandPose p = q;
-    setPoseRotation(p, turn * poseRotation(q));
-    p.segment<3>(dof::kTx) = c + turn * (q.segment<3>(dof::kTx) - c);
-    return p;
+    return testing::turnedAboutCentroid(model_, q, deg, rng);
   }
   SilhouetteBuilder silhouette(const SilhouetteConfig& config) const {
     Result<SilhouetteBuilder> b = SilhouetteBuilder::create(model_.mesh(), camera_, config);

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "allocation_counter.h"
+#include "rendered_pose.h"
 
 #include <cstdio>
 #include <numbers>
@@ -46,31 +47,11 @@ struct Scene {
     setPoseRotation(q, Eigen::Quaternionf(Eigen::AngleAxisf(40.0f * kDeg * u(rng), axis)) * poseRotation(q));
     return model.clampToLimits(q);
   }
-  void observe(const HandPose& q) {
-    PosedMesh posed;
-    model.pose(q, posed);
-    Rasterizer r(camera.width, camera.height);
-    ASSERT_EQ(r.render(model.mesh(), posed, camera, {colours.view(), {}, {}}), RenderStatus::kOk);
-    for (int y = 0; y < camera.height; ++y)
-      for (int x = 0; x < camera.width; ++x) {
-        std::uint8_t& id = colours.at(x, y);
-        if (id != kBackground) id = garment.patchColour[static_cast<std::size_t>(id - 1)];
-      }
-  }
+  void observe(const HandPose& q) { testing::renderColours(model, camera, garment, q, colours); }
   // q turned by `deg` about a random axis through its posed mesh's centroid (where the crop
   // puts the hand), as a wrong prior's rotation is.
   HandPose turned(const HandPose& q, float deg, std::mt19937& rng) const {
-    std::normal_distribution<float> n(0.0f, 1.0f);
-    PosedMesh posed;
-    model.pose(q, posed);
-    Vec3f c = Vec3f::Zero();
-    for (const Vec3f& v : posed.vertices) c += v;
-    c /= static_cast<float>(posed.vertices.size());
-    const Eigen::Quaternionf turn(Eigen::AngleAxisf(deg * kDeg, Vec3f(n(rng), n(rng), n(rng)).normalized()));
-    HandPose p = q;
-    setPoseRotation(p, turn * poseRotation(q));
-    p.segment<3>(dof::kTx) = c + turn * (q.segment<3>(dof::kTx) - c);
-    return p;
+    return testing::turnedAboutCentroid(model, q, deg, rng);
   }
   int score(const HypothesisStage& stage, const HandPose& q, int& glove) {
     render.render(q, kRegion, RenderMaps::kPatchIds);

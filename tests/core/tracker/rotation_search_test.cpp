@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "allocation_counter.h"
+#include "rendered_pose.h"
 
 #include <cstdio>
 #include <numbers>
@@ -60,32 +61,12 @@ struct Scene {
     return model.clampToLimits(out);
   }
   // The classified colours of a frame showing `q`: its rendering, patch ids mapped to colours.
-  void observe(const HandPose& q) {
-    PosedMesh posed;
-    model.pose(q, posed);
-    Rasterizer r(camera.width, camera.height);
-    ASSERT_EQ(r.render(model.mesh(), posed, camera, {colours.view(), {}, {}}), RenderStatus::kOk);
-    for (int y = 0; y < camera.height; ++y)
-      for (int x = 0; x < camera.width; ++x) {
-        std::uint8_t& id = colours.at(x, y);
-        if (id != kBackground) id = garment.patchColour[static_cast<std::size_t>(id - 1)];
-      }
-  }
+  void observe(const HandPose& q) { testing::renderColours(model, camera, garment, q, colours); }
   // The prior: the truth turned by `deg` about a random axis through the posed mesh's
   // centroid (the crop places the hand where it is seen, so what the prior gets wrong is the
   // turn about what is seen, not the wrist's place).
   HandPose turned(const HandPose& q, float deg, std::mt19937& rng) const {
-    std::normal_distribution<float> n(0.0f, 1.0f);
-    PosedMesh posed;
-    model.pose(q, posed);
-    Vec3f c = Vec3f::Zero();
-    for (const Vec3f& v : posed.vertices) c += v;
-    c /= static_cast<float>(posed.vertices.size());
-    const Eigen::Quaternionf turn(Eigen::AngleAxisf(deg * kDeg, Vec3f(n(rng), n(rng), n(rng)).normalized()));
-    HandPose p = q;
-    setPoseRotation(p, turn * poseRotation(q));
-    p.segment<3>(dof::kTx) = c + turn * (q.segment<3>(dof::kTx) - c);
-    return p;
+    return testing::turnedAboutCentroid(model, q, deg, rng);
   }
 };
 
