@@ -53,9 +53,12 @@ class StereoEndToEnd : public ::testing::Test {
 };
 eval::Session* StereoEndToEnd::session_ = nullptr;
 
-// The target of issue 11: two cameras put the wrist's absolute depth within 2 cm, and well
-// below one camera's error on the same frames. (Not on every sequence: on jiggle and open-close
-// one camera's crop-size depth happens to be as good, docs/RESULTS.md "Two cameras".)
+// The target of issue 11: two cameras put the wrist's absolute depth within 2 cm, and below one
+// camera's error on the same frames. (Not on every sequence: on jiggle and open-close one
+// camera's crop-size depth happens to be as good, docs/RESULTS.md "Two cameras".) Until
+// session 9 this also asked for half of one camera's error; the IK's silhouette term then
+// halved one camera's own error on these alphabet frames (14.6 -> 7.0 mm) while two cameras'
+// stayed (4.3 -> 4.1 mm), so what two cameras add is now asked as "less", with the 2 cm target.
 TEST_F(StereoEndToEnd, TwoCamerasGiveASmallerWristDepthErrorThanOne) {
   std::unique_ptr<StereoTracker> t = makeTracker();
   ASSERT_TRUE(t);
@@ -65,7 +68,7 @@ TEST_F(StereoEndToEnd, TwoCamerasGiveASmallerWristDepthErrorThanOne) {
                 name, m.mono.wristDepthMm, m.stereo.wristDepthMm, m.mono.jointMm, m.stereo.jointMm);
     EXPECT_GE(m.compared, 27) << name;
     EXPECT_LT(m.stereo.wristDepthMm, 20.0) << name;
-    EXPECT_LT(m.stereo.wristDepthMm, 0.5 * m.mono.wristDepthMm) << name;
+    EXPECT_LT(m.stereo.wristDepthMm, m.mono.wristDepthMm) << name;
     EXPECT_LT(m.stereo.jointMm, m.mono.jointMm + 2.0) << name;  // the articulation is not made worse
   }
 }
