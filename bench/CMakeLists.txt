@@ -30,7 +30,7 @@ target_link_libraries(lookup_memory PRIVATE chromocap::core chromocap::platform 
 # The whole Tracker::track() per frame, stage by stage: median and p90 over the built-in
 # sequences (simulated frames, any database); writes the frames for tracker_count.
 add_executable(tracker_frame tracker_frame.cpp)
-target_link_libraries(tracker_frame PRIVATE chromocap::session CLI11::CLI11 chromocap::warnings)
+target_link_libraries(tracker_frame PRIVATE chromocap::session chromocap::tracker_options CLI11::CLI11 chromocap::warnings)
 
 # §5.1 histogram localisation and the background model on a simulated frame.
 add_executable(locate_bench locate_bench.cpp)

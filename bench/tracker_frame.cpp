@@ -11,13 +11,15 @@
 // core-only driver that counts instructions per frame under qemu-user (bench/CMakeLists.txt).
 //
 //   tracker_frame --db hand.chromodb [--sequence all|NAME] [--frames 60] [--seed 1] [--no-ik]
-//                 [--no-region] [--no-locate] [--shape-weight W] [--wall] [--write-frames F] [--write-colours F]
+//                 [--no-region] [--no-locate] [--clutter] [--wall] [--write-frames F] [--write-colours F]
+//                 [any tracker flag of `chromocap evaluate`: tools/common/tracker_options.h]
 #include "assets.h"
 #include "frame_file.h"
 #include "session.h"
 #include "sequence.h"
 #include "sim_source.h"
 #include "stage_stats.h"
+#include "tracker_options.h"
 
 #include <CLI/CLI.hpp>
 
@@ -43,7 +45,6 @@ int run(int argc, char** argv) {
   int frames = 60;
   std::uint64_t seed = 1;
   bool noIk = false, noRegion = false, noLocate = false, wall = false, clutter = false;
-  StaticCameraConfig& background = options.tracker.staticCamera;
   app.add_option("--db", options.database, "Pose database")->required();
   app.add_option("--sequence", sequence, "Simulated sequence, or all of them in turn");
   app.add_option("--frames", frames, "Frames per sequence")->check(CLI::PositiveNumber);
@@ -54,34 +55,11 @@ int run(int argc, char** argv) {
   app.add_flag("--clutter", clutter,
                "Colourful background and glove-coloured distractors (Figure 5-3): the frames where the "
                "touch cut and the gate's release trial run");
-  app.add_flag("--static-camera", background.enabled, "With the static camera's background subtraction (§5.1)");
-  app.add_option("--background-row-stride", background.updateRowStride,
-                 "With --static-camera: the model learns every Nth row a frame")->capture_default_str();
-  app.add_option("--shape-weight", options.tracker.correspondences.shapeWeight,
-                 "§4.3 patch shape weight (ik_correspondences.h; 0: centroids only)");
-  app.add_option("--silhouette-weight", options.tracker.silhouette.weight,
-                 "With the IK's silhouette constraints of this weight (ik_silhouette.h; 0: off)");
-  app.add_option("--silhouette-sampling", options.tracker.silhouette.sampling, "scan or rays (ik_silhouette.h)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, chromocap::SilhouetteSampling>{
-          {"scan", chromocap::SilhouetteSampling::kScanOrder}, {"rays", chromocap::SilhouetteSampling::kRays}}));
-  app.add_option("--silhouette-points", options.tracker.silhouette.points, "Outline samples per solve");
-  app.add_option("--silhouette-smooth-cap", options.tracker.silhouette.smoothCap, "1: Tukey cap");
+  eval::addTrackerOptions(app, options.tracker);
   app.add_flag("--wall", wall, "Time with the wall clock instead of the thread's CPU time");
   app.add_option("--write-frames", framesOut, "Also write the frames (for tracker_count)");
   app.add_option("--write-colours", coloursOut, "Also write the session's colour model (for tracker_count)");
-  std::vector<std::string> hypotheses;
-  app.add_option("--hypotheses", hypotheses,
-                 "Also fit these priors and keep the best-explaining answer (cluster, previous;\n"
-                 "hypothesis_stage.h), on top of the defaults")
-      ->delimiter(',')
-      ->check(CLI::IsMember({"cluster", "previous"}));
-  app.add_option("--hypotheses-below", options.tracker.hypotheses.fitBelow,
-                 "... only when the blend's answer agrees with fewer than this fraction of the glove pixels");
   CLI11_PARSE(app, argc, argv);
-  for (const std::string& h : hypotheses) {
-    options.tracker.hypotheses.otherCluster |= h == "cluster";
-    options.tracker.hypotheses.previous |= h == "previous";
-  }
   if (noIk) options.tracker.stages.ik = options.tracker.stages.whiteBalance = false;
   options.tracker.stages.region = !noRegion;
   options.tracker.stages.localise = !noLocate;

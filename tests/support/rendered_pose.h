@@ -1,5 +1,5 @@
-// Rendered test scenes shared by the IK, rotation-search and hypothesis tests: a wrong prior
-// made by turning a pose, and the classified colours of a frame showing a pose.
+// Rendered test scenes shared by the IK, rotation-search and hypothesis tests: a random pose,
+// a wrong prior made by turning a pose, and the classified colours of a frame showing a pose.
 #pragma once
 
 #include "chromocap/garment.h"
@@ -13,6 +13,26 @@
 #include <random>
 
 namespace chromocap::testing {
+
+// A random hand pose 450 mm in front of the camera, its wrist within 20 mm of the optical axis
+// in x and y, each finger angle at a uniform share in [low, low + span] of its range, turned by
+// up to 40 degrees about a random axis (uniform draws, in that order).
+inline HandPose randomHandPose(const HandModel& model, std::mt19937& rng, float low, float span) {
+  constexpr float kDegree = std::numbers::pi_v<float> / 180.0f;
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  HandPose q = HandModel::neutralPose();
+  q[dof::kTx] = -20.0f + 40.0f * u(rng);
+  q[dof::kTy] = -20.0f + 40.0f * u(rng);
+  q[dof::kTz] = 450.0f;
+  for (int i = dof::kFirstFinger; i < kDofCount; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const float a = low + span * u(rng);
+    q[i] = (1.0f - a) * model.lowerLimits()[k] + a * model.upperLimits()[k];
+  }
+  const Vec3f axis = Vec3f(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f).normalized();
+  setPoseRotation(q, Eigen::Quaternionf(Eigen::AngleAxisf(40.0f * kDegree * u(rng), axis)) * poseRotation(q));
+  return model.clampToLimits(q);
+}
 
 // q turned by `deg` about a random axis through its posed mesh's centroid: the crop places the
 // hand where it is seen, so what a wrong prior gets wrong is the turn about what is seen, not

@@ -28,5 +28,5 @@ add_executable(chromocap
   garment_twin_command.cpp
   simulate_command.cpp
   track_command.cpp)
-target_link_libraries(chromocap PRIVATE chromocap::body_eval chromocap::session chromocap::video chromocap::calib chromocap::dbbuild chromocap::garment chromocap::export chromocap::platform
+target_link_libraries(chromocap PRIVATE chromocap::body_eval chromocap::session chromocap::tracker_options chromocap::video chromocap::calib chromocap::dbbuild chromocap::garment chromocap::export chromocap::platform
   CLI11::CLI11 nlohmann_json::nlohmann_json chromocap::warnings)

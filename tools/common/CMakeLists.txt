@@ -35,6 +35,12 @@ target_compile_definitions(chromocap_session PRIVATE
 target_link_libraries(chromocap_session PUBLIC chromocap::core chromocap::sim chromocap::poses chromocap::dbbuild
   chromocap::platform PRIVATE chromocap::warnings)
 
+# The tracker's command-line flags, shared by `chromocap evaluate` and bench/tracker_frame.
+add_library(chromocap_tracker_options STATIC tracker_options.cpp)
+add_library(chromocap::tracker_options ALIAS chromocap_tracker_options)
+target_include_directories(chromocap_tracker_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(chromocap_tracker_options PUBLIC chromocap::core CLI11::CLI11 PRIVATE chromocap::warnings)
+
 # Video files of the demo's overlay (--overlay FILE.mp4): OpenCV's VideoWriter through FFmpeg,
 # kept out of chromocap_session so that the session stays free of OpenCV.
 # Without OpenCV (the deb-arm64 preset's sysroot has none) --overlay is an error that says so.

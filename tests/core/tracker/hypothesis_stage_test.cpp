@@ -32,21 +32,7 @@ struct Scene {
   Image<std::uint8_t> colours{camera.width, camera.height};
   PoseRender render{model, camera};
 
-  HandPose truth(std::mt19937& rng) const {
-    std::uniform_real_distribution<float> u(0.0f, 1.0f);
-    HandPose q = HandModel::neutralPose();
-    q[dof::kTx] = -20.0f + 40.0f * u(rng);
-    q[dof::kTy] = -20.0f + 40.0f * u(rng);
-    q[dof::kTz] = 450.0f;
-    for (int i = dof::kFirstFinger; i < kDofCount; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      const float a = 0.1f + 0.5f * u(rng);
-      q[i] = (1.0f - a) * model.lowerLimits()[k] + a * model.upperLimits()[k];
-    }
-    const Vec3f axis = Vec3f(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f).normalized();
-    setPoseRotation(q, Eigen::Quaternionf(Eigen::AngleAxisf(40.0f * kDeg * u(rng), axis)) * poseRotation(q));
-    return model.clampToLimits(q);
-  }
+  HandPose truth(std::mt19937& rng) const { return testing::randomHandPose(model, rng, 0.1f, 0.5f); }
   void observe(const HandPose& q) { testing::renderColours(model, camera, garment, q, colours); }
   // q turned by `deg` about a random axis through its posed mesh's centroid (where the crop
   // puts the hand), as a wrong prior's rotation is.

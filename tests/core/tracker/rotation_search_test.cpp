@@ -33,21 +33,7 @@ struct Scene {
   Garment garment = defaultGlove();
   Image<std::uint8_t> colours{camera.width, camera.height};
 
-  HandPose truth(std::mt19937& rng) const {
-    std::uniform_real_distribution<float> u(0.0f, 1.0f);
-    HandPose q = HandModel::neutralPose();
-    q[dof::kTx] = -20.0f + 40.0f * u(rng);
-    q[dof::kTy] = -20.0f + 40.0f * u(rng);
-    q[dof::kTz] = 450.0f;
-    for (int i = dof::kFirstFinger; i < kDofCount; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      const float a = 0.3f + 0.4f * u(rng);
-      q[i] = (1.0f - a) * model.lowerLimits()[k] + a * model.upperLimits()[k];
-    }
-    const Vec3f axis = Vec3f(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f).normalized();
-    setPoseRotation(q, Eigen::Quaternionf(Eigen::AngleAxisf(40.0f * kDeg * u(rng), axis)) * poseRotation(q));
-    return model.clampToLimits(q);
-  }
+  HandPose truth(std::mt19937& rng) const { return testing::randomHandPose(model, rng, 0.3f, 0.4f); }
   // q with other finger angles: 0.1..0.9 of each range, drawn afresh (the lookup's fingers
   // are often this wrong in a fist; docs/RESULTS.md "Where the residual is").
   HandPose otherFingers(const HandPose& q, std::mt19937& rng) const {

@@ -272,6 +272,38 @@ TEST_F(TrackerEndToEnd, NoGloveFrameIsNeutralInEveryOutput) {
   }
 }
 
+// What a run of Tracker::track() counted: allocations after the warm-up, frames found, and
+// frames whose answer came from a hypothesis other than the blend.
+struct CountedRun {
+  long allocations = 0;
+  int found = 0;
+  int switched = 0;
+};
+
+// Rebuilds the session's tracker with `config`, warms it up on the first 3 frames (first use
+// of lazily sized library state) and tracks the rest, counting allocations.
+CountedRun trackCountingAllocations(eval::Session& s, const TrackerConfig& config,
+                                    const std::vector<RgbImage>& frames) {
+  CountedRun run;
+  if (!eval::rebuildTracker(s, config, s.tracker->camera())) {
+    ADD_FAILURE() << "rebuildTracker failed";
+    return run;
+  }
+  Frame f;
+  for (std::size_t i = 0; i < 3; ++i) {
+    f.image = frames[i].view();
+    s.tracker->track(f);
+  }
+  const long before = testing::allocationCount();
+  for (std::size_t i = 3; i < frames.size(); ++i) {
+    f.image = frames[i].view();
+    run.found += s.tracker->track(f).found;
+    run.switched += s.tracker->diagnostics().hypothesis != 0;
+  }
+  run.allocations = testing::allocationCount() - before;
+  return run;
+}
+
 // Tracker::track() as a whole allocates nothing per frame, with every stage on (the parts'
 // own tests check them one by one): tracking, a loss, and the whole-frame search after it.
 TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
@@ -283,121 +315,62 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
   Frame f;
   while (source.next(f, 0) == 0) frames.push_back(source.current().image);
   frames.insert(frames.begin() + 8, RgbImage(frames[0].width(), frames[0].height()));  // a loss
-  s.tracker->reset();
-  for (int i = 0; i < 3; ++i) {  // warm-up: first-use of lazily sized library state
-    f.image = frames[static_cast<std::size_t>(i)].view();
-    s.tracker->track(f);
-  }
-  int found = 0;
-  const long before = testing::allocationCount();
-  for (std::size_t i = 3; i < frames.size(); ++i) {
-    f.image = frames[i].view();
-    found += s.tracker->track(f).found;
-  }
-  EXPECT_EQ(testing::allocationCount() - before, 0);
-  EXPECT_EQ(found, static_cast<int>(frames.size()) - 4);
-  // The same with the prior's per-frame covariance from the neighbours (ik_prior_spread.h), the
-  // neighbours re-weighted by q_h before the blend (temporal_blend.h; the loss at frame 8 starts
-  // it again without history) and the constraints weighted by their area ratio.
-  TrackerConfig spread = s.tracker->config();
+  // A named copy, not TrackerConfig{} temporaries: GCC 12 at -O3 warns (-Werror) that the
+  // temporaries' locator.scales vector may be destroyed uninitialised.
+  const TrackerConfig base = s.tracker->config();
+
+  const CountedRun plain = trackCountingAllocations(s, base, frames);
+  EXPECT_EQ(plain.allocations, 0);
+  EXPECT_EQ(plain.found, static_cast<int>(frames.size()) - 4);
+
+  // The prior's per-frame covariance from the neighbours (ik_prior_spread.h), the neighbours
+  // re-weighted by q_h before the blend (temporal_blend.h; the loss at frame 8 starts it again
+  // without history) and the constraints weighted by their area ratio.
+  TrackerConfig spread = base;
   spread.priorSpreadGain = 1.0f;
   spread.temporalBlendGain = 1.0f;
   spread.correspondences.areaRatioPower = 1.0f;
-  ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
-  for (int i = 0; i < 3; ++i) {
-    f.image = frames[static_cast<std::size_t>(i)].view();
-    s.tracker->track(f);
-  }
-  const long spreadBefore = testing::allocationCount();
-  for (std::size_t i = 3; i < frames.size(); ++i) {
-    f.image = frames[i].view();
-    s.tracker->track(f);
-  }
-  EXPECT_EQ(testing::allocationCount() - spreadBefore, 0);
-  // The same with the rotation search before the IK (rotation_search.h), three rounds; then
-  // with the rotation-patch score, the neighbours' rotations as candidates and the search
-  // only when few palm patches are visible (searchBelowPatches 20: every frame searches).
-  // A named default, not TrackerConfig{} temporaries: GCC 12 at -O3 warns (-Werror) that the
-  // temporaries' locator.scales vector may be destroyed uninitialised.
-  const TrackerConfig defaults;
-  spread.priorSpreadGain = defaults.priorSpreadGain;
-  spread.temporalBlendGain = defaults.temporalBlendGain;
-  spread.correspondences = defaults.correspondences;
+  EXPECT_EQ(trackCountingAllocations(s, spread, frames).allocations, 0);
+
+  // The rotation search before the IK (rotation_search.h), three rounds; then with the
+  // rotation-patch score, the neighbours' rotations as candidates and the search only when few
+  // palm patches are visible (searchBelowPatches 20: every frame searches).
   RotationSearchConfig all{12.0f, 3, 2};
   all.score = RotationScore::kRotationPatches;
   all.neighbourCandidates = 4;
   all.searchBelowPatches = kPatchCount;
-  for (const RotationSearchConfig& search : {RotationSearchConfig{12.0f, 3, 2}, all}) {
-    spread.rotationSearch = search;
-    ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
-    for (int i = 0; i < 3; ++i) {
-      f.image = frames[static_cast<std::size_t>(i)].view();
-      s.tracker->track(f);
-    }
-    const long searchBefore = testing::allocationCount();
-    for (std::size_t i = 3; i < frames.size(); ++i) {
-      f.image = frames[i].view();
-      s.tracker->track(f);
-    }
-    EXPECT_EQ(testing::allocationCount() - searchBefore, 0);
+  for (const RotationSearchConfig& rotation : {RotationSearchConfig{12.0f, 3, 2}, all}) {
+    TrackerConfig search = base;
+    search.rotationSearch = rotation;
+    EXPECT_EQ(trackCountingAllocations(s, search, frames).allocations, 0);
   }
-  spread.rotationSearch = defaults.rotationSearch;
-  // The same with the static camera's background subtraction (background_stage.h):
-  // the model's update, its masks and the hold after the loss at frame 8.
-  spread.staticCamera.enabled = true;
-  ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
-  for (int i = 0; i < 3; ++i) {
-    f.image = frames[static_cast<std::size_t>(i)].view();
-    s.tracker->track(f);
-  }
-  const long backgroundBefore = testing::allocationCount();
-  for (std::size_t i = 3; i < frames.size(); ++i) {
-    f.image = frames[i].view();
-    s.tracker->track(f);
-  }
-  EXPECT_EQ(testing::allocationCount() - backgroundBefore, 0);
-  spread.staticCamera = defaults.staticCamera;
-  // The same with every hypothesis of hypothesis_stage.h fitted each frame (the neighbours'
-  // other rotation group, q_h at this crop, the rotation search's answer) and no margin, so
-  // that winners other than the blend are fitted again too.
-  spread.rotationSearch = RotationSearchConfig{12.0f, 2, 2};
-  spread.hypotheses.otherCluster = true;
-  spread.hypotheses.previous = true;
-  spread.hypotheses.rotationSearch = true;
-  spread.hypotheses.margin = 0.0f;
-  ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
-  for (int i = 0; i < 3; ++i) {
-    f.image = frames[static_cast<std::size_t>(i)].view();
-    s.tracker->track(f);
-  }
-  const long hypothesesBefore = testing::allocationCount();
-  int switched = 0;
-  for (std::size_t i = 3; i < frames.size(); ++i) {
-    f.image = frames[i].view();
-    s.tracker->track(f);
-    switched += s.tracker->diagnostics().hypothesis != 0;
-  }
-  EXPECT_EQ(testing::allocationCount() - hypothesesBefore, 0);
-  EXPECT_GT(switched, 0);  // the re-fit of a winner ran, and allocated nothing either
-  spread.rotationSearch = defaults.rotationSearch;
-  spread.hypotheses = defaults.hypotheses;
-  ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
-  // The same with the silhouette's other sampling at its most points (the default runs 64 rays).
-  spread.silhouette.sampling = SilhouetteSampling::kScanOrder;
-  spread.silhouette.points = kMaxSilhouettePoints;
-  ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
-  for (int i = 0; i < 3; ++i) {
-    f.image = frames[static_cast<std::size_t>(i)].view();
-    s.tracker->track(f);
-  }
-  const long outlineBefore = testing::allocationCount();
-  for (std::size_t i = 3; i < frames.size(); ++i) {
-    f.image = frames[i].view();
-    s.tracker->track(f);
-  }
-  EXPECT_EQ(testing::allocationCount() - outlineBefore, 0);
-  spread.silhouette = defaults.silhouette;
-  ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
+
+  // The static camera's background subtraction (background_stage.h): the model's update, its
+  // masks and the hold after the loss at frame 8.
+  TrackerConfig still = base;
+  still.staticCamera.enabled = true;
+  EXPECT_EQ(trackCountingAllocations(s, still, frames).allocations, 0);
+
+  // Every hypothesis of hypothesis_stage.h fitted each frame (the neighbours' other rotation
+  // group, q_h at this crop, the rotation search's answer) and no margin, so that winners
+  // other than the blend are fitted again too.
+  TrackerConfig hypotheses = base;
+  hypotheses.rotationSearch = RotationSearchConfig{12.0f, 2, 2};
+  hypotheses.hypotheses.otherCluster = true;
+  hypotheses.hypotheses.previous = true;
+  hypotheses.hypotheses.rotationSearch = true;
+  hypotheses.hypotheses.margin = 0.0f;
+  const CountedRun chosen = trackCountingAllocations(s, hypotheses, frames);
+  EXPECT_EQ(chosen.allocations, 0);
+  EXPECT_GT(chosen.switched, 0);  // the re-fit of a winner ran, and allocated nothing either
+
+  // The silhouette's other sampling at its most points (the default runs 64 rays).
+  TrackerConfig outline = base;
+  outline.silhouette.sampling = SilhouetteSampling::kScanOrder;
+  outline.silhouette.points = kMaxSilhouettePoints;
+  EXPECT_EQ(trackCountingAllocations(s, outline, frames).allocations, 0);
+
+  ASSERT_TRUE(eval::rebuildTracker(s, base, s.tracker->camera()));  // the suite's tracker again
 }
 
 TEST_F(TrackerEndToEnd, RefusesADatabaseBuiltForAnotherGarment) {
