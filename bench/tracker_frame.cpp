@@ -59,6 +59,8 @@ int run(int argc, char** argv) {
                  "With --static-camera: the model learns every Nth row a frame")->capture_default_str();
   app.add_option("--shape-weight", options.tracker.correspondences.shapeWeight,
                  "§4.3 patch shape weight (ik_correspondences.h; 0: centroids only)");
+  app.add_option("--gate-attach", options.tracker.silhouetteGate.attachFraction,
+                 "The gate's connection test (tracker/detached_cut.h; 0: off)");
   app.add_option("--silhouette-weight", options.tracker.silhouette.weight,
                  "With the IK's silhouette constraints of this weight (ik_silhouette.h; 0: off)");
   app.add_option("--silhouette-sampling", options.tracker.silhouette.sampling, "scan or rays (ik_silhouette.h)")

@@ -344,6 +344,9 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--gate-max-growth", args->session.tracker.silhouetteGate.maxGrowth,
                   "The silhouette gate keeps at most this x the predicted area (silhouette_gate.h;\n"
                   "100: no cap)")->capture_default_str();
+  cmd->add_option("--gate-attach", args->session.tracker.silhouetteGate.attachFraction,
+                  "After the gate, keep only glove pixels connected to one within this x the hand's\n"
+                  "side of the prediction (tracker/detached_cut.h; 0: off)")->capture_default_str();
   cmd->add_option("--gate-release-confidence", args->session.tracker.gateReleaseConfidence,
                   "Gated frames below this lookup confidence count toward a release of the gate\n"
                   "(tracker.h; 0: never released)")->capture_default_str();

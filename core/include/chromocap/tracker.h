@@ -328,6 +328,7 @@ class Tracker {
     bool gateApplied = false, gateLimited = false;
     int gateCut = 0, touchCut = 0;
     bool recoverySearched = false;
+    bool detachedMask = false;  // the detached cut wrote its allowed() mask for this region
     Crop crop;
     ImageRegion hand;
   };
@@ -335,6 +336,7 @@ class Tracker {
                         bool recover, bool cutUngated, CropStep& step, StageTimes& times);
   bool findGlove(const Frame& frame, std::uint64_t start);
   void learnBackground(const Frame& frame, const ImageRegion& hand);
+  void useRefineMask(bool gated);
   bool keepTrack() const;
   ImageRegion locateHand(const Frame& frame, const ImageRegion& search);
   float candidateDistance(const Frame& frame, const LocatorResult& located, const ImageRegion& region, bool cut,

@@ -7,6 +7,7 @@ target_sources(chromocap_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/classify_stage.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/background_stage.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/silhouette_gate.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/detached_cut.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/touch_cut.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tracker_recovery.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/place_in_camera.cpp

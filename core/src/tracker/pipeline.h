@@ -7,6 +7,7 @@
 #include "tracker/background_stage.h"
 #include "tracker/blend_stage.h"
 #include "tracker/classify_stage.h"
+#include "tracker/detached_cut.h"
 #include "tracker/hypothesis_stage.h"
 #include "tracker/ik_stage.h"
 #include "tracker/locate_stage.h"
@@ -47,6 +48,8 @@ struct Tracker::Pipeline {
   // With TrackerConfig::staticCamera: the scene without the hand, masking locate, classify and
   // refine (attached at creation) and learning after findGlove (background_stage.h).
   std::optional<tracking::BackgroundStage> background{};
+  // With the gate and silhouetteGate.attachFraction > 0: what is not connected to the prediction.
+  std::optional<tracking::DetachedCut> detached{};
 
   std::size_t search(const TinyImage& query, std::span<Neighbour> out) {
     return hamming ? hamming->search(query, out) : bruteForce->search(query, out);

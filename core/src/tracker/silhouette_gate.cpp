@@ -74,6 +74,7 @@ void SilhouetteGate::predict(ConstIdImageView silhouette, const ImageRegion& ren
   }
   chamfer();
   area_ = n;
+  handSide_ = handSide;
   armed_ = true;
 }
 
@@ -109,9 +110,22 @@ void SilhouetteGate::chamfer() {
   }
 }
 
-bool SilhouetteGate::allows(int x, int y) const {
+bool SilhouetteGate::allows(int x, int y) const { return within(x, y, reach_); }
+
+ImageRegion SilhouetteGate::movedBox() const {
+  if (!armed_) return {};
+  return ImageRegion{box_.x0 + shiftX_, box_.y0 + shiftY_, box_.x1 + shiftX_, box_.y1 + shiftY_}.clippedTo(width_, height_);
+}
+
+const std::uint16_t* SilhouetteGate::movedDistanceRow(int y) const {
+  const int v = y - shiftY_;
+  if (!armed_ || v < box_.y0 || v >= box_.y1) return nullptr;
+  return &distance_.at(0, v);
+}
+
+bool SilhouetteGate::within(int x, int y, int pixels) const {
   const int u = x - shiftX_, v = y - shiftY_;
-  return armed_ && box_.contains(u, v) && distance_.at(u, v) <= kStraight * reach_;
+  return armed_ && box_.contains(u, v) && distance_.at(u, v) <= kStraight * pixels;
 }
 
 // Row by row: in row y the prediction's row is v = y - shiftY_, and only the columns whose
@@ -187,6 +201,8 @@ Status validateSilhouetteGateParams(const SilhouetteGateParams& p) {
     return Status::error("tracker.silhouette_gate.min_explained: must be 0..1");
   if (!(p.maxGrowth >= 1.0f && p.maxGrowth <= 100.0f))
     return Status::error("tracker.silhouette_gate.max_growth: must be 1..100");
+  if (!(p.attachFraction >= 0.0f && p.attachFraction <= 1.0f))
+    return Status::error("tracker.silhouette_gate.attach_fraction: must be 0..1");
   return Status::ok();
 }
 

@@ -70,6 +70,16 @@ class SilhouetteGate {
 
   // Whether frame pixel (x, y) is within the reach of the moved prediction (armed only).
   bool allows(int x, int y) const;
+  // Whether frame pixel (x, y) is within `pixels` of the moved prediction (armed only).
+  bool within(int x, int y, int pixels) const;
+  int handSide() const { return handSide_; }  // the last predict()'s hand box side, pixels
+  // Frame pixels whose distance to the moved prediction is known (armed only): the silhouette's
+  // box grown by the reach, moved. After an applied apply() no glove pixel lies outside it.
+  ImageRegion movedBox() const;
+  // Row y's distances (3 x pixels, chamfer) to the moved prediction: frame pixel (x, y) of
+  // movedBox() has distance row[x - shiftX()]; nullptr when y is outside movedBox().
+  const std::uint16_t* movedDistanceRow(int y) const;
+  static constexpr int kUnitsPerPixel = 3;
   int reach() const { return reach_; }
   int area() const { return area_; }  // the prediction's pixels
   int shiftX() const { return shiftX_; }
@@ -87,6 +97,7 @@ class SilhouetteGate {
   bool haveCentre_ = false;
   int area_ = 0;                   // the silhouette's pixels
   int reach_ = 0;
+  int handSide_ = 0;
   int shiftX_ = 0, shiftY_ = 0;    // the last frame's motion, applied to the prediction
   float centreX_ = 0.0f, centreY_ = 0.0f;  // the silhouette's centroid
 };

@@ -48,6 +48,8 @@ Result<std::unique_ptr<Tracker>> Tracker::create(const TrackerConfig& config,
       tracking::BlendStage(config.ikCovariances, on.temporal ? config.temporalBlendGain : 0.0f), std::nullopt,
       std::nullopt, std::nullopt, std::nullopt, std::nullopt, 0});
   if (on.silhouetteGate) p->gate.emplace(camera.width, camera.height, config.silhouetteGate);
+  if (on.silhouetteGate && config.silhouetteGate.attachFraction > 0.0f)
+    p->detached.emplace(camera.width, camera.height);
   if (config.touchCut.candidates > 0) p->touchCut.emplace(camera.width, camera.height, config.touchCut);
   if (on.localise) {
     Result<tracking::LocateStage> l =
@@ -230,7 +232,16 @@ bool Tracker::classifyGateCrop(const Frame& frame, const ImageRegion& region, co
     step.gateApplied = g.applied;
     step.gateLimited = g.limited;
     step.gateCut = g.cut;
-    step.glovePixels -= g.cut;
+    if (g.applied && p_->detached) {  // what lies within the reach but apart from the hand
+      const SilhouetteGateParams& gp = config_.silhouetteGate;
+      const int attach = std::max(1, static_cast<int>(std::lround(gp.attachFraction *
+                                                                  static_cast<float>(p_->gate->handSide()))));
+      const ConstIdImageView fg = p_->background ? p_->background->foreground() : ConstIdImageView{};
+      step.gateCut += p_->detached->apply(p_->classify.editableIds(), region, *p_->gate, attach,
+                                          gp.minExplained, fg).cut;
+      step.detachedMask = true;
+    }
+    step.glovePixels -= step.gateCut;
     const std::uint64_t t2 = now();
     times.gate += t2 - t1;
     t1 = t2;
@@ -280,8 +291,9 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
       diagnostics_.crop = step.crop;
       diagnostics_.hand = step.hand;
       diagnostics_.touchCut = step.touchCut;
-      learnBackground(frame, step.hand);
-      return true;
+      useRefineMask(step.detachedMask);
+      return true;  // the background learns at the end of track(), if the frame is kept
+
     }
     if (diagnostics_.fullFrame) {
       learnBackground(frame, {});
@@ -289,6 +301,14 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
     }
     search = whole;
   }
+}
+
+// §5.3.3 re-classifies the hand box from the frame: on a gated frame it is kept off what the
+// gate and the detached cut cleared (detached_cut.h), else off the static camera's background.
+void Tracker::useRefineMask(bool gated) {
+  if (!p_->refine) return;
+  if (gated) p_->refine->useForeground(p_->detached->allowed());
+  else p_->refine->useForeground(p_->background ? p_->background->foreground() : ConstIdImageView{});
 }
 
 // A static camera's model learns the frame outside the hand's box (background_stage.h).
@@ -497,13 +517,19 @@ TrackedPose Tracker::track(const Frame& frame) {
   p_->region.found(crop);
   lastConfidence_ = out.confidence;
   weakFrames_ = out.confidence < config_.lostConfidence ? weakFrames_ + 1 : 0;
-  if (weakFrames_ >= config_.lostAfterFrames) {  // a lock on something that is not a hand
+  const bool dropped = weakFrames_ >= config_.lostAfterFrames;
+  if (dropped) {  // a lock on something that is not a hand
     p_->region.lost();
     if (p_->ik) p_->ik->forget();
     if (p_->gate) p_->gate->forget();
     weakFrames_ = 0;
   }
   releaseGateIfWrong(out.confidence);
+  // A static camera learns outside the hand's box only on frames the track keeps: a frame that
+  // ends in a loss, or a gated frame poor enough to count toward a release, may have its box on
+  // an object and the hand outside it (background_stage.h).
+  const bool weakGated = diagnostics_.gateApplied && out.confidence < config_.gateReleaseConfidence;
+  if (!dropped && !weakGated) learnBackground(frame, diagnostics_.hand);
   times.total = now() - t0;
   return out;
 }

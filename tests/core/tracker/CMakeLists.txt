@@ -21,3 +21,6 @@ target_include_directories(background_stage_test PRIVATE ${PROJECT_SOURCE_DIR}/c
 chromocap_add_test(NAME hypothesis_stage_test SOURCES hypothesis_stage_test.cpp
   LIBS chromocap::core chromocap_allocation_counter LABELS core)
 target_include_directories(hypothesis_stage_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+chromocap_add_test(NAME detached_cut_test SOURCES detached_cut_test.cpp
+  LIBS chromocap::core chromocap_allocation_counter LABELS core)
+target_include_directories(detached_cut_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
