@@ -50,8 +50,7 @@ DetachedCutResult DetachedCut::apply(IdImageView ids, const ImageRegion& region,
   if (r.empty()) return result;
   const std::uint16_t stamp = nextStamp();
   const int limit = SilhouetteGate::kUnitsPerPixel * attachReach, shift = gate.shiftX();
-  // Seeds: glove pixels within attachReach of the moved prediction.
-  std::size_t top = 0;
+  // Seeds: glove pixels within attachReach of the moved prediction (most of the hand).
   int glove = 0;
   for (int y = r.y0; y < r.y1; ++y) {
     const std::uint8_t* row = ids.row(y);
@@ -62,21 +61,42 @@ DetachedCutResult DetachedCut::apply(IdImageView ids, const ImageRegion& region,
       ++glove;
       if (d[x - shift] > limit) continue;
       k[x] = stamp;
-      stack_[top++] = y * width_ + x;
+      ++result.kept;
     }
   }
-  // 8-connected flood fill over the box's glove pixels.
-  while (top > 0) {
-    const std::int32_t i = stack_[--top];
-    ++result.kept;
-    const int x = i % width_, y = i / width_;
-    for (int v = std::max(y - 1, r.y0); v <= std::min(y + 1, r.y1 - 1); ++v) {
-      const std::uint8_t* row = ids.row(v);
-      std::uint16_t* k = &stamp_.at(0, v);
-      for (int u = std::max(x - 1, r.x0); u <= std::min(x + 1, r.x1 - 1); ++u) {
-        if (k[u] == stamp || row[u] == kBackground) continue;
-        k[u] = stamp;
-        stack_[top++] = v * width_ + u;
+  // The other glove pixels connected to a seed (8-connected): each one next to a stamped pixel
+  // starts a flood fill over the unstamped ones. A pixel passed over before its neighbour was
+  // stamped is reached by that neighbour's fill.
+  if (result.kept < glove) {
+    const auto stamped = [&](int x, int y) {
+      for (int v = std::max(y - 1, r.y0); v <= std::min(y + 1, r.y1 - 1); ++v) {
+        const std::uint16_t* k = &stamp_.at(0, v);
+        for (int u = std::max(x - 1, r.x0); u <= std::min(x + 1, r.x1 - 1); ++u)
+          if (k[u] == stamp) return true;
+      }
+      return false;
+    };
+    for (int y = r.y0; y < r.y1; ++y) {
+      const std::uint8_t* row = ids.row(y);
+      for (int x = r.x0; x < r.x1; ++x) {
+        if (row[x] == kBackground || stamp_.at(x, y) == stamp || !stamped(x, y)) continue;
+        stamp_.at(x, y) = stamp;
+        std::size_t top = 0;
+        stack_[top++] = y * width_ + x;
+        while (top > 0) {
+          const std::int32_t i = stack_[--top];
+          ++result.kept;
+          const int px = i % width_, py = i / width_;
+          for (int v = std::max(py - 1, r.y0); v <= std::min(py + 1, r.y1 - 1); ++v) {
+            const std::uint8_t* nrow = ids.row(v);
+            std::uint16_t* k = &stamp_.at(0, v);
+            for (int u = std::max(px - 1, r.x0); u <= std::min(px + 1, r.x1 - 1); ++u) {
+              if (k[u] == stamp || nrow[u] == kBackground) continue;
+              k[u] = stamp;
+              stack_[top++] = v * width_ + u;
+            }
+          }
+        }
       }
     }
   }

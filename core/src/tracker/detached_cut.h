@@ -23,9 +23,9 @@
 // medley at seed 1 1.0 mm; docs/RESULTS.md, session 10).
 //
 // Cost: one read per pixel of the gate's moved box (after the gate no glove pixel lies outside
-// it), one flood fill over its glove pixels, and a clearing pass only when something is
-// detached; the kept marks are stamps, so nothing is cleared per call. Scratch frame-sized,
-// made once.
+// it); only when some glove pixel there is beyond attachReach, a second pass that fills from the
+// seeds into those, and a clearing pass only when something is detached. The kept marks are
+// stamps, so nothing is cleared per call. Scratch frame-sized, made once.
 #pragma once
 
 #include "chromocap/image.h"
