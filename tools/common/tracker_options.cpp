@@ -78,6 +78,9 @@ void addTrackerOptions(CLI::App& command, TrackerConfig& config) {
   command.add_option("--gate-max-growth", config.silhouetteGate.maxGrowth,
                      "The silhouette gate keeps at most this x the predicted area (silhouette_gate.h;\n"
                      "100: no cap)")->capture_default_str();
+  command.add_option("--gate-attach", config.silhouetteGate.attachFraction,
+                     "After the gate, keep only glove pixels connected to one within this x the hand's\n"
+                     "side of the prediction (tracker/detached_cut.h; 0: off)")->capture_default_str();
   command.add_option("--gate-release-confidence", config.gateReleaseConfidence,
                      "Gated frames below this lookup confidence count toward a release of the gate\n"
                      "(tracker.h; 0: never released)")->capture_default_str();
