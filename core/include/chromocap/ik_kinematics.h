@@ -22,6 +22,14 @@ using PoseTangent = Eigen::Matrix<double, kDofCount, 1>;
 using VertexJacobian = Eigen::Matrix<double, 3, kDofCount>;  // d(camera point) / d(tangent)
 using PixelJacobian = Eigen::Matrix<double, 2, kDofCount>;   // d(pixel) / d(tangent)
 
+// At most this many tangent coordinates move one vertex: the root's six and one finger's four.
+inline constexpr int kMaxVertexDofs = 10;
+// The tangent coordinates a vertex's Jacobian can be non-zero in, ascending (index[0..count)).
+struct VertexDofs {
+  int count = 0;
+  std::array<int, kMaxVertexDofs> index{};
+};
+
 // q (+) d: translation and finger angles add, the rotation becomes exp([d_r]x) R(q). No clamp.
 HandPose applyTangent(const HandPose& q, const PoseTangent& d);
 // a (-) b: the tangent d with b (+) d = a; the rotation part is log(R(a) R(b)^T), of angle <= pi.
@@ -51,6 +59,10 @@ class IkKinematics {
   // d(vertex)/d(tangent): translation I; rotation -[p - t]x; each revolute finger joint that
   // carries the vertex's bone a x (p - o) with a its unit axis and o its origin (camera frame).
   VertexJacobian vertexJacobian(int v) const;
+  // The columns of vertexJacobian(v) that can be non-zero: the root's six, and for a finger
+  // vertex its finger's abduction and base flexion and the flexions between the base and its
+  // bone. Every other column is exactly zero, so the solver's J^T W J sums over these alone.
+  VertexDofs vertexDofs(int v) const;
 
  private:
   const HandModel* model_;

@@ -47,6 +47,8 @@ class TwoViewKinematics {
   // d(pixel of vertex v in `view`)/d(tangent at q), distortion included; point(view, v).z()
   // must be > 0.
   PixelJacobian pixelJacobian(int view, int v) const;
+  // The columns of pixelJacobian(view, v) that can be non-zero (the same in both views).
+  VertexDofs vertexDofs(int v) const { return kinematics_[0].vertexDofs(v); }
   const CameraIntrinsics& camera(int view) const { return cameras_[static_cast<std::size_t>(view)]; }
   int vertexCount() const { return kinematics_[0].vertexCount(); }
   const HandModel& model() const { return kinematics_[0].model(); }

@@ -3,6 +3,7 @@
 
 #include "chromocap/rasterizer.h"
 #include "chromocap/ik_patch_shape.h"
+#include "ik/pixel_round.h"
 
 #include <algorithm>
 #include <array>
@@ -121,7 +122,7 @@ bool CorrespondenceBuilder::vertexVisible(const PredictedRender& predicted,
   if (p.z() >= kNearPlaneMm) {
     const Vec2d px = camera_.project(p.cast<double>());
     pixel_[v] = px.cast<float>();
-    const int x = static_cast<int>(std::lround(px.x())), y = static_cast<int>(std::lround(px.y()));
+    const int x = ik::roundToPixel(px.x()), y = ik::roundToPixel(px.y());
     if (region.contains(x, y)) {
       const float d = predicted.depth.at(x, y);
       ok = d > 0.0f && p.z() <= d + config_.depthToleranceMm;

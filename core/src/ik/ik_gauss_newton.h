@@ -61,8 +61,39 @@ void addConstraintCosts(std::span<const IkConstraint> constraints, const CameraI
   }
 }
 
+// The non-zero columns of one constraint's pixel Jacobian: J(:, dofs.index[k]) = columns.col(k),
+// every other column zero (IkKinematics::vertexDofs).
+struct SparsePixelJacobian {
+  VertexDofs dofs;
+  Eigen::Matrix<double, 2, kMaxVertexDofs> columns;
+};
+
+// d(pixel)/d(camera point) times the vertex Jacobian, on `dofs`' columns only. Each entry sums
+// in Eigen's order for the dense product, d(r,0) j(0,c) + d(r,1) j(1,c) + d(r,2) j(2,c).
+inline SparsePixelJacobian sparsePixelJacobian(const Eigen::Matrix<double, 2, 3>& d,
+                                               const VertexJacobian& j, const VertexDofs& dofs) {
+  SparsePixelJacobian s;
+  s.dofs = dofs;
+  for (int k = 0; k < dofs.count; ++k) {
+    const int c = dofs.index[static_cast<std::size_t>(k)];
+    for (int r = 0; r < 2; ++r) s.columns(r, k) = d(r, 0) * j(0, c) + d(r, 1) * j(1, c) + d(r, 2) * j(2, c);
+  }
+  return s;
+}
+
+// A dense pixel Jacobian's `dofs` columns (zero elsewhere).
+inline SparsePixelJacobian gatherColumns(const PixelJacobian& j, const VertexDofs& dofs) {
+  SparsePixelJacobian s;
+  s.dofs = dofs;
+  for (int k = 0; k < dofs.count; ++k) s.columns.col(k) = j.col(dofs.index[static_cast<std::size_t>(k)]);
+  return s;
+}
+
 // The same constraints' J^T W J and J^T W r, W = w R^-1; `jacobian(vertex, p)` is
-// d(pixel)/d(tangent) at p = point(vertex).
+// d(pixel)/d(tangent) at p = point(vertex), as a SparsePixelJacobian. Only the rows and columns
+// of its dofs are touched: the dense sums would add exact zeros everywhere else, so h and g are
+// bit for bit those of the dense 26 x 26 products (every entry below is a sum of two products,
+// in which order does not matter), at a tenth of the work.
 template <class PointFn, class JacobianFn>
 void addConstraintNormals(std::span<const IkConstraint> constraints, const CameraIntrinsics& camera,
                           const Eigen::Matrix2d& information, PointFn point, JacobianFn jacobian,
@@ -70,16 +101,26 @@ void addConstraintNormals(std::span<const IkConstraint> constraints, const Camer
   for (const IkConstraint& c : constraints) {
     const Vec3d p = point(c.vertex);
     if (p.z() < kNearPlaneMm) continue;
-    PixelJacobian j = jacobian(c.vertex, p);
+    SparsePixelJacobian s = jacobian(c.vertex, p);
+    const int m = s.dofs.count;
     Vec2d r = c.target().cast<double>() - camera.project(p);
-    if (Vec2d n; alongNormal(c, n)) {
+    if (Vec2d n; alongNormal(c, n)) {  // r -> n n^T r, J -> n n^T J
       r = n * n.dot(r);
-      j = n * (n.transpose() * j);
+      for (int k = 0; k < m; ++k) {
+        const double t = n.x() * s.columns(0, k) + n.y() * s.columns(1, k);
+        s.columns(0, k) = n.x() * t;
+        s.columns(1, k) = n.y() * t;
+      }
     }
-    const Eigen::Matrix<double, kDofCount, 2> jw =
-        j.transpose() * (static_cast<double>(c.weight) * information);
-    h.noalias() += jw * j;
-    g.noalias() += jw * r;
+    const Eigen::Matrix2d w = static_cast<double>(c.weight) * information;
+    for (int a = 0; a < m; ++a) {
+      const double jw0 = s.columns(0, a) * w(0, 0) + s.columns(1, a) * w(1, 0);  // (J^T W)(a, :)
+      const double jw1 = s.columns(0, a) * w(0, 1) + s.columns(1, a) * w(1, 1);
+      const int i = s.dofs.index[static_cast<std::size_t>(a)];
+      for (int b = 0; b < m; ++b)
+        h(i, s.dofs.index[static_cast<std::size_t>(b)]) += jw0 * s.columns(0, b) + jw1 * s.columns(1, b);
+      g(i) += jw0 * r.x() + jw1 * r.y();
+    }
   }
 }
 

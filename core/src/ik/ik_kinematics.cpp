@@ -105,6 +105,16 @@ Vec3d IkKinematics::vertex(int v) const {
   return (skin_[mesh.vertexBone[k]] * mesh.vertices[k]).cast<double>();
 }
 
+VertexDofs IkKinematics::vertexDofs(int v) const {
+  const int bone = model_->mesh().vertexBone[static_cast<std::size_t>(v)];
+  VertexDofs d;
+  for (int k = dof::kTx; k <= dof::kRz; ++k) d.index[static_cast<std::size_t>(d.count++)] = k;
+  if (bone == kPalmBone) return d;
+  const int finger = (bone - 1) / 3, segment = (bone - 1) % 3;
+  for (int k = 0; k <= segment + 1; ++k) d.index[static_cast<std::size_t>(d.count++)] = dof::finger(finger, k);
+  return d;
+}
+
 VertexJacobian IkKinematics::vertexJacobian(int v) const {
   const int bone = model_->mesh().vertexBone[static_cast<std::size_t>(v)];
   const Vec3d p = vertex(v);

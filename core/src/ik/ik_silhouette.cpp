@@ -9,6 +9,7 @@
 #include "chromocap/ik_silhouette.h"
 
 #include "chromocap/rasterizer.h"
+#include "ik/pixel_round.h"
 
 #include <algorithm>
 #include <cmath>
@@ -48,8 +49,8 @@ bool outwardNormal(ConstIdImageView ids, int x, int y, Vec2f& n) {
 
 // The observed mask at b + s n, rounded to a pixel; outside `r`: none (-1).
 int maskAt(ConstIdImageView observed, const ImageRegion& r, const Vec2f& b, const Vec2f& n, int s) {
-  const int x = static_cast<int>(std::lround(b.x() + static_cast<float>(s) * n.x()));
-  const int y = static_cast<int>(std::lround(b.y() + static_cast<float>(s) * n.y()));
+  const int x = ik::roundToPixel(b.x() + static_cast<float>(s) * n.x());
+  const int y = ik::roundToPixel(b.y() + static_cast<float>(s) * n.y());
   if (!r.contains(x, y)) return -1;
   return observed.at(x, y) != 0 ? 1 : 0;
 }
@@ -110,7 +111,7 @@ bool SilhouetteBuilder::makeConstraint(const PredictedRender& predicted, ConstId
     const Vec3f& p = predicted.posed->vertices[v];
     if (p.z() < kNearPlaneMm) continue;
     const Vec2f px = camera_.project(p.cast<double>()).cast<float>();
-    const int vx = static_cast<int>(std::lround(px.x())), vy = static_cast<int>(std::lround(px.y()));
+    const int vx = ik::roundToPixel(px.x()), vy = ik::roundToPixel(px.y());
     if (!r.contains(vx, vy)) continue;
     const float depth = predicted.depth.at(vx, vy);
     if (!(depth > 0.0f && p.z() <= depth + config_.depthToleranceMm)) continue;
@@ -173,8 +174,8 @@ int SilhouetteBuilder::build(const PredictedRender& predicted, ConstIdImageView 
       int bx = -1, by = -1, lx = -1, ly = -1;
       bool glove = false;
       for (int t = 0; t <= reach; ++t) {
-        const int x = static_cast<int>(std::lround(c.x() + static_cast<float>(t) * d.x()));
-        const int y = static_cast<int>(std::lround(c.y() + static_cast<float>(t) * d.y()));
+        const int x = ik::roundToPixel(c.x() + static_cast<float>(t) * d.x());
+        const int y = ik::roundToPixel(c.y() + static_cast<float>(t) * d.y());
         if (!in.contains(x, y)) {
           if (glove) bx = -1;  // the region, not the glove, ends the mask on this ray
           break;

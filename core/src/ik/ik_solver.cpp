@@ -55,8 +55,9 @@ struct OneView {
   void addNormals(ik::Normal& h, PoseTangent& g) const {
     ik::addConstraintNormals(
         constraints, camera, information, [this](int v) { return point(v); },
-        [this](int v, const Vec3d& p) -> PixelJacobian {
-          return projectionJacobian(camera, p) * kinematics.vertexJacobian(v);
+        [this](int v, const Vec3d& p) {
+          return ik::sparsePixelJacobian(projectionJacobian(camera, p), kinematics.vertexJacobian(v),
+                                         kinematics.vertexDofs(v));
         },
         h, g);
   }

@@ -51,7 +51,9 @@ struct TwoViews {
       ik::addConstraintNormals(
           constraints(v), kinematics.camera(v), information,
           [this, v](int vertex) { return kinematics.point(v, vertex); },
-          [this, v](int vertex, const Vec3d&) { return kinematics.pixelJacobian(v, vertex); }, h, g);
+          [this, v](int vertex, const Vec3d&) {
+            return ik::gatherColumns(kinematics.pixelJacobian(v, vertex), kinematics.vertexDofs(vertex));
+          }, h, g);
   }
 };
 

@@ -16,6 +16,21 @@ inline void relax(std::uint16_t& d, std::uint16_t neighbour, int step) {
   if (via < d) d = static_cast<std::uint16_t>(via);
 }
 
+// row[x] against the finished row `other` (the one above or below): straight over x,
+// diagonal over x - 1 and x + 1, inside x0..x1.
+void fromRow(std::uint16_t* row, const std::uint16_t* other, int x0, int x1) {
+  relax(row[x0], other[x0], kStraight);
+  if (x0 + 1 < x1) relax(row[x0], other[x0 + 1], kDiagonal);
+  for (int x = x0 + 1; x + 1 < x1; ++x) {
+    const int via = std::min(other[x] + kStraight, std::min(other[x - 1], other[x + 1]) + kDiagonal);
+    row[x] = static_cast<std::uint16_t>(std::min<int>(row[x], via));
+  }
+  if (x1 - 1 > x0) {
+    relax(row[x1 - 1], other[x1 - 1], kStraight);
+    relax(row[x1 - 1], other[x1 - 2], kDiagonal);
+  }
+}
+
 }  // namespace
 
 SilhouetteGate::SilhouetteGate(int width, int height, const SilhouetteGateParams& params)
@@ -79,33 +94,21 @@ void SilhouetteGate::predict(ConstIdImageView silhouette, const ImageRegion& ren
 
 // Two raster passes of the 3-4 chamfer mask inside box_ (a pixel outside the box is never
 // nearer to the silhouette than the box's own border pixels are, for what the gate asks).
+// Each pass takes the three neighbours of the row already done first, a loop without a
+// carried dependency, then the one in its own row in scan order: a minimum does not depend on
+// the order its terms are taken in, and the row already done is final, so the distances are
+// those of the one-pixel-at-a-time passes.
 void SilhouetteGate::chamfer() {
   const int x0 = box_.x0, x1 = box_.x1, y0 = box_.y0, y1 = box_.y1;
   for (int y = y0; y < y1; ++y) {
     std::uint16_t* row = &distance_.at(0, y);
-    const std::uint16_t* up = y > y0 ? &distance_.at(0, y - 1) : nullptr;
-    for (int x = x0; x < x1; ++x) {
-      std::uint16_t& d = row[x];
-      if (x > x0) relax(d, row[x - 1], kStraight);
-      if (up) {
-        relax(d, up[x], kStraight);
-        if (x > x0) relax(d, up[x - 1], kDiagonal);
-        if (x + 1 < x1) relax(d, up[x + 1], kDiagonal);
-      }
-    }
+    if (y > y0) fromRow(row, &distance_.at(0, y - 1), x0, x1);
+    for (int x = x0 + 1; x < x1; ++x) relax(row[x], row[x - 1], kStraight);
   }
   for (int y = y1 - 1; y >= y0; --y) {
     std::uint16_t* row = &distance_.at(0, y);
-    const std::uint16_t* down = y + 1 < y1 ? &distance_.at(0, y + 1) : nullptr;
-    for (int x = x1 - 1; x >= x0; --x) {
-      std::uint16_t& d = row[x];
-      if (x + 1 < x1) relax(d, row[x + 1], kStraight);
-      if (down) {
-        relax(d, down[x], kStraight);
-        if (x + 1 < x1) relax(d, down[x + 1], kDiagonal);
-        if (x > x0) relax(d, down[x - 1], kDiagonal);
-      }
-    }
+    if (y + 1 < y1) fromRow(row, &distance_.at(0, y + 1), x0, x1);
+    for (int x = x1 - 2; x >= x0; --x) relax(row[x], row[x + 1], kStraight);
   }
 }
 

@@ -22,6 +22,7 @@ if(CMAKE_CROSSCOMPILING)
       "CHROMOCAP_SOURCE_DIR=${PROJECT_SOURCE_DIR};GTEST_FILTER=-IkCovariances.ReferenceIsTheFiveFrameAverageAcrossTheWrap")
   endif()
 endif()
+target_include_directories(ik_solver_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)  # ik/ik_gauss_newton.h
 chromocap_add_test(NAME ik_no_alloc_test SOURCES ik_no_alloc_test.cpp
   LIBS chromocap::core chromocap_allocation_counter LABELS core)
 chromocap_add_test(NAME ik_silhouette_test SOURCES ik_silhouette_test.cpp

@@ -82,6 +82,36 @@ TEST(IkKinematics, VertexJacobianMatchesCentralDifferencesOnEveryBone) {
   EXPECT_EQ(checked, 6 * kBoneCount * 3 * kDofCount);
 }
 
+// vertexDofs names every column of the vertex Jacobian that is not exactly zero (the solver
+// sums J^T W J over those alone), ascending, and no more than the bone's chain moves.
+TEST(IkKinematics, VertexDofsHoldEveryNonZeroColumn) {
+  const HandModel m = HandModel::create();
+  IkKinematics k(m);
+  std::mt19937 rng(19);
+  for (int trial = 0; trial < 4; ++trial) {
+    k.setPose(iktest::randomPose(m, rng));
+    for (int v = 0; v < k.vertexCount(); ++v) {
+      const VertexDofs d = k.vertexDofs(v);
+      const int bone = m.mesh().vertexBone[static_cast<std::size_t>(v)];
+      ASSERT_EQ(d.count, bone == kPalmBone ? 6 : 6 + 2 + (bone - 1) % 3) << "vertex " << v;
+      const VertexJacobian j = k.vertexJacobian(v);
+      std::array<bool, kDofCount> listed{};
+      for (int i = 0; i < d.count; ++i) {
+        const int c = d.index[static_cast<std::size_t>(i)];
+        if (i > 0) {
+          ASSERT_LT(d.index[static_cast<std::size_t>(i - 1)], c);
+        }
+        listed[static_cast<std::size_t>(c)] = true;
+      }
+      for (int c = 0; c < kDofCount; ++c) {
+        if (!listed[static_cast<std::size_t>(c)]) {
+          ASSERT_TRUE((j.col(c).array() == 0.0).all()) << "vertex " << v << " dof " << c;
+        }
+      }
+    }
+  }
+}
+
 TEST(IkKinematics, PixelJacobianMatchesCentralDifferencesWithAndWithoutDistortion) {
   const HandModel m = HandModel::create();
   IkKinematics k(m);

@@ -2,6 +2,7 @@
 // the prior's and the temporal term's pull, the rotation-vector wrap, too few constraints.
 #include "chromocap/ik_solver.h"
 
+#include "ik/ik_gauss_newton.h"
 #include "ik_test_scene.h"
 
 #include <gtest/gtest.h>
@@ -207,6 +208,62 @@ TEST(IkSolver, TooFewConstraintsLeaveThePoseAtThePrior) {
   EXPECT_LT(mahalanobis, 1.0);
   EXPECT_LT(iktest::jointErrorMm(m, r.pose, c.start), 0.5 * iktest::jointErrorMm(m, c.start, c.truth));
   EXPECT_LT(r.finalRmsPx, r.initialRmsPx);
+}
+
+// The normal equations summed over each constraint's non-zero Jacobian columns alone
+// (ik_gauss_newton.h) against the dense 26 x 26 products they replace: random poses, vertices
+// on every bone, weights, targets and half of them point-to-line. On x86-64 (no fused
+// multiply-add) bit for bit; elsewhere Eigen's kernels may fuse, so to 1e-12 relative.
+TEST(IkSolver, SparseNormalsAreTheDenseProducts) {
+  const HandModel m = HandModel::create();
+  const CameraIntrinsics cam = iktest::distortedCamera();
+  IkKinematics k(m);
+  std::mt19937 rng(23);
+  const Eigen::Matrix2d information = ikInformation(defaultIkCovariances()).constraint;
+  for (int trial = 0; trial < 6; ++trial) {
+    const HandPose q = iktest::frontalPose(m, rng);
+    k.setPose(q);
+    std::vector<IkConstraint> constraints;
+    for (const int v : iktest::randomVerticesOnEveryBone(m, 2, rng)) {
+      IkConstraint c;
+      c.vertex = v;
+      c.predicted = cam.project(k.vertex(v)).cast<float>();
+      c.observed = c.predicted + Vec2f(iktest::uniform(rng, -6.0f, 6.0f), iktest::uniform(rng, -6.0f, 6.0f));
+      c.weight = iktest::uniform(rng, 0.1f, 1.0f);
+      if (constraints.size() % 2 == 1) c.normal = Vec2f(iktest::uniform(rng, -1.0f, 1.0f), 0.5f).normalized();
+      constraints.push_back(c);
+    }
+    ik::Normal h = ik::Normal::Zero();
+    PoseTangent g = PoseTangent::Zero();
+    ik::addConstraintNormals(
+        std::span<const IkConstraint>(constraints), cam, information, [&](int v) { return k.vertex(v); },
+        [&](int v, const Vec3d& p) {
+          return ik::sparsePixelJacobian(projectionJacobian(cam, p), k.vertexJacobian(v), k.vertexDofs(v));
+        },
+        h, g);
+    ik::Normal hd = ik::Normal::Zero();
+    PoseTangent gd = PoseTangent::Zero();
+    for (const IkConstraint& c : constraints) {
+      const Vec3d p = k.vertex(c.vertex);
+      PixelJacobian j = projectionJacobian(cam, p) * k.vertexJacobian(c.vertex);
+      Vec2d r = c.target().cast<double>() - cam.project(p);
+      if (Vec2d n; ik::alongNormal(c, n)) {
+        r = n * n.dot(r);
+        j = n * (n.transpose() * j);
+      }
+      const Eigen::Matrix<double, kDofCount, 2> jw = j.transpose() * (static_cast<double>(c.weight) * information);
+      hd.noalias() += jw * j;
+      gd.noalias() += jw * r;
+    }
+#if defined(__x86_64__)
+    EXPECT_TRUE((h.array() == hd.array()).all()) << "trial " << trial << ", largest difference " << (h - hd).cwiseAbs().maxCoeff();
+    EXPECT_TRUE((g.array() == gd.array()).all()) << "trial " << trial;
+#else
+    EXPECT_LE((h - hd).cwiseAbs().maxCoeff(), 1e-12 * hd.cwiseAbs().maxCoeff()) << "trial " << trial;
+    EXPECT_LE((g - gd).cwiseAbs().maxCoeff(), 1e-12 * gd.cwiseAbs().maxCoeff()) << "trial " << trial;
+#endif
+    EXPECT_GT(hd.cwiseAbs().maxCoeff(), 0.0);
+  }
 }
 
 TEST(IkSolver, RejectsBadInput) {

@@ -10,7 +10,9 @@
 
 #include "allocation_counter.h"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace chromocap::tracking {
 namespace {
@@ -196,6 +198,60 @@ TEST(SilhouetteGate, ReadsTheSilhouetteInsideTheRenderedRegionOnly) {
   ASSERT_TRUE(gate.armed());
   EXPECT_TRUE(gate.allows(228 + 10, 200));
   EXPECT_FALSE(gate.allows(228 + 30, 200));
+}
+
+// The gate's distances against the plain one-pixel-at-a-time 3-4 chamfer (both passes, every
+// neighbour relaxed in scan order) over the same box: random blobs, hand sides and regions
+// that cut the box at the frame's edge; allows() must agree at every pixel of the box and
+// a ring around it.
+TEST(SilhouetteGate, DistancesAreThoseOfTheScanOrderChamfer) {
+  std::mt19937 rng(17);
+  std::uniform_int_distribution<int> px(0, kWidth - 1), py(0, kHeight - 1), size(1, 40), side(10, 200);
+  int checked = 0, allowed = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    Image<std::uint8_t> silhouette(kWidth, kHeight);
+    ImageRegion bounds{kWidth, kHeight, 0, 0};
+    const int cx = px(rng), cy = py(rng);
+    for (int blob = 0; blob < 6; ++blob) {
+      const int x0 = std::clamp(cx + size(rng) - 20, 0, kWidth - 1), y0 = std::clamp(cy + size(rng) - 20, 0, kHeight - 1);
+      const int x1 = std::min(x0 + size(rng), kWidth), y1 = std::min(y0 + size(rng), kHeight);
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) silhouette.at(x, y) = 3;
+      bounds = {std::min(bounds.x0, x0), std::min(bounds.y0, y0), std::max(bounds.x1, x1), std::max(bounds.y1, y1)};
+    }
+    const int hand = side(rng);
+    SilhouetteGate gate(kWidth, kHeight, {});
+    const ImageRegion whole = ImageRegion::whole(kWidth, kHeight);
+    gate.predict(silhouette.view(), whole, hand);
+    ASSERT_TRUE(gate.armed());
+    const SilhouetteGateParams p;
+    const int reach = std::max(p.minReach, static_cast<int>(std::lround(p.reachFraction * static_cast<float>(hand))));
+    const ImageRegion box = ImageRegion{bounds.x0 - reach, bounds.y0 - reach, bounds.x1 + reach, bounds.y1 + reach}
+                                .clippedTo(kWidth, kHeight);
+    Image<int> d(kWidth, kHeight);
+    for (int y = box.y0; y < box.y1; ++y)
+      for (int x = box.x0; x < box.x1; ++x) d.at(x, y) = silhouette.at(x, y) != kBackground ? 0 : 60000;
+    const auto relax = [&](int x, int y, int nx, int ny, int step) {
+      if (box.contains(nx, ny)) d.at(x, y) = std::min(d.at(x, y), d.at(nx, ny) + step);
+    };
+    for (int y = box.y0; y < box.y1; ++y)
+      for (int x = box.x0; x < box.x1; ++x) {
+        relax(x, y, x - 1, y, 3), relax(x, y, x, y - 1, 3), relax(x, y, x - 1, y - 1, 4), relax(x, y, x + 1, y - 1, 4);
+      }
+    for (int y = box.y1 - 1; y >= box.y0; --y)
+      for (int x = box.x1 - 1; x >= box.x0; --x) {
+        relax(x, y, x + 1, y, 3), relax(x, y, x, y + 1, 3), relax(x, y, x + 1, y + 1, 4), relax(x, y, x - 1, y + 1, 4);
+      }
+    for (int y = box.y0 - 2; y < box.y1 + 2; ++y)
+      for (int x = box.x0 - 2; x < box.x1 + 2; ++x) {
+        const bool expected = box.contains(x, y) && d.at(x, y) <= 3 * reach;
+        ASSERT_EQ(gate.allows(x, y), expected) << "trial " << trial << " at " << x << ", " << y;
+        ++checked;
+        allowed += expected;
+      }
+  }
+  EXPECT_GT(allowed, 0);
+  EXPECT_LT(allowed, checked);  // both answers occur
 }
 
 TEST(SilhouetteGate, PredictAndApplyAllocateNothing) {
