@@ -70,6 +70,51 @@ bool observedOutline(ConstIdImageView observed, const ImageRegion& r, const Vec2
   return false;
 }
 
+// Sample t of the ray from c along d: round(c + t d).
+void raySample(const Vec2f& c, const Vec2f& d, int t, int& x, int& y) {
+  x = ik::roundToPixel(c.x() + static_cast<float>(t) * d.x());
+  y = ik::roundToPixel(c.y() + static_cast<float>(t) * d.y());
+}
+
+// The ray's outermost exit from the glove, samples t = 0..reach: the glove sample followed
+// outward by a background one, the last such; none when the region, not the glove, ends the
+// mask (the last sample inside `in` is glove, and a later one is outside), or no sample is
+// glove. Each coordinate of the samples is monotone in t, so the samples inside the rectangle
+// are a prefix 0..tEnd, found by bisection, and the exit is found marching inward from tEnd:
+// the same answer as a march outward from the centroid, reading only the samples beyond the
+// outline.
+bool rayOutermostExit(ConstIdImageView ids, const ImageRegion& in, const Vec2f& c, const Vec2f& d,
+                      int reach, int& x, int& y) {
+  const auto inside = [&](int s) {
+    raySample(c, d, s, x, y);
+    return in.contains(x, y);
+  };
+  if (!inside(0)) return false;
+  int tEnd = reach;
+  const bool cut = !inside(reach);
+  if (cut) {
+    int lo = 0, hi = reach;  // inside at lo, outside at hi
+    while (hi - lo > 1) {
+      const int mid = lo + (hi - lo) / 2;
+      (inside(mid) ? lo : hi) = mid;
+    }
+    tEnd = lo;
+  }
+  const auto glove = [&](int s) {
+    raySample(c, d, s, x, y);
+    return ids.at(x, y) != 0;
+  };
+  int t = tEnd;
+  if (glove(t)) {
+    if (cut) return false;
+    while (t >= 0 && glove(t)) --t;  // a glove run to the ray's end has no exit after it
+  }
+  while (t >= 0 && !glove(t)) --t;
+  if (t < 0) return false;
+  raySample(c, d, t, x, y);
+  return true;
+}
+
 }  // namespace
 
 Status SilhouetteConfig::validate() const {
@@ -171,23 +216,10 @@ int SilhouetteBuilder::build(const PredictedRender& predicted, ConstIdImageView 
     for (int i = 0; i < config_.points && count < capacity; ++i) {
       const double a = 2.0 * 3.14159265358979323846 * (i + 0.5) / config_.points;
       const Vec2f d(static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)));
-      int bx = -1, by = -1, lx = -1, ly = -1;
-      bool glove = false;
-      for (int t = 0; t <= reach; ++t) {
-        const int x = ik::roundToPixel(c.x() + static_cast<float>(t) * d.x());
-        const int y = ik::roundToPixel(c.y() + static_cast<float>(t) * d.y());
-        if (!in.contains(x, y)) {
-          if (glove) bx = -1;  // the region, not the glove, ends the mask on this ray
-          break;
-        }
-        const bool g = ids.at(x, y) != 0;
-        if (glove && !g) bx = lx, by = ly;  // an exit; the last one is the outermost
-        if (g) lx = x, ly = y;
-        glove = g;
-      }
-      if (bx >= 0) emit(bx, by);
+      int x = 0, y = 0;
+      if (rayOutermostExit(ids, in, c, d, reach, x, y)) emit(x, y);
     }
-    return count;
+        return count;
   }
 
   int outline = 0;

@@ -11,7 +11,7 @@ namespace chromocap::ik {
 // v - trunc(v) (Sterbenz), so the fraction compares exactly with one half; anything larger (a
 // vertex projected far off the frame) or not finite takes std::lround.
 template <typename T>
-int roundToPixel(T v) {
+inline int roundToPixel(T v) {
   if (!(std::abs(v) < T(1 << 30))) return static_cast<int>(std::lround(v));
   const auto i = static_cast<std::int32_t>(v);
   const T f = v - static_cast<T>(i);

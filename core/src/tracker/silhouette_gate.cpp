@@ -53,14 +53,22 @@ void SilhouetteGate::predict(ConstIdImageView silhouette, const ImageRegion& ren
   ImageRegion bounds{width_, height_, 0, 0};
   for (int y = r.y0; y < r.y1; ++y) {
     const std::uint8_t* row = silhouette.row(y);
-    for (int x = r.x0; x < r.x1; ++x) {
-      if (row[x] == kBackground) continue;
-      ++n;
-      sumX += x;
-      sumY += y;
-      bounds = {std::min(bounds.x0, x), std::min(bounds.y0, y), std::max(bounds.x1, x + 1),
-                std::max(bounds.y1, y + 1)};
+    std::int32_t rowX = 0;  // below width^2 / 2: any frame under 46,000 pixels wide
+    std::int32_t rowCount = 0;
+    for (int x = r.x0; x < r.x1; ++x) {  // no branch: counts and sums
+      const int g = row[x] != kBackground ? 1 : 0;
+      rowX += g * x;
+      rowCount += g;
     }
+    if (rowCount == 0) continue;
+    n += rowCount;
+    sumX += rowX;
+    sumY += static_cast<std::int64_t>(rowCount) * y;
+    int first = r.x0, last = r.x1 - 1;  // the row's first and last silhouette pixels
+    while (row[first] == kBackground) ++first;
+    while (row[last] == kBackground) --last;
+    bounds = {std::min(bounds.x0, first), std::min(bounds.y0, y), std::max(bounds.x1, last + 1),
+              std::max(bounds.y1, y + 1)};
   }
   if (n == 0) {
     forget();
