@@ -89,11 +89,16 @@ void SilhouetteGate::predict(ConstIdImageView silhouette, const ImageRegion& ren
   reach_ = std::min(reach_, width_ + height_);  // farther than the frame reaches nothing new
   box_ = ImageRegion{bounds.x0 - reach_, bounds.y0 - reach_, bounds.x1 + reach_, bounds.y1 + reach_}
              .clippedTo(width_, height_);
+  // Seeds: the silhouette's pixels inside the rendered region (only its columns xa..xb of the
+  // rows it covers can hold any), kFar everywhere else in the box.
+  const int xa = std::clamp(r.x0, box_.x0, box_.x1), xb = std::clamp(r.x1, box_.x0, box_.x1);
   for (int y = box_.y0; y < box_.y1; ++y) {
     const std::uint8_t* in = silhouette.row(y);
     std::uint16_t* out = &distance_.at(0, y);
-    for (int x = box_.x0; x < box_.x1; ++x)
-      out[x] = r.contains(x, y) && in[x] != kBackground ? 0 : kFar;
+    std::fill(out + box_.x0, out + box_.x1, kFar);
+    if (y < r.y0 || y >= r.y1) continue;
+    for (int x = xa; x < xb; ++x)
+      if (in[x] != kBackground) out[x] = 0;
   }
   chamfer();
   area_ = n;
