@@ -71,13 +71,18 @@ int run(int argc, char** argv) {
   app.add_option("--write-colours", coloursOut, "Also write the session's colour model (for tracker_count)");
   std::vector<std::string> hypotheses;
   app.add_option("--hypotheses", hypotheses,
-                 "Also fit these priors and keep the best-explaining answer (cluster, previous;\n"
-                 "hypothesis_stage.h), on top of the defaults")
+                 "Fit exactly these priors besides the blend and keep the best-explaining answer\n"
+                 "(cluster, previous, none; hypothesis_stage.h; off by default)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"cluster", "previous"}));
+      ->check(CLI::IsMember({"cluster", "previous", "none"}));
   app.add_option("--hypotheses-below", options.tracker.hypotheses.fitBelow,
                  "... only when the blend's answer agrees with fewer than this fraction of the glove pixels");
+  app.add_option("--hypothesis-margin", options.tracker.hypotheses.margin, "A hypothesis's margin over the blend's");
+  app.add_option("--hypothesis-rounds", options.tracker.hypotheses.rounds, "IK rounds of the others before their score");
+  app.add_option("--hypothesis-cluster-share", options.tracker.hypotheses.clusterShare,
+                 "The other rotation group only above this share of the blend's weights");
   CLI11_PARSE(app, argc, argv);
+  if (!hypotheses.empty()) options.tracker.hypotheses.otherCluster = options.tracker.hypotheses.previous = false;
   for (const std::string& h : hypotheses) {
     options.tracker.hypotheses.otherCluster |= h == "cluster";
     options.tracker.hypotheses.previous |= h == "previous";
@@ -133,7 +138,7 @@ int run(int argc, char** argv) {
   }
 
   std::vector<std::vector<double>> stage(kStageTimeFields.size());
-  int found = 0;
+  int found = 0, othersFitted = 0, switched = 0;  // TrackerConfig::hypotheses' frames
   for (const Clip& clip : clips) {
     s.tracker->reset();
     for (std::size_t i = clip.first; i < clip.first + clip.count; ++i) {
@@ -141,6 +146,8 @@ int run(int argc, char** argv) {
       frame.image = images[i].view();
       frame.sequence = i - clip.first;
       found += s.tracker->track(frame).found;
+      othersFitted += s.tracker->diagnostics().hypothesesFitted > 0;
+      switched += s.tracker->diagnostics().hypothesis != 0;
       const StageTimes& t = s.tracker->diagnostics().times;
       for (std::size_t k = 0; k < kStageTimeFields.size(); ++k)
         stage[k].push_back(static_cast<double>(t.*kStageTimeFields[k].field) * 1e-6);
@@ -160,6 +167,9 @@ int run(int argc, char** argv) {
                 percentile(stage[k], 0.9), percentile(stage[k], 1.0),
                 stage[k].empty() ? 0.0 : sum / static_cast<double>(stage[k].size()));
   }
+  if (s.tracker->config().hypotheses.enabled())
+    std::printf("  hypotheses: the others fitted on %d of %zu frames, the answer not the blend's on %d\n",
+                othersFitted, images.size(), switched);
   return 0;
 }
 

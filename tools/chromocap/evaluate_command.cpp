@@ -323,6 +323,7 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
          "--hypotheses",
          [args](const std::vector<std::string>& names) {
            HypothesisConfig& h = args->session.tracker.hypotheses;
+           h.otherCluster = h.previous = h.rotationSearch = false;  // exactly these
            for (const std::string& n : names) {
              h.otherCluster |= n == "cluster";
              h.previous |= n == "previous";
@@ -330,17 +331,24 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
            }
          },
          "§4.3 the IK also from these priors, the final pose whose rendering agrees best with the\n"
-         "classified colours kept (hypothesis_stage.h; comma-separated): cluster (the neighbours'\n"
-         "other rotation group), previous (the last frame's pose), search (the rotation search's\n"
-         "answer; needs --rotation-search-deg or --rotation-search-neighbours)")
+         "classified colours kept (hypothesis_stage.h; comma-separated; off by default):\n"
+         "cluster (the neighbours' other rotation group), previous (the last frame's pose), search\n"
+         "(the rotation search's answer; needs --rotation-search-deg or\n"
+         "--rotation-search-neighbours), none (the lookup's blend alone)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"cluster", "previous", "search"}));
+      ->check(CLI::IsMember({"cluster", "previous", "search", "none"}));
   cmd->add_option("--hypothesis-margin", args->session.tracker.hypotheses.margin,
                   "A hypothesis replaces the lookup's blend only when its agreement beats the\n"
                   "blend's by more than this fraction of the region's glove pixels")->capture_default_str();
   cmd->add_option("--hypotheses-below", args->session.tracker.hypotheses.fitBelow,
                   "Fit the other hypotheses only when the blend's answer agrees with fewer than this\n"
                   "fraction of the region's glove pixels (1: every frame)")->capture_default_str();
+  cmd->add_option("--hypothesis-rounds", args->session.tracker.hypotheses.rounds,
+                  "IK rounds of each other hypothesis before its score; a winner gets the rest of\n"
+                  "the IK's rounds (hypothesis_stage.h)")->capture_default_str();
+  cmd->add_option("--hypothesis-cluster-share", args->session.tracker.hypotheses.clusterShare,
+                  "Fit the other rotation group only when it holds more than this share of the\n"
+                  "blend's weights (0: whenever the neighbours split)")->capture_default_str();
   cmd->add_option("--gate-max-growth", args->session.tracker.silhouetteGate.maxGrowth,
                   "The silhouette gate keeps at most this x the predicted area (silhouette_gate.h;\n"
                   "100: no cap)")->capture_default_str();

@@ -111,18 +111,30 @@ struct StaticCameraConfig {
 
 // §4.3 / §5.3.4 from more than one prior: besides the lookup's blend (a), the IK runs from
 // each hypothesis switched on here and the final pose whose rendering agrees best with the
-// classified colours is kept (core/src/tracker/hypothesis_stage.h). Off unless enabled().
+// classified colours is kept (core/src/tracker/hypothesis_stage.h). Off unless enabled(): with
+// (b) and (c) on and the other fields' defaults the 17 runs' mean goes 9.80 -> 7.52 mm, none
+// worse, but the frame costs about 0.8 ms more (docs/RESULTS.md, issue 8 "session 10").
 struct HypothesisConfig {
   bool otherCluster = false;    // (b) the blend of the neighbours' other rotation group
   bool previous = false;        // (c) the previous frame's final pose, moved with the crop
   bool rotationSearch = false;  // (d) the rotation search's answer (needs rotationSearch.enabled())
   float clusterDeg = 30.0f;     // (b): a neighbour this far from the best one's rotation starts a group
+  // (b) only when its group holds more than this share of Eq. 4.1's weights (0: whenever the
+  // neighbours split).
+  float clusterShare = 0.0f;
+  // IK rounds of each hypothesis after (a) before it is scored; one that wins gets the rest of
+  // TrackerConfig::ikRounds from there. At ikRounds (2, the default) each is fitted as (a) is:
+  // one round before the score lost most of the gain (docs/RESULTS.md, issue 8 "session 10").
+  int rounds = 2;
   // A hypothesis replaces (a) only when its agreement beats (a)'s by more than this fraction
-  // of the classified glove pixels in the hand's region.
-  float margin = 0.05f;
+  // of the classified glove pixels in the hand's region (hypothesis_stage.h: a pose 0.5° off
+  // scores 1-4.4% of them below the truth on exact renders; 0.05 lost medley seed 1 to
+  // 0.03's gain in the 17 runs).
+  float margin = 0.03f;
   // The others are fitted only when (a)'s final pose agrees with fewer than this fraction of
-  // those pixels (1: every frame): an answer that explains the image costs one fit.
-  float fitBelow = 1.0f;
+  // those pixels (1: every frame): an answer that explains the image costs one fit. At 0.85
+  // about a quarter of the frames fit the others.
+  float fitBelow = 0.85f;
   bool enabled() const { return otherCluster || previous || rotationSearch; }
 };
 
@@ -349,6 +361,29 @@ class Tracker {
   float wholeFrameDistance(const Frame& frame, float toBeat);
   void tryRelease(const Frame& frame);
   HandPose refine(const Frame& frame, const HandPose& prior);
+  // One prior's fit in refine()'s region (§5.3.3-§5.3.4 step 4): its answer and what the
+  // frame's outputs read of it.
+  struct Fit {
+    HandPose pose = HandPose::Zero();
+    bool refined = false;  // the prior rendered in the region: the refine stage's maps were made for it
+    bool open = false;     // its last IK round succeeded: a later round may follow
+    int rounds = 0;        // IK rounds done
+    IkResult ik;           // the last round's (none: the default)
+    IkConstraintSet constraints;
+  };
+  // Renders h, refines the colours from that rendering, and runs `rounds` IK rounds with h as
+  // q_p (the first from h, each later one from the last answer's rendering). `t` is the
+  // running clock of refine()'s stage times.
+  Fit fitPrior(const Frame& frame, const HandPose& h, int rounds, std::uint64_t& t);
+  // More IK rounds of `fit` (prior h) up to `rounds`; the render holds fit.pose already when
+  // `rendered` (kAll: the rendering its score was read from).
+  void continueFit(Fit& fit, const HandPose& h, int rounds, bool rendered);
+  // tracker_hypotheses.cpp: TrackerConfig::hypotheses after (a)'s fit `answer`. Scores it, and
+  // when it explains too little fits the others and keeps the best in `answer` (no fit is
+  // repeated). `answerRendered`: the render's patch ids are answer.pose's (false: render it
+  // again), `rendered` its glove pixels.
+  void chooseHypothesis(const Frame& frame, const HandPose& prior, const HandPose& searched, Fit& answer,
+                        bool& answerRendered, int& rendered, std::uint64_t& t);
   void releaseGateIfWrong(float confidence);
 
   TrackerConfig config_;

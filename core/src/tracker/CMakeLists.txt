@@ -15,5 +15,6 @@ target_sources(chromocap_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/refine_stage.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/rotation_search.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/hypothesis_stage.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/tracker_hypotheses.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ik_stage.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/multi_hand_tracker.cpp)

@@ -17,26 +17,37 @@ float rotationAngle(const HandPose& a, const HandPose& b) {
 
 }  // namespace
 
-std::size_t otherRotationGroup(const DatabaseView& database, std::span<const Neighbour> neighbours,
-                               float clusterRad, std::span<Neighbour> out) {
-  if (neighbours.size() < 2 || out.empty()) return 0;
+RotationGroup otherRotationGroup(const DatabaseView& database, std::span<const Neighbour> neighbours,
+                                 float clusterRad, std::span<Neighbour> out, std::span<const float> weights) {
+  if (neighbours.size() < 2 || out.empty()) return {};
   const HandPose first = database.pose(neighbours[0].index);
   std::size_t second = neighbours.size();  // the first neighbour past clusterRad from the first
   for (std::size_t i = 1; i < neighbours.size() && second == neighbours.size(); ++i)
     if (rotationAngle(database.pose(neighbours[i].index), first) > clusterRad) second = i;
-  if (second == neighbours.size()) return 0;
+  if (second == neighbours.size()) return {};
+  const bool weighed = weights.size() == neighbours.size();
   const HandPose other = database.pose(neighbours[second].index);
-  std::size_t n = 0;
-  for (std::size_t i = second; i < neighbours.size() && n < out.size(); ++i) {
+  RotationGroup g;
+  float inGroup = 0.0f, total = 0.0f;
+  for (std::size_t i = 0; i < neighbours.size(); ++i) {
+    if (weighed) total += weights[i];
+    if (i < second) continue;
     const HandPose q = database.pose(neighbours[i].index);
-    if (i == second || rotationAngle(q, other) < rotationAngle(q, first)) out[n++] = neighbours[i];
+    if (i != second && !(rotationAngle(q, other) < rotationAngle(q, first))) continue;
+    if (weighed) inGroup += weights[i];
+    if (g.count < out.size()) out[g.count++] = neighbours[i];
   }
-  return n;
+  g.weightShare = total > 0.0f ? inGroup / total : 0.0f;
+  return g;
 }
 
 HypothesisStage::HypothesisStage(const HandModel& model, const CameraIntrinsics& camera,
                                  const Garment& garment, const HypothesisConfig& config)
-    : model_(model), camera_(camera), config_(config) {
+    : model_(model),
+      camera_(camera),
+      config_(config),
+      keptPatches_(camera.width, camera.height, kBackground),
+      keptColours_(camera.width, camera.height, kBackground) {
   for (int p = 0; p < kPatchCount; ++p)
     patchColour_[static_cast<std::size_t>(p + 1)] = garment.patchColour[static_cast<std::size_t>(p)];
   poses_.fill(HandPose::Zero());
@@ -59,7 +70,7 @@ HandPose HypothesisStage::previousAtCrop(const HandPose& previous, const Crop& c
 }
 
 int HypothesisStage::prepare(const DatabaseView& database, std::span<const Neighbour> neighbours,
-                             const Crop& crop, float referenceDepthMm, float handScale,
+                             std::span<const float> weights, const Crop& crop, float referenceDepthMm, float handScale,
                              const std::optional<HandPose>& previous, const HandPose& blended,
                              const HandPose& searched) {
   int n = 0;
@@ -68,9 +79,10 @@ int HypothesisStage::prepare(const DatabaseView& database, std::span<const Neigh
     sources_[static_cast<std::size_t>(n++)] = s;
   };
   if (config_.otherCluster) {
-    const std::size_t m = otherRotationGroup(database, neighbours, config_.clusterDeg * kPi / 180.0f, group_);
-    if (m > 0) {
-      const BlendedEstimate e = blendNeighbours(database, std::span<const Neighbour>(group_).first(m));
+    const RotationGroup g = otherRotationGroup(database, neighbours, config_.clusterDeg * kPi / 180.0f, group_,
+                                               config_.clusterShare > 0.0f ? weights : std::span<const float>{});
+    if (g.count > 0 && (config_.clusterShare <= 0.0f || g.weightShare > config_.clusterShare)) {
+      const BlendedEstimate e = blendNeighbours(database, std::span<const Neighbour>(group_).first(g.count));
       add(model_.clampToLimits(placeInCamera(e, crop, camera_, referenceDepthMm, handScale)),
           HypothesisSource::kOtherCluster);
     }
@@ -97,6 +109,22 @@ int HypothesisStage::agreement(ConstIdImageView renderedPatches, ConstIdImageVie
   }
   glovePixels = glove;
   return score;
+}
+
+void HypothesisStage::keepRefined(ConstIdImageView patches, ConstIdImageView regionColours,
+                                  const ImageRegion& region) {
+  const ImageRegion r = region.clippedTo(std::min(patches.width, keptPatches_.width()),
+                                         std::min(patches.height, keptPatches_.height()));
+  const ImageView<std::uint8_t> kept = keptPatches_.view();
+  for (int y = keptWritten_.y0; y < keptWritten_.y1; ++y)
+    std::fill(kept.row(y) + keptWritten_.x0, kept.row(y) + keptWritten_.x1, kBackground);
+  for (int y = r.y0; y < r.y1; ++y) std::copy(patches.row(y) + r.x0, patches.row(y) + r.x1, kept.row(y) + r.x0);
+  keptWritten_ = r;
+  const ImageView<std::uint8_t> colours = keptColours_.view();
+  keptColoursWidth_ = std::min(regionColours.width, colours.width);
+  keptColoursHeight_ = std::min(regionColours.height, colours.height);
+  for (int y = 0; y < keptColoursHeight_; ++y)
+    std::copy(regionColours.row(y), regionColours.row(y) + keptColoursWidth_, colours.row(y));
 }
 
 bool HypothesisStage::replaces(int candidate, int kept, int glovePixels) const {

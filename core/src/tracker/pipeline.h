@@ -38,6 +38,8 @@ struct Tracker::Pipeline {
   std::optional<tracking::IkStage> ik;
   std::optional<tracking::RotationSearch> rotation;  // with IK and rotationSearch.enabled()
   std::optional<tracking::HypothesisStage> hypotheses;  // with IK and hypotheses.enabled()
+  // This frame's answer was not the last fit: its refine maps are the hypothesis stage's copy.
+  bool answerKept = false;
   int expectedPixels = 0;  // the last final pose's rendered area (0 after a loss)
   // A whole-frame search's §5.1 modes and their regions (Tracker::locateHand).
   std::array<LocatorResult, kMaxLocatorCandidates> modes{};

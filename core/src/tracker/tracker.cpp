@@ -114,6 +114,7 @@ void Tracker::setWhiteBalance(const Mat3f& w) { p_->classify.setWhiteBalance(w);
 const Mat3f& Tracker::whiteBalance() const { return p_->classify.whiteBalance(); }
 ConstIdImageView Tracker::classified() const { return p_->classify.ids(); }
 ConstIdImageView Tracker::refinedPatches() const {
+  if (p_->answerKept) return p_->hypotheses->keptPatches();  // the answer was not the last fit
   return p_->refine ? p_->refine->patches() : ConstIdImageView{};
 }
 LookupMethod Tracker::lookupMethod() const {
@@ -309,9 +310,55 @@ bool Tracker::keepTrack() const {
   return !tracked.contains(static_cast<int>(l.centreX), static_cast<int>(l.centreY));
 }
 
-// §5.3.3-§5.3.5 after the lookup: rasterize the prior, re-classify with it, IK, and W for the
-// next frame from the final pose. With TrackerConfig::hypotheses the IK runs from each of a few
-// priors and the best-explaining answer is kept (hypothesis_stage.h). Returns the final pose.
+// §5.3.3-§5.3.4 step 4 for one prior h: rasterize it, re-classify with it, IK from it.
+Tracker::Fit Tracker::fitPrior(const Frame& frame, const HandPose& h, int rounds, std::uint64_t& t) {
+  StageTimes& times = diagnostics_.times;
+  const ImageRegion& region = diagnostics_.refined;
+  Fit fit;
+  fit.pose = h;
+  const int rendered = p_->render->render(h, region);
+  const std::uint64_t t1 = now();
+  times.predict += t1 - t;
+  t = t1;
+  // When h renders nothing in the region the refine stage does not run, and its buffer still
+  // holds an earlier region.
+  fit.refined = rendered > 0;
+  if (!fit.refined) return fit;
+  p_->refine->refine(frame.image, region, p_->classify.whiteBalanceQ12(), p_->render->patchIds(),
+                     2.0f * diagnostics_.crop.halfSize);
+  const std::uint64_t t2 = now();
+  times.refine += t2 - t1;
+  fit.open = true;
+  continueFit(fit, h, rounds, true);
+  t = now();
+  times.ik += t - t2;
+  return fit;
+}
+
+// The rounds of §5.3.4 step 4 after the first: the correspondences of a solve pair each
+// observed centroid with the rendering it started from; rendered at the answer they pair
+// better, and a solve from there (same prior, same observed patches) corrects what the last
+// one left.
+void Tracker::continueFit(Fit& fit, const HandPose& h, int rounds, bool rendered) {
+  const ImageRegion& region = diagnostics_.refined;
+  for (; fit.open && fit.rounds < rounds; rendered = false) {
+    if (!rendered && p_->render->render(fit.pose, region) == 0) break;
+    const IkResult& ik = p_->ik->solve(p_->render->predicted(), p_->refine->patches(), region, h,
+                                       fit.rounds == 0 ? std::nullopt : std::optional<HandPose>(fit.pose));
+    // The first round's result is the diagnostics' even when it failed; a later failure keeps
+    // the last good round's.
+    if (fit.rounds == 0 || ik.status == IkStatus::kOk) fit.ik = ik, fit.constraints = p_->ik->constraints();
+    fit.open = ik.status == IkStatus::kOk;
+    if (!fit.open) break;
+    fit.pose = ik.pose;
+    ++fit.rounds;
+  }
+}
+
+// §5.3.3-§5.3.5 after the lookup, as Figure 5-6 draws them: the prior rasterized, the colours
+// re-classified with it, the IK (tracker_hypotheses.cpp: from more than one prior with
+// TrackerConfig::hypotheses), and from the final pose W for the next frame and the gate's
+// prediction. Returns the final pose.
 HandPose Tracker::refine(const Frame& frame, const HandPose& lookedUp) {
   StageTimes& times = diagnostics_.times;
   // Only the hand's box: a glove-coloured object elsewhere in the classified region would
@@ -325,95 +372,32 @@ HandPose Tracker::refine(const Frame& frame, const HandPose& lookedUp) {
                                                                  p_->classify.ids(), region)
                                           : lookedUp;
   const HandPose& prior = p_->hypotheses && config_.hypotheses.rotationSearch ? lookedUp : searched;
-  // One hypothesis h fitted: h rendered, the refine stage's colours from it, the IK with h as
-  // q_p and start, the later rounds from the answer. The times add up over the hypotheses.
-  // The refine stage's colours are the last fit's only if it ran: when h renders nothing in the
-  // region it does not, and its buffer still holds an earlier region.
-  bool refined = false;
-  auto fit = [&](const HandPose& h) {
-    HandPose q = h;
-    const int rendered = p_->render->render(h, region);
-    const std::uint64_t t1 = now();
-    times.predict += t1 - t;
-    t = t1;
-    refined = rendered > 0;
-    if (!refined) return q;
-    p_->refine->refine(frame.image, region, p_->classify.whiteBalanceQ12(), p_->render->patchIds(),
-                       2.0f * diagnostics_.crop.halfSize);
-    const std::uint64_t t2 = now();
-    times.refine += t2 - t1;
-    const IkResult& ik = p_->ik->solve(p_->render->predicted(), p_->refine->patches(), region, h);
-    diagnostics_.ik = ik;
-    diagnostics_.constraints = p_->ik->constraints();
-    if (ik.status == IkStatus::kOk) q = ik.pose;
-    // §5.3.4 step 4 again: the correspondences of the first solve pair each observed
-    // centroid with the prior's rendering; rendered at the answer they pair better, and a
-    // solve from there (same prior, same observed patches) corrects what the first left.
-    for (int round = 1; round < config_.ikRounds && ik.status == IkStatus::kOk; ++round) {
-      if (p_->render->render(q, region) == 0) break;
-      const IkResult& again = p_->ik->solve(p_->render->predicted(), p_->refine->patches(), region, h, q);
-      if (again.status != IkStatus::kOk) break;
-      q = again.pose;
-      diagnostics_.ik = again;
-      diagnostics_.constraints = p_->ik->constraints();
-    }
-    t = now();
-    times.ik += t - t2;
-    return q;
-  };
-  HandPose q = prior;
   diagnostics_.hypothesis = 0;
   diagnostics_.hypothesesFitted = 0;
+  p_->answerKept = false;
+  HandPose q = prior;
+  bool refined = false, answerRendered = false;
+  int rendered = 0;
   if (p_->ik) {
-    q = fit(prior);
-    // The other hypotheses when (a)'s answer explains the image too little (fitBelow); the
-    // winner's buffers and diagnostics must be those of the frame's answer, so a winner that
-    // was not the last fit, (a) included, is fitted again (deterministic: the same pose).
-    int alternatives = 0;
-    if (p_->hypotheses) {
-      const std::span<const Neighbour> used(diagnostics_.neighbours.data(),
-                                            config_.stages.blend ? static_cast<std::size_t>(diagnostics_.neighbourCount) : 1);
-      alternatives = p_->hypotheses->prepare(database_, used, diagnostics_.crop, database_.metadata().referenceDepthMm,
-                                             model_.handLengthMm() / database_.metadata().handLengthMm,
-                                             p_->ik->previous(), prior, searched);
+    Fit answer = fitPrior(frame, prior, config_.ikRounds, t);
+    if (p_->hypotheses) chooseHypothesis(frame, prior, searched, answer, answerRendered, rendered, t);
+    q = answer.pose;
+    refined = answer.refined;
+    if (refined) {
+      diagnostics_.ik = answer.ik;
+      diagnostics_.constraints = answer.constraints;
+      p_->ik->remember(q);
     }
-    if (alternatives > 0 && refined) {
-      int glove = 0;
-      p_->render->render(q, region, tracking::RenderMaps::kPatchIds);
-      const int kept = p_->hypotheses->agreement(p_->render->patchIds(), p_->classify.ids(), region, glove);
-      times.ik += now() - t;  // the scores' renders count as the IK's
-      t = now();
-      if (p_->hypotheses->worthTrying(kept, glove)) {
-        int best = -1, bestScore = kept;
-        std::array<HandPose, tracking::kMaxHypotheses> fitted;
-        for (int i = 0; i < alternatives; ++i) {
-          const auto k = static_cast<std::size_t>(i);
-          fitted[k] = fit(p_->hypotheses->hypothesis(i));
-          p_->render->render(fitted[k], region, tracking::RenderMaps::kPatchIds);
-          const int score = p_->hypotheses->agreement(p_->render->patchIds(), p_->classify.ids(), region, glove);
-          if (p_->hypotheses->replaces(score, kept, glove) && score > bestScore) bestScore = score, best = i;
-          times.ik += now() - t;
-          t = now();
-        }
-        if (best >= 0) {
-          diagnostics_.hypothesis = static_cast<int>(p_->hypotheses->source(best));
-          q = best == alternatives - 1 ? fitted[static_cast<std::size_t>(best)] : fit(p_->hypotheses->hypothesis(best));
-        } else {
-          q = fit(prior);
-        }
-        diagnostics_.hypothesesFitted = alternatives + 1;
-      }
-    }
-    if (p_->hypotheses) p_->hypotheses->remember(diagnostics_.crop);
-    if (refined) p_->ik->remember(q);
   }
   // q's patch ids serve both §5.3.5 (W from them) and the gate (the next frame's prediction).
   if (config_.stages.whiteBalance || p_->gate) {
-    const int rendered = p_->render->render(q, region, tracking::RenderMaps::kPatchIds);
+    if (!answerRendered) rendered = p_->render->render(q, region, tracking::RenderMaps::kPatchIds);
     if (config_.stages.whiteBalance) {
       p_->expectedPixels = rendered;
-      p_->classify.updateWhiteBalance(frame.image, region, p_->render->patchIds(),
-                                      refined ? p_->refine->regionColours() : ConstIdImageView{});
+      const ConstIdImageView colours = !refined ? ConstIdImageView{}
+                                       : p_->answerKept ? p_->hypotheses->keptColours()
+                                                        : p_->refine->regionColours();
+      p_->classify.updateWhiteBalance(frame.image, region, p_->render->patchIds(), colours);
     }
     const std::uint64_t t1 = now();
     times.whiteBalance = t1 - t;

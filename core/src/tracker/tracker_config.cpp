@@ -52,6 +52,9 @@ Status TrackerConfig::validate() const {
     return Status::error("tracker.hypotheses.margin: must be 0..1");
   if (!(hypotheses.fitBelow >= 0.0f && hypotheses.fitBelow <= 1.0f))
     return Status::error("tracker.hypotheses.fit_below: must be 0..1");
+  if (!(hypotheses.clusterShare >= 0.0f && hypotheses.clusterShare < 1.0f))
+    return Status::error("tracker.hypotheses.cluster_share: must be in [0, 1)");
+  if (hypotheses.rounds < 1) return Status::error("tracker.hypotheses.rounds: must be at least 1");
   if (!(confidenceScalePx > 0.0f))
     return Status::error("tracker.confidence_scale_px: must be positive");
   if (!(regionMargin >= 0.0f && regionMargin <= 10.0f))

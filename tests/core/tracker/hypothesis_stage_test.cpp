@@ -1,6 +1,7 @@
 // HypothesisStage (hypothesis_stage.h): the final pose that explains the classified colours
 // replaces the lookup's by more than the margin, the right blend is kept, the neighbours'
-// second rotation group is found, q_h moves with the crop, and nothing allocates.
+// second rotation group and its share of the weights are found, q_h moves with the crop, the
+// best fit's maps are copied whole, and nothing allocates.
 #include "tracker/hypothesis_stage.h"
 
 #include "../database/database_test_support.h"
@@ -78,9 +79,14 @@ TEST(HypothesisStage, TheRightHypothesisReplacesABlendTurned30Degrees) {
   }
 }
 
+// At margin 0.05 (session 9's default) a blend 0.5° off is kept against the exact truth in
+// every scene; at today's 0.03 the truth replaces it in scene 4 (4.4% of the glove pixels
+// better), which the next test counts.
 TEST(HypothesisStage, KeepsABlendThatIsRight) {
   Scene s;
-  const HypothesisStage stage(s.model, s.camera, s.garment, HypothesisConfig{});
+  HypothesisConfig config;
+  config.margin = 0.05f;
+  const HypothesisStage stage(s.model, s.camera, s.garment, config);
   std::mt19937 rng(5);
   for (int i = 0; i < 6; ++i) {
     const HandPose truth = s.truth(rng);
@@ -99,6 +105,24 @@ TEST(HypothesisStage, KeepsABlendThatIsRight) {
     noMargin.margin = 0.0f;
     EXPECT_EQ(HypothesisStage(s.model, s.camera, s.garment, noMargin).replaces(exact, kept, glove), exact > kept);
   }
+}
+
+// The default margin (0.03) still keeps a blend 0.5° off in most scenes (the exact truth is
+// a better answer where it switches) and never takes one 30° off.
+TEST(HypothesisStage, TheDefaultMarginSwitchesOnlyOnAClearlyBetterFit) {
+  Scene s;
+  const HypothesisStage stage(s.model, s.camera, s.garment, HypothesisConfig{});
+  std::mt19937 rng(5);
+  int switched = 0;
+  for (int i = 0; i < 6; ++i) {
+    const HandPose truth = s.truth(rng);
+    s.observe(truth);
+    int glove = 0;
+    const int kept = s.score(stage, s.turned(truth, 0.5f, rng), glove);
+    EXPECT_FALSE(stage.replaces(s.score(stage, s.turned(truth, 30.0f, rng), glove), kept, glove)) << "scene " << i;
+    switched += stage.replaces(s.score(stage, truth, glove), kept, glove);
+  }
+  EXPECT_LE(switched, 1);
 }
 
 // Rendered against background only, a pose covering more pixels scores lower: every glove
@@ -137,15 +161,65 @@ TEST(HypothesisStage, FindsTheNeighboursOtherRotationGroup) {
   ASSERT_TRUE(db.view.isOk()) << db.view.message();
   const std::array<Neighbour, 5> neighbours{{{0, 10}, {1, 11}, {2, 12}, {3, 13}, {4, 14}}};
   std::array<Neighbour, kMaxNeighbours> out{};
+  const std::array<float, 5> weights{0.4f, 0.1f, 0.3f, 0.1f, 0.1f};
   const long before = testing::allocationCount();
-  const std::size_t n = otherRotationGroup(db.view.value(), neighbours, 20.0f * kDeg, out);
+  const RotationGroup g = otherRotationGroup(db.view.value(), neighbours, 20.0f * kDeg, out, weights);
   EXPECT_EQ(testing::allocationCount() - before, 0);
-  ASSERT_EQ(n, 3u);
+  ASSERT_EQ(g.count, 3u);
   EXPECT_EQ(out[0].index, 1u);
   EXPECT_EQ(out[1].index, 3u);
   EXPECT_EQ(out[2].index, 4u);
-  EXPECT_EQ(otherRotationGroup(db.view.value(), neighbours, 60.0f * kDeg, out), 0u);
-  EXPECT_EQ(otherRotationGroup(db.view.value(), std::span(neighbours).first(1), 20.0f * kDeg, out), 0u);
+  EXPECT_NEAR(g.weightShare, 0.3f, 1e-6f);  // entries 1, 3 and 4 of the Eq. 4.1 weights
+  EXPECT_EQ(otherRotationGroup(db.view.value(), neighbours, 20.0f * kDeg, out).weightShare, 0.0f);
+  EXPECT_EQ(otherRotationGroup(db.view.value(), neighbours, 60.0f * kDeg, out).count, 0u);
+  EXPECT_EQ(otherRotationGroup(db.view.value(), std::span(neighbours).first(1), 20.0f * kDeg, out).count, 0u);
+  // prepare() fits the group only when its share is above clusterShare.
+  HypothesisConfig config;
+  config.otherCluster = true;
+  const Crop crop{320.0f, 240.0f, 60.0f};
+  for (const float share : {0.0f, 0.25f, 0.35f}) {
+    config.clusterShare = share;
+    HypothesisStage stage(s.model, s.camera, s.garment, config);
+    const long preparing = testing::allocationCount();
+    const int n = stage.prepare(db.view.value(), neighbours, weights, crop, 500.0f, 1.0f, std::nullopt, base, base);
+    EXPECT_EQ(testing::allocationCount() - preparing, 0);
+    EXPECT_EQ(n, share < 0.3f ? 1 : 0) << "share " << share;
+    if (n == 1) {
+      EXPECT_EQ(stage.source(0), HypothesisSource::kOtherCluster);
+    }
+  }
+}
+
+// keepRefined(): the copy of a fit's maps holds the region's patches (background outside it,
+// an earlier frame's region cleared) and its region-sized colours, without allocating.
+TEST(HypothesisStage, KeepsACopyOfTheBestFitsMaps) {
+  Scene s;
+  HypothesisStage stage(s.model, s.camera, s.garment, HypothesisConfig{});
+  Image<std::uint8_t> patches(s.camera.width, s.camera.height, 7);
+  Image<std::uint8_t> colours(s.camera.width, s.camera.height, 3);
+  const ImageRegion first{100, 50, 300, 250}, second{200, 150, 260, 210};
+  for (int y = 0; y < s.camera.height; ++y)
+    for (int x = 0; x < s.camera.width; ++x) patches.at(x, y) = static_cast<std::uint8_t>((x + y) % 23);
+  stage.keepRefined(patches.view(), subView(colours.view(), first), first);
+  colours.fill(5);
+  const long before = testing::allocationCount();
+  stage.keepRefined(patches.view(), subView(ConstIdImageView(colours.view()), second), second);
+  EXPECT_EQ(testing::allocationCount() - before, 0);
+  const ConstIdImageView kept = stage.keptPatches();
+  int wrong = 0;
+  for (int y = 0; y < s.camera.height; ++y)
+    for (int x = 0; x < s.camera.width; ++x) {
+      const bool inside = x >= second.x0 && x < second.x1 && y >= second.y0 && y < second.y1;
+      wrong += kept.at(x, y) != (inside ? patches.at(x, y) : kBackground);
+    }
+  EXPECT_EQ(wrong, 0);
+  const ConstIdImageView c = stage.keptColours();
+  ASSERT_EQ(c.width, second.width());
+  ASSERT_EQ(c.height, second.height());
+  int other = 0;
+  for (int y = 0; y < c.height; ++y)
+    for (int x = 0; x < c.width; ++x) other += c.at(x, y) != 5;
+  EXPECT_EQ(other, 0);
 }
 
 // prepare(): the sources in order, q_h moved as the crop moved, the search's answer only when
@@ -166,7 +240,7 @@ TEST(HypothesisStage, PreparesThePreviousPoseAtThisCropAndTheSearchsAnswer) {
   stage.remember(Crop{300.0f, 200.0f, 60.0f});
   const Crop crop{312.0f, 195.0f, 62.0f};
   const long before = testing::allocationCount();
-  ASSERT_EQ(stage.prepare(none, {}, crop, 500.0f, 1.0f, previous, blended, searched), 2);
+  ASSERT_EQ(stage.prepare(none, {}, {}, crop, 500.0f, 1.0f, previous, blended, searched), 2);
   EXPECT_EQ(testing::allocationCount() - before, 0);
   EXPECT_EQ(stage.source(0), HypothesisSource::kPrevious);
   EXPECT_EQ(stage.source(1), HypothesisSource::kRotationSearch);
@@ -179,7 +253,7 @@ TEST(HypothesisStage, PreparesThePreviousPoseAtThisCropAndTheSearchsAnswer) {
   EXPECT_NEAR(to.y() - from.y(), -5.0, 1e-3);
   EXPECT_NEAR(moved[dof::kTz], previous[dof::kTz], 1e-3f);
   // No q_h (after a loss), and a search that kept the blend: nothing but (a).
-  EXPECT_EQ(stage.prepare(none, {}, crop, 500.0f, 1.0f, std::nullopt, blended, blended), 0);
+  EXPECT_EQ(stage.prepare(none, {}, {}, crop, 500.0f, 1.0f, std::nullopt, blended, blended), 0);
 }
 
 }  // namespace

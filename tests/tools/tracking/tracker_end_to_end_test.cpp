@@ -359,26 +359,30 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
   spread.staticCamera = defaults.staticCamera;
   // The same with every hypothesis of hypothesis_stage.h fitted each frame (the neighbours'
   // other rotation group, q_h at this crop, the rotation search's answer) and no margin, so
-  // that winners other than the blend are fitted again too.
+  // that winners other than the blend take their later rounds and losers' fits the copy of the
+  // best one's maps; once with each of them fitted as the blend is (rounds = ikRounds).
   spread.rotationSearch = RotationSearchConfig{12.0f, 2, 2};
   spread.hypotheses.otherCluster = true;
   spread.hypotheses.previous = true;
   spread.hypotheses.rotationSearch = true;
   spread.hypotheses.margin = 0.0f;
-  ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
-  for (int i = 0; i < 3; ++i) {
-    f.image = frames[static_cast<std::size_t>(i)].view();
-    s.tracker->track(f);
+  for (int rounds : {1, defaults.ikRounds}) {
+    spread.hypotheses.rounds = rounds;
+    ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
+    for (int i = 0; i < 3; ++i) {
+      f.image = frames[static_cast<std::size_t>(i)].view();
+      s.tracker->track(f);
+    }
+    const long hypothesesBefore = testing::allocationCount();
+    int switched = 0;
+    for (std::size_t i = 3; i < frames.size(); ++i) {
+      f.image = frames[i].view();
+      s.tracker->track(f);
+      switched += s.tracker->diagnostics().hypothesis != 0;
+    }
+    EXPECT_EQ(testing::allocationCount() - hypothesesBefore, 0);
+    EXPECT_GT(switched, 0);  // a winner's later rounds ran, and allocated nothing either
   }
-  const long hypothesesBefore = testing::allocationCount();
-  int switched = 0;
-  for (std::size_t i = 3; i < frames.size(); ++i) {
-    f.image = frames[i].view();
-    s.tracker->track(f);
-    switched += s.tracker->diagnostics().hypothesis != 0;
-  }
-  EXPECT_EQ(testing::allocationCount() - hypothesesBefore, 0);
-  EXPECT_GT(switched, 0);  // the re-fit of a winner ran, and allocated nothing either
   spread.rotationSearch = defaults.rotationSearch;
   spread.hypotheses = defaults.hypotheses;
   ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
@@ -398,6 +402,64 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
   EXPECT_EQ(testing::allocationCount() - outlineBefore, 0);
   spread.silhouette = defaults.silhouette;
   ASSERT_TRUE(eval::rebuildTracker(s, spread, s.tracker->camera()));
+}
+
+// Hypotheses fitted on every frame that can never replace the blend (margin 1) leave every
+// output as without them: the pose, the IK's result, the refined patches StereoTracker reads,
+// W for the next frame and the gate's cut by the last prediction. The blend's fit is not
+// repeated after the others overwrote the stages' buffers (tracker_hypotheses.cpp), so this
+// holds only if what the frame's outputs read is the blend's own.
+TEST_F(TrackerEndToEnd, HypothesesThatLoseLeaveEveryOutputAsWithout) {
+  eval::Session& s = *session_;
+  auto seq = poses::Sequence::make("medley", 5, 24);
+  ASSERT_TRUE(seq);
+  eval::SimulatedFrameSource source(s.model, s.garment, sim::SimulationConfig{}, std::move(seq.value()));
+  std::vector<RgbImage> frames;
+  Frame f;
+  while (source.next(f, 0) == 0) frames.push_back(source.current().image);
+  const TrackerConfig defaults;
+  auto make = [&](const TrackerConfig& config) {
+    Result<std::unique_ptr<Tracker>> t =
+        Tracker::create(config, s.database.view(), s.model, s.colours, s.garment, s.tracker->camera());
+    EXPECT_TRUE(t) << t.message();
+    if (t && s.whiteBalance) t.value()->setWhiteBalance(*s.whiteBalance);
+    return t ? std::move(t.value()) : nullptr;
+  };
+  TrackerConfig alone = defaults;  // the lookup's blend only
+  alone.hypotheses.otherCluster = alone.hypotheses.previous = false;
+  ASSERT_FALSE(alone.hypotheses.enabled());
+  for (int rounds : {1, defaults.ikRounds}) {
+    TrackerConfig losing = defaults;
+    losing.hypotheses.fitBelow = 1.0f;
+    losing.hypotheses.otherCluster = true;
+    losing.hypotheses.previous = true;
+    losing.hypotheses.margin = 1.0f;
+    losing.hypotheses.rounds = rounds;
+    const std::unique_ptr<Tracker> with = make(losing), without = make(alone);
+    ASSERT_TRUE(with && without);
+    int tried = 0;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      f.image = frames[i].view();
+      const TrackedPose a = with->track(f), b = without->track(f);
+      ASSERT_EQ(a.found, b.found) << "frame " << i;
+      const TrackerDiagnostics& da = with->diagnostics();
+      const TrackerDiagnostics& db = without->diagnostics();
+      EXPECT_EQ(da.hypothesis, 0) << "frame " << i;
+      tried += da.hypothesesFitted > 1;
+      EXPECT_EQ(a.pose, b.pose) << "frame " << i << ", rounds " << rounds;
+      EXPECT_EQ(da.ik.finalCost, db.ik.finalCost) << "frame " << i;
+      EXPECT_EQ(da.constraints.count, db.constraints.count) << "frame " << i;
+      EXPECT_EQ(da.gateCut, db.gateCut) << "frame " << i;
+      EXPECT_EQ(with->whiteBalance(), without->whiteBalance()) << "frame " << i;
+      const ImageRegion& r = da.refined;
+      ASSERT_EQ(r, db.refined);
+      int differ = 0;
+      for (int y = r.y0; y < r.y1; ++y)
+        for (int x = r.x0; x < r.x1; ++x) differ += with->refinedPatches().at(x, y) != without->refinedPatches().at(x, y);
+      EXPECT_EQ(differ, 0) << "frame " << i;
+    }
+    EXPECT_GT(tried, static_cast<int>(frames.size()) / 2);  // the others ran, and lost
+  }
 }
 
 TEST_F(TrackerEndToEnd, RefusesADatabaseBuiltForAnotherGarment) {
