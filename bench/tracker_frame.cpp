@@ -111,7 +111,7 @@ int run(int argc, char** argv) {
   }
 
   std::vector<std::vector<double>> stage(kStageTimeFields.size());
-  int found = 0;
+  int found = 0, othersFitted = 0, switched = 0;  // TrackerConfig::hypotheses' frames
   for (const Clip& clip : clips) {
     s.tracker->reset();
     for (std::size_t i = clip.first; i < clip.first + clip.count; ++i) {
@@ -119,6 +119,8 @@ int run(int argc, char** argv) {
       frame.image = images[i].view();
       frame.sequence = i - clip.first;
       found += s.tracker->track(frame).found;
+      othersFitted += s.tracker->diagnostics().hypothesesFitted > 0;
+      switched += s.tracker->diagnostics().hypothesis != 0;
       const StageTimes& t = s.tracker->diagnostics().times;
       for (std::size_t k = 0; k < kStageTimeFields.size(); ++k)
         stage[k].push_back(static_cast<double>(t.*kStageTimeFields[k].field) * 1e-6);
@@ -138,6 +140,9 @@ int run(int argc, char** argv) {
                 percentile(stage[k], 0.9), percentile(stage[k], 1.0),
                 stage[k].empty() ? 0.0 : sum / static_cast<double>(stage[k].size()));
   }
+  if (s.tracker->config().hypotheses.enabled())
+    std::printf("  hypotheses: the others fitted on %d of %zu frames, the answer not the blend's on %d\n",
+                othersFitted, images.size(), switched);
   return 0;
 }
 

@@ -353,16 +353,20 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
 
   // Every hypothesis of hypothesis_stage.h fitted each frame (the neighbours' other rotation
   // group, q_h at this crop, the rotation search's answer) and no margin, so that winners
-  // other than the blend are fitted again too.
+  // other than the blend take their later rounds and losers' fits the copy of the best one's
+  // maps; once with each of them fitted as the blend is (rounds = ikRounds).
   TrackerConfig hypotheses = base;
   hypotheses.rotationSearch = RotationSearchConfig{12.0f, 2, 2};
   hypotheses.hypotheses.otherCluster = true;
   hypotheses.hypotheses.previous = true;
   hypotheses.hypotheses.rotationSearch = true;
   hypotheses.hypotheses.margin = 0.0f;
-  const CountedRun chosen = trackCountingAllocations(s, hypotheses, frames);
-  EXPECT_EQ(chosen.allocations, 0);
-  EXPECT_GT(chosen.switched, 0);  // the re-fit of a winner ran, and allocated nothing either
+  for (int rounds : {1, base.ikRounds}) {
+    hypotheses.hypotheses.rounds = rounds;
+    const CountedRun chosen = trackCountingAllocations(s, hypotheses, frames);
+    EXPECT_EQ(chosen.allocations, 0) << rounds << " rounds";
+    EXPECT_GT(chosen.switched, 0);  // a winner's later rounds ran, and allocated nothing either
+  }
 
   // The silhouette's other sampling at its most points (the default runs 64 rays).
   TrackerConfig outline = base;
@@ -371,6 +375,64 @@ TEST_F(TrackerEndToEnd, TrackAllocatesNothingPerFrame) {
   EXPECT_EQ(trackCountingAllocations(s, outline, frames).allocations, 0);
 
   ASSERT_TRUE(eval::rebuildTracker(s, base, s.tracker->camera()));  // the suite's tracker again
+}
+
+// Hypotheses fitted on every frame that can never replace the blend (margin 1) leave every
+// output as without them: the pose, the IK's result, the refined patches StereoTracker reads,
+// W for the next frame and the gate's cut by the last prediction. The blend's fit is not
+// repeated after the others overwrote the stages' buffers (tracker_hypotheses.cpp), so this
+// holds only if what the frame's outputs read is the blend's own.
+TEST_F(TrackerEndToEnd, HypothesesThatLoseLeaveEveryOutputAsWithout) {
+  eval::Session& s = *session_;
+  auto seq = poses::Sequence::make("medley", 5, 24);
+  ASSERT_TRUE(seq);
+  eval::SimulatedFrameSource source(s.model, s.garment, sim::SimulationConfig{}, std::move(seq.value()));
+  std::vector<RgbImage> frames;
+  Frame f;
+  while (source.next(f, 0) == 0) frames.push_back(source.current().image);
+  const TrackerConfig defaults;
+  auto make = [&](const TrackerConfig& config) {
+    Result<std::unique_ptr<Tracker>> t =
+        Tracker::create(config, s.database.view(), s.model, s.colours, s.garment, s.tracker->camera());
+    EXPECT_TRUE(t) << t.message();
+    if (t && s.whiteBalance) t.value()->setWhiteBalance(*s.whiteBalance);
+    return t ? std::move(t.value()) : nullptr;
+  };
+  TrackerConfig alone = defaults;  // the lookup's blend only
+  alone.hypotheses.otherCluster = alone.hypotheses.previous = false;
+  ASSERT_FALSE(alone.hypotheses.enabled());
+  for (int rounds : {1, defaults.ikRounds}) {
+    TrackerConfig losing = defaults;
+    losing.hypotheses.fitBelow = 1.0f;
+    losing.hypotheses.otherCluster = true;
+    losing.hypotheses.previous = true;
+    losing.hypotheses.margin = 1.0f;
+    losing.hypotheses.rounds = rounds;
+    const std::unique_ptr<Tracker> with = make(losing), without = make(alone);
+    ASSERT_TRUE(with && without);
+    int tried = 0;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      f.image = frames[i].view();
+      const TrackedPose a = with->track(f), b = without->track(f);
+      ASSERT_EQ(a.found, b.found) << "frame " << i;
+      const TrackerDiagnostics& da = with->diagnostics();
+      const TrackerDiagnostics& db = without->diagnostics();
+      EXPECT_EQ(da.hypothesis, 0) << "frame " << i;
+      tried += da.hypothesesFitted > 1;
+      EXPECT_EQ(a.pose, b.pose) << "frame " << i << ", rounds " << rounds;
+      EXPECT_EQ(da.ik.finalCost, db.ik.finalCost) << "frame " << i;
+      EXPECT_EQ(da.constraints.count, db.constraints.count) << "frame " << i;
+      EXPECT_EQ(da.gateCut, db.gateCut) << "frame " << i;
+      EXPECT_EQ(with->whiteBalance(), without->whiteBalance()) << "frame " << i;
+      const ImageRegion& r = da.refined;
+      ASSERT_EQ(r, db.refined);
+      int differ = 0;
+      for (int y = r.y0; y < r.y1; ++y)
+        for (int x = r.x0; x < r.x1; ++x) differ += with->refinedPatches().at(x, y) != without->refinedPatches().at(x, y);
+      EXPECT_EQ(differ, 0) << "frame " << i;
+    }
+    EXPECT_GT(tried, static_cast<int>(frames.size()) / 2);  // the others ran, and lost
+  }
 }
 
 TEST_F(TrackerEndToEnd, RefusesADatabaseBuiltForAnotherGarment) {
