@@ -148,6 +148,8 @@ Result<std::unique_ptr<eval::Session>> openSessionFor(const ApplianceConfig& con
   options.tracker.lookup = config.lookup;
   options.tracker.rerank = config.rerank;
   options.tracker.staticCamera.enabled = config.staticCamera;
+  options.tracker.hypotheses.otherCluster = config.hypothesisCluster;
+  options.tracker.hypotheses.previous = config.hypothesisPrevious;
   return eval::openSession(options);
 }
 
@@ -162,6 +164,8 @@ Result<std::unique_ptr<eval::LiveSession>> openLiveSessionFor(const ApplianceCon
   o.session.tracker.lookup = config.lookup;
   o.session.tracker.rerank = config.rerank;
   o.session.tracker.staticCamera.enabled = config.staticCamera;
+  o.session.tracker.hypotheses.otherCluster = config.hypothesisCluster;
+  o.session.tracker.hypotheses.previous = config.hypothesisPrevious;
   o.database2 = config.database2;
   o.garment2 = config.garment2;
   o.secondSource = !config.source2.empty();

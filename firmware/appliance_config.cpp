@@ -45,7 +45,22 @@ bool sameSessionSettings(const ApplianceConfig& a, const ApplianceConfig& b) {
   return a.database == b.database && a.garment == b.garment && a.database2 == b.database2 &&
          a.garment2 == b.garment2 && a.source2.empty() == b.source2.empty() && sim(a.source) == sim(b.source) && a.colours == b.colours &&
          a.profile == b.profile && a.scaleHand == b.scaleHand && a.neighbours == b.neighbours && a.lookup == b.lookup && a.rerank == b.rerank &&
-         a.staticCamera == b.staticCamera;
+         a.staticCamera == b.staticCamera && a.hypothesisCluster == b.hypothesisCluster &&
+         a.hypothesisPrevious == b.hypothesisPrevious;
+}
+
+// "cluster", "previous", both comma-separated, or "none".
+bool parseHypotheses(std::string_view text, bool& cluster, bool& previous) {
+  cluster = previous = false;
+  while (true) {
+    const std::size_t comma = text.find(',');
+    const std::string_view name = trim(text.substr(0, comma));
+    if (name == "cluster") cluster = true;
+    else if (name == "previous") previous = true;
+    else if (name != "none") return false;
+    if (comma == std::string_view::npos) return true;
+    text.remove_prefix(comma + 1);
+  }
 }
 
 bool parseLookupMethod(std::string_view text, LookupMethod& out) {
@@ -112,6 +127,9 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
     } else if (key == "static_camera") {
       if (!parseBool(value, config.staticCamera))
         return Status::error(where + "static_camera: '" + value + "' is not true or false");
+    } else if (key == "hypotheses") {
+      if (!parseHypotheses(value, config.hypothesisCluster, config.hypothesisPrevious))
+        return Status::error(where + "hypotheses: '" + value + "' is not cluster, previous, both (comma-separated) or none");
     } else if (key == "record") {
       config.record = value;
     } else if (key == "record2") {
@@ -135,7 +153,7 @@ Status parseApplianceConfig(std::string_view text, std::string_view sourceName, 
     } else {
       return Status::error(where + "unknown key '" + std::string(key) +
                            "' (known: database, garment, database2, garment2, colours, profile, scale_hand, source, source2, sink, sequence, frames, "
-                           "neighbours, lookup, rerank, static_camera, strip, overlay, record, record2, record_max_mb, record_keep, record_codec, "
+                           "neighbours, lookup, rerank, static_camera, hypotheses, strip, overlay, record, record2, record_max_mb, record_keep, record_codec, "
                            "pace, stats)");
     }
   }

@@ -40,6 +40,12 @@ struct ApplianceConfig {
   // Background subtraction for a static camera (TrackerConfig::staticCamera): on for the desk
   // appliance on its stand with glove-coloured things in view; off for a camera that moves.
   bool staticCamera = false;
+  // More than one IK prior per frame (TrackerConfig::hypotheses; `hypotheses = cluster,previous`):
+  // the neighbours' other rotation group and the last frame's pose. Both: 9.8 -> 7.5 mm mean
+  // joint error on the 17 simulated runs for about +0.8 ms a frame (docs/RESULTS.md, issue 8
+  // "session 10"); off by default, for a board with time to spare per frame.
+  bool hypothesisCluster = false;
+  bool hypothesisPrevious = false;
   std::string strip;                    // synthetic mode: PNG strip of truth vs estimate
   bool stripFrames = false;             // strip of whole frames instead of hand crops
   std::string overlay;                  // synthetic mode: video (.mp4/.avi) of every frame with the estimate

@@ -20,7 +20,8 @@ TEST(ApplianceConfig, ParsesEveryKeyAndKeepsWhatTheTextDoesNotSet) {
       "sink = hid:\n"
       "sink = can:can0?base=0x300   # a second output\n"
       "frames = 0\nneighbours = 12\nsequence = alphabet\nlookup = brute-force\nrerank = 100\n"
-      "profile = /etc/chromocap/desk.profile\nscale_hand = yes\nrecord_codec = raw\nstatic_camera = true\n",
+      "profile = /etc/chromocap/desk.profile\nscale_hand = yes\nrecord_codec = raw\nstatic_camera = true\n"
+      "hypotheses = cluster, previous\n",
       "test.conf", c);
   ASSERT_TRUE(s) << s.message();
   EXPECT_EQ(c.database, "/var/lib/chromocap/hand.chromodb");
@@ -36,6 +37,12 @@ TEST(ApplianceConfig, ParsesEveryKeyAndKeepsWhatTheTextDoesNotSet) {
   EXPECT_TRUE(c.scaleHand);
   EXPECT_TRUE(c.recordRaw);
   EXPECT_TRUE(c.staticCamera);
+  EXPECT_TRUE(c.hypothesisCluster);
+  EXPECT_TRUE(c.hypothesisPrevious);
+  ApplianceConfig one;
+  ASSERT_TRUE(parseApplianceConfig("hypotheses = previous\n", "test.conf", one));
+  EXPECT_FALSE(one.hypothesisCluster);
+  EXPECT_TRUE(one.hypothesisPrevious);
 }
 
 // A profile or hand-scaling change on SIGHUP needs a new session (a new hand model, camera and
@@ -101,7 +108,8 @@ TEST(ApplianceConfig, ErrorsNameTheFileTheLineAndTheKey) {
                         Case{"sink =   \n", "test.conf:1: sink: empty value"},
                         Case{"record_codec = lz4\n", "test.conf:1: record_codec: 'lz4' is not deflate or raw"},
                         Case{"scale_hand = maybe\n", "test.conf:1: scale_hand: 'maybe' is not true or false"},
-                        Case{"static_camera = 2\n", "test.conf:1: static_camera: '2' is not true or false"}}) {
+                        Case{"static_camera = 2\n", "test.conf:1: static_camera: '2' is not true or false"},
+                        Case{"hypotheses = cluster,search\n", "test.conf:1: hypotheses: 'cluster,search' is not cluster, previous"}}) {
     ApplianceConfig config;
     const Status s = parseApplianceConfig(c.text, "test.conf", config);
     ASSERT_FALSE(s) << c.text;
