@@ -9,26 +9,15 @@
 #include <gtest/gtest.h>
 
 #include "allocation_counter.h"
+#include "painted_ids.h"
 
 namespace chromocap::tracking {
 namespace {
 
+using testing::paintHand;
+using testing::paintBox;
+
 constexpr int kWidth = 640, kHeight = 480;
-
-// A palm and four fingers, 90 px tall, its top-left at (x0, y0); the fingers are 2 px apart
-// from the palm (a seam), so each is its own component.
-void paintHand(Image<std::uint8_t>& ids, int x0, int y0) {
-  for (int y = y0 + 40; y < y0 + 90; ++y)
-    for (int x = x0; x < x0 + 56; ++x) ids.at(x, y) = static_cast<std::uint8_t>(1 + (x - x0) / 14);
-  for (int f = 0; f < 4; ++f)
-    for (int y = y0; y < y0 + 38; ++y)
-      for (int x = x0 + 14 * f + 2; x < x0 + 14 * f + 12; ++x) ids.at(x, y) = 5;
-}
-
-void paintBox(Image<std::uint8_t>& ids, const ImageRegion& r, std::uint8_t id) {
-  for (int y = r.y0; y < r.y1; ++y)
-    for (int x = r.x0; x < r.x1; ++x) ids.at(x, y) = id;
-}
 
 int countIds(const Image<std::uint8_t>& ids, const ImageRegion& r) {
   int n = 0;

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "allocation_counter.h"
+#include "painted_ids.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,16 +18,9 @@
 namespace chromocap::tracking {
 namespace {
 
-constexpr int kWidth = 640, kHeight = 480;
+using testing::paintHand;
 
-// A flat "hand": a palm and four fingers, colour ids 1..5, its top-left at (x0, y0); 90 px tall.
-void paintHand(Image<std::uint8_t>& ids, int x0, int y0) {
-  for (int y = y0 + 40; y < y0 + 90; ++y)
-    for (int x = x0; x < x0 + 56; ++x) ids.at(x, y) = static_cast<std::uint8_t>(1 + (x - x0) / 14);
-  for (int f = 0; f < 4; ++f)
-    for (int y = y0; y < y0 + 38; ++y)  // a 2-px seam between fingers and palm
-      for (int x = x0 + 14 * f + 2; x < x0 + 14 * f + 12; ++x) ids.at(x, y) = 5;
-}
+constexpr int kWidth = 640, kHeight = 480;
 
 int countIds(const Image<std::uint8_t>& ids, const ImageRegion& r) {
   int n = 0;

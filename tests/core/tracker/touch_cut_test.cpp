@@ -8,26 +8,15 @@
 #include <gtest/gtest.h>
 
 #include "allocation_counter.h"
+#include "painted_ids.h"
 
 namespace chromocap::tracking {
 namespace {
 
+using testing::paintHand;
+using testing::paintBox;
+
 constexpr int kWidth = 320, kHeight = 240;
-
-// A flat "hand" as in silhouette_gate_test: a palm of four 14-px colour columns (ids 1..4) and
-// four fingers of colour 5 above it, top-left at (x0, y0), 56 x 90 px.
-void paintHand(Image<std::uint8_t>& ids, int x0, int y0) {
-  for (int y = y0 + 40; y < y0 + 90; ++y)
-    for (int x = x0; x < x0 + 56; ++x) ids.at(x, y) = static_cast<std::uint8_t>(1 + (x - x0) / 14);
-  for (int f = 0; f < 4; ++f)
-    for (int y = y0; y < y0 + 38; ++y)
-      for (int x = x0 + 14 * f + 2; x < x0 + 14 * f + 12; ++x) ids.at(x, y) = 5;
-}
-
-void paintBox(Image<std::uint8_t>& ids, const ImageRegion& r, std::uint8_t id) {
-  for (int y = r.y0; y < r.y1; ++y)
-    for (int x = r.x0; x < r.x1; ++x) ids.at(x, y) = id;
-}
 
 int countId(const Image<std::uint8_t>& ids, const ImageRegion& r, std::uint8_t id) {
   int n = 0;
