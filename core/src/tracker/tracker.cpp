@@ -294,7 +294,6 @@ bool Tracker::findGlove(const Frame& frame, std::uint64_t start) {
       diagnostics_.touchCut = step.touchCut;
       useRefineMask(step.detachedMask);
       return true;  // the background learns at the end of track(), if the frame is kept
-
     }
     if (diagnostics_.fullFrame) {
       learnBackground(frame, {});
